@@ -1,0 +1,39 @@
+#pragma once
+
+namespace frost
+{
+  namespace mpm
+  {
+    /**
+     * The layout of the macroscale state in a material point's property array. This is the only
+     * place that knows the offsets: everything else indexes particle properties through these
+     * names.
+     *
+     * Vectors take dim entries; symmetric tensors take dim (dim + 1) / 2 entries in the order
+     * xx, yy, (zz,) xy (, xz, yz).
+     */
+    template <int dim>
+    struct PropertyLayout
+    {
+      static constexpr unsigned int n_sym = dim * (dim + 1) / 2;
+
+      static constexpr unsigned int material_id = 0; ///< index of the point's material
+      static constexpr unsigned int volume      = 1; ///< current volume (m^3, per unit depth in 2D)
+      static constexpr unsigned int initial_volume     = 2;
+      static constexpr unsigned int solid_mass         = 3; ///< mass of grains + ice (kg)
+      static constexpr unsigned int liquid_mass        = 4; ///< mass of pore liquid (kg)
+      static constexpr unsigned int temperature        = 5; ///< T (C)
+      static constexpr unsigned int pore_pressure      = 6; ///< p (Pa, compression positive)
+      static constexpr unsigned int liquid_saturation  = 7; ///< S_l
+      static constexpr unsigned int porosity           = 8; ///< n
+      static constexpr unsigned int solid_velocity     = 9; ///< v_s, dim
+      static constexpr unsigned int liquid_velocity    = solid_velocity + dim;  ///< v_l, dim
+      static constexpr unsigned int displacement       = liquid_velocity + dim; ///< u, dim
+      static constexpr unsigned int effective_stress   = displacement + dim;    ///< sigma', n_sym
+      static constexpr unsigned int domain_half_length = effective_stress + n_sym; ///< GIMP, dim
+
+      /// Total number of doubles per material point.
+      static constexpr unsigned int n_properties = domain_half_length + dim;
+    };
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <frost/io/output_parameters.h>
+#include <frost/mpm/grid_parameters.h>
+#include <frost/mpm/material_point_parameters.h>
+#include <frost/mpm/simulation_control.h>
+
+#include <deal.II/base/mpi.h>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace frost
+{
+  /**
+   * A Frost scene: everything one parameter file describes, and the driver that runs it.
+   *
+   * Construction parses and validates every parameter (including every expression), so that a bad
+   * file is refused before anything is written; run() then creates the output directory and
+   * runs the scene.
+   */
+  template <int dim>
+  class Scene
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    Scene(dealii::ParameterHandler &prm, MPI_Comm comm);
+
+    void
+    run();
+
+  private:
+    MPI_Comm                     comm;
+    mpm::SimulationControl       control;
+    mpm::GridParameters<dim>     grid_parameters;
+    mpm::MaterialPointParameters point_parameters;
+    OutputParameters             output_parameters;
+  };
+} // namespace frost

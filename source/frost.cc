@@ -1,0 +1,107 @@
+// The frost executable: reads a parameter file, builds the scene it describes and runs it.
+#include <frost/base/input_error.h>
+#include <frost/io/parameter_file.h>
+#include <frost/io/parameter_reference.h>
+#include <frost/scene/scene.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <iostream>
+#include <string>
+
+namespace
+{
+  constexpr int dim = 2;
+
+  void
+  print_usage(std::ostream &out)
+  {
+    out << "Usage: frost FILE.prm           run the scene described by FILE.prm\n"
+           "       frost --validate FILE.prm only parse and check FILE.prm\n"
+           "       frost --print-parameters [prm|markdown]\n"
+           "                                 write every parameter with its default, what it\n"
+           "                                 allows and its documentation (prm: a valid\n"
+           "                                 parameter file; markdown: the reference page)\n"
+           "       frost --help              this text\n";
+  }
+} // namespace
+
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm                           comm = MPI_COMM_WORLD;
+  const bool is_root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+
+  try
+  {
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (argc == 2 && (first == "--help" || first == "-h"))
+    {
+      if (is_root)
+        print_usage(std::cout);
+      return 0;
+    }
+
+    dealii::ParameterHandler prm;
+    frost::Scene<dim>::declare_parameters(prm);
+
+    if ((argc == 2 || argc == 3) && first == "--print-parameters")
+    {
+      const std::string format = argc == 3 ? argv[2] : "prm";
+      if (format != "prm" && format != "markdown")
+        throw frost::InputError("Unknown format '" + format +
+                                "' for --print-parameters; allowed: prm, markdown.");
+      if (is_root)
+        frost::print_parameter_reference(prm,
+                                         std::cout,
+                                         format == "prm" ? frost::ReferenceFormat::prm
+                                                         : frost::ReferenceFormat::markdown);
+      return 0;
+    }
+
+    std::string filename;
+    bool        validate_only = false;
+    if (argc == 3 && first == "--validate")
+    {
+      filename      = argv[2];
+      validate_only = true;
+    }
+    else if (argc == 2 && !first.empty() && first[0] != '-')
+      filename = first;
+    else
+    {
+      if (is_root)
+      {
+        std::cerr << "frost: error: invalid command line.\n";
+        print_usage(std::cerr);
+      }
+      return 1;
+    }
+
+    frost::parse_parameter_file(prm, filename, comm);
+    frost::Scene<dim> scene(prm, comm);
+    if (validate_only)
+    {
+      if (is_root)
+        std::cout << filename << ": valid\n";
+      return 0;
+    }
+    scene.run();
+  }
+  catch (const frost::InputError &e)
+  {
+    if (is_root)
+      std::cerr << "frost: error: " << e.what() << std::endl;
+    return 1;
+  }
+  catch (const std::exception &e)
+  {
+    std::cerr << "frost: internal error on rank " << dealii::Utilities::MPI::this_mpi_process(comm)
+              << ": " << e.what() << std::endl;
+    MPI_Abort(comm, 2);
+  }
+  return 0;
+}

@@ -1,0 +1,83 @@
+#include <frost/base/input_error.h>
+#include <frost/io/output_parameters.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <system_error>
+
+namespace frost
+{
+  void
+  OutputParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory",
+                      "output",
+                      dealii::Patterns::DirectoryName(),
+                      "Directory for all results of the run, relative to the working directory.");
+    prm.declare_entry("Overwrite",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "Whether a run may write into a directory that already holds files. If "
+                      "false, such a run stops before writing anything.");
+    prm.declare_entry("Output interval",
+                      "0",
+                      dealii::Patterns::Double(0.0),
+                      "Simulated time between two field outputs (s); 0 writes only the initial and "
+                      "the final state.");
+    prm.declare_entry("Progress",
+                      "true",
+                      dealii::Patterns::Bool(),
+                      "Print a progress line (step, time, dt, wall time, ETA) during the run.");
+    prm.declare_entry("Timer summary",
+                      "true",
+                      dealii::Patterns::Bool(),
+                      "Print the wall-time summary of the run's sections at its end.");
+    prm.leave_subsection();
+  }
+
+
+  void
+  OutputParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    directory     = prm.get("Directory");
+    overwrite     = prm.get_bool("Overwrite");
+    interval      = prm.get_double("Output interval");
+    progress      = prm.get_bool("Progress");
+    timer_summary = prm.get_bool("Timer summary");
+    prm.leave_subsection();
+    if (directory.empty())
+      throw InputError("Entry 'Output/Directory' is empty: give the directory for the results.");
+  }
+
+
+  void
+  prepare_output_directory(const OutputParameters &parameters, MPI_Comm comm)
+  {
+    namespace fs = std::filesystem;
+    std::string error;
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+    {
+      const fs::path  dir(parameters.directory);
+      std::error_code ec;
+      if (fs::exists(dir, ec))
+      {
+        if (!fs::is_directory(dir, ec))
+          error = "Output directory '" + parameters.directory +
+                  "' exists and is not a directory. Choose another 'Output/Directory'.";
+        else if (!fs::is_empty(dir, ec) && !parameters.overwrite)
+          error = "Output directory '" + parameters.directory +
+                  "' already holds results of an earlier run. Choose another "
+                  "'Output/Directory', remove it, or set 'Output/Overwrite = true'.";
+      }
+      else if (!fs::create_directories(dir, ec) || ec)
+        error = "Cannot create output directory '" + parameters.directory + "': " + ec.message();
+    }
+    error = dealii::Utilities::MPI::broadcast(comm, error, 0);
+    if (!error.empty())
+      throw InputError(error);
+  }
+} // namespace frost

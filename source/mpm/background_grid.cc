@@ -1,0 +1,52 @@
+#include <frost/mpm/background_grid.h>
+
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <vector>
+
+namespace frost
+{
+  namespace mpm
+  {
+    template <int dim>
+    BackgroundGrid<dim>::BackgroundGrid(MPI_Comm comm)
+        : comm(comm)
+        , triangulation(comm)
+        , fe(1)
+        , dof_handler(triangulation)
+    {
+    }
+
+
+    template <int dim>
+    void
+    BackgroundGrid<dim>::create(const GridParameters<dim> &parameters)
+    {
+      std::vector<unsigned int> repetitions(parameters.cells.begin(), parameters.cells.end());
+      dealii::GridGenerator::subdivided_hyper_rectangle(triangulation,
+                                                        repetitions,
+                                                        parameters.lower,
+                                                        parameters.upper,
+                                                        /*colorize=*/true);
+      triangulation.refine_global(parameters.global_refinements);
+      setup_dofs();
+    }
+
+
+    template <int dim>
+    void
+    BackgroundGrid<dim>::setup_dofs()
+    {
+      dof_handler.distribute_dofs(fe);
+      locally_owned_dofs = dof_handler.locally_owned_dofs();
+      dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
+      constraints.clear();
+      constraints.reinit(locally_relevant_dofs);
+      dealii::DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+      constraints.close();
+    }
+
+    template class BackgroundGrid<2>;
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,77 @@
+#include <frost/base/expression.h>
+#include <frost/mpm/material_points.h>
+
+#include <deal.II/base/mpi.h>
+
+namespace frost
+{
+  namespace mpm
+  {
+    template <int dim>
+    MaterialPoints<dim>::MaterialPoints(const BackgroundGrid<dim> &grid)
+        : particle_handler(grid.triangulation, grid.mapping, Layout::n_properties)
+        , grid(grid)
+    {
+    }
+
+
+    template <int dim>
+    void
+    MaterialPoints<dim>::generate(const MaterialPointParameters &parameters)
+    {
+      const Expression<dim> region(parameters.region, "Material points/Region");
+      const Expression<dim> temperature(parameters.initial_temperature,
+                                        "Material points/Initial temperature");
+      const unsigned int    k     = parameters.points_per_direction;
+      unsigned int          n_sub = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        n_sub *= k;
+
+      particle_handler.clear();
+      for (const auto &cell : grid.triangulation.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        const double sub_volume = cell->measure() / n_sub;
+        for (unsigned int s = 0; s < n_sub; ++s)
+        {
+          dealii::Point<dim> unit;
+          for (unsigned int d = 0, rest = s; d < dim; ++d, rest /= k)
+            unit[d] = ((rest % k) + 0.5) / k;
+          const dealii::Point<dim> x = grid.mapping.transform_unit_to_real_cell(cell, unit);
+          if (!(region.value(x, 0.0) > 0.0))
+            continue;
+          const dealii::types::particle_index id =
+              static_cast<dealii::types::particle_index>(cell->global_active_cell_index()) * n_sub +
+              s;
+          auto it =
+              particle_handler.insert_particle(dealii::Particles::Particle<dim>(x, unit, id), cell);
+          auto props = it->get_properties();
+          std::fill(props.begin(), props.end(), 0.0);
+          props[Layout::material_id]       = 0;
+          props[Layout::volume]            = sub_volume;
+          props[Layout::initial_volume]    = sub_volume;
+          props[Layout::solid_mass]        = parameters.density * sub_volume;
+          props[Layout::temperature]       = temperature.value(x, 0.0);
+          props[Layout::liquid_saturation] = 1.0;
+          for (unsigned int d = 0; d < dim; ++d)
+            props[Layout::domain_half_length + d] = 0.5 * cell->extent_in_direction(d) / k;
+        }
+      }
+      particle_handler.update_cached_numbers();
+    }
+
+
+    template <int dim>
+    double
+    MaterialPoints<dim>::global_sum(const unsigned int index) const
+    {
+      double local = 0;
+      for (const auto &p : particle_handler)
+        local += p.get_properties()[index];
+      return dealii::Utilities::MPI::sum(local, grid.comm);
+    }
+
+    template class MaterialPoints<2>;
+  } // namespace mpm
+} // namespace frost

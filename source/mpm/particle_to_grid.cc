@@ -1,0 +1,66 @@
+#include <frost/mpm/particle_to_grid.h>
+
+#include <vector>
+
+namespace frost
+{
+  namespace mpm
+  {
+    template <int dim>
+    void
+    transfer_mass_and_temperature(const BackgroundGrid<dim> &grid,
+                                  const MaterialPoints<dim> &points,
+                                  NodalVector               &nodal_mass,
+                                  NodalVector               &nodal_temperature)
+    {
+      using Layout = PropertyLayout<dim>;
+      nodal_mass.reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm);
+      nodal_temperature.reinit(nodal_mass);
+
+      const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
+      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+      dealii::Vector<double>                       cell_mass(n_dofs), cell_mt(n_dofs);
+
+      for (const auto &cell : grid.dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        const auto range = points.particle_handler.particles_in_cell(cell);
+        if (range.begin() == range.end())
+          continue;
+        cell_mass = 0;
+        cell_mt   = 0;
+        for (const auto &p : range)
+        {
+          const auto   props = p.get_properties();
+          const double m     = props[Layout::solid_mass];
+          const double T     = props[Layout::temperature];
+          const auto   xi    = p.get_reference_location();
+          for (unsigned int i = 0; i < n_dofs; ++i)
+          {
+            const double N = grid.fe.shape_value(i, xi);
+            cell_mass(i) += N * m;
+            cell_mt(i) += N * m * T;
+          }
+        }
+        cell->get_dof_indices(dofs);
+        grid.constraints.distribute_local_to_global(cell_mass, dofs, nodal_mass);
+        grid.constraints.distribute_local_to_global(cell_mt, dofs, nodal_temperature);
+      }
+      nodal_mass.compress(dealii::VectorOperation::add);
+      nodal_temperature.compress(dealii::VectorOperation::add);
+
+      for (const auto i : grid.locally_owned_dofs)
+        nodal_temperature[i] = nodal_mass[i] > 0 ? nodal_temperature[i] / nodal_mass[i] : 0.0;
+      grid.constraints.distribute(nodal_temperature);
+      nodal_mass.update_ghost_values();
+      nodal_temperature.update_ghost_values();
+    }
+
+    template void
+    transfer_mass_and_temperature<2>(const BackgroundGrid<2> &,
+                                     const MaterialPoints<2> &,
+                                     NodalVector &,
+                                     NodalVector &);
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,38 @@
+#include <frost/base/input_error.h>
+#include <frost/mpm/simulation_control.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace frost
+{
+  namespace mpm
+  {
+    void
+    SimulationControl::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Simulation control");
+      prm.declare_entry("End time",
+                        "1",
+                        dealii::Patterns::Double(0.0),
+                        "Simulated time at which the run ends (s).");
+      prm.declare_entry("Time step",
+                        "1e-3",
+                        dealii::Patterns::Double(0.0),
+                        "MPM time step (s); must be positive.");
+      prm.leave_subsection();
+    }
+
+
+    void
+    SimulationControl::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Simulation control");
+      end_time  = prm.get_double("End time");
+      time_step = prm.get_double("Time step");
+      prm.leave_subsection();
+      if (!(time_step > 0))
+        throw InputError("Entry 'Simulation control/Time step' is " + std::to_string(time_step) +
+                         ": it must be positive.");
+    }
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,125 @@
+#include <frost/base/expression.h>
+#include <frost/io/progress.h>
+#include <frost/io/vtu_output.h>
+#include <frost/mpm/particle_to_grid.h>
+#include <frost/scene/scene.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace frost
+{
+  template <int dim>
+  void
+  Scene<dim>::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    mpm::SimulationControl::declare_parameters(prm);
+    mpm::GridParameters<dim>::declare_parameters(prm);
+    mpm::MaterialPointParameters::declare_parameters(prm);
+    OutputParameters::declare_parameters(prm);
+  }
+
+
+  template <int dim>
+  Scene<dim>::Scene(dealii::ParameterHandler &prm, MPI_Comm comm)
+      : comm(comm)
+  {
+    control.parse_parameters(prm);
+    grid_parameters.parse_parameters(prm);
+    point_parameters.parse_parameters(prm);
+    output_parameters.parse_parameters(prm);
+    // Expressions are checked now, not when first evaluated, so that no output is written for a
+    // file with a bad one.
+    Expression<dim>(point_parameters.region, "Material points/Region");
+    Expression<dim>(point_parameters.initial_temperature, "Material points/Initial temperature");
+  }
+
+
+  template <int dim>
+  void
+  Scene<dim>::run()
+  {
+    prepare_output_directory(output_parameters, comm);
+
+    dealii::ConditionalOStream pcout(std::cout,
+                                     dealii::Utilities::MPI::this_mpi_process(comm) == 0);
+    dealii::TimerOutput        timer(comm,
+                              pcout,
+                              output_parameters.timer_summary ? dealii::TimerOutput::summary
+                                                                     : dealii::TimerOutput::never,
+                              dealii::TimerOutput::wall_times);
+
+    mpm::BackgroundGrid<dim> grid(comm);
+    mpm::MaterialPoints<dim> points(grid);
+    {
+      dealii::TimerOutput::Scope t(timer, "setup");
+      grid.create(grid_parameters);
+      points.generate(point_parameters);
+    }
+    pcout << "Grid: " << grid.triangulation.n_global_active_cells() << " cells, "
+          << grid.dof_handler.n_dofs() << " nodes; material points: " << points.n_global_points()
+          << "; ranks: " << dealii::Utilities::MPI::n_mpi_processes(comm) << std::endl;
+
+    VtuOutput<dim>   output(output_parameters.directory);
+    mpm::NodalVector nodal_mass, nodal_temperature;
+    auto             write_output = [&](const double time)
+    {
+      dealii::TimerOutput::Scope t(timer, "output");
+      output.write(grid, points, {{"mass", &nodal_mass}, {"T", &nodal_temperature}}, time);
+    };
+
+    ProgressReporter progress(pcout, control.end_time);
+    double           time = 0;
+    unsigned int     step = 0;
+    {
+      dealii::TimerOutput::Scope t(timer, "particle to grid");
+      mpm::transfer_mass_and_temperature(grid, points, nodal_mass, nodal_temperature);
+    }
+    write_output(time);
+    double next_output = output_parameters.interval;
+
+    // The physics of the MPM step (heat, flow, momentum, effective stress) is switched on scene by
+    // scene; this scene carries the material state from step to step through the grid transfer.
+    while (time < control.end_time * (1 - 1e-12))
+    {
+      const double dt = std::min(control.time_step, control.end_time - time);
+      {
+        dealii::TimerOutput::Scope t(timer, "particle to grid");
+        mpm::transfer_mass_and_temperature(grid, points, nodal_mass, nodal_temperature);
+      }
+      time += dt;
+      ++step;
+      const bool last = !(time < control.end_time * (1 - 1e-12));
+      if (output_parameters.progress)
+        progress.update(step, time, dt, last);
+      if ((output_parameters.interval > 0 && time >= next_output * (1 - 1e-12)) || last)
+      {
+        write_output(time);
+        while (next_output <= time * (1 + 1e-12) && output_parameters.interval > 0)
+          next_output += output_parameters.interval;
+      }
+    }
+
+    // Conservation of mass by the transfer: the nodal masses add up to the points' mass.
+    const double point_mass = points.global_sum(mpm::PropertyLayout<dim>::solid_mass);
+    const double grid_mass  = nodal_mass.l1_norm();
+    char         line[200];
+    std::snprintf(line,
+                  sizeof(line),
+                  "Finished: %u steps to t = %.6g s, %u outputs; mass on points %.9e kg, on grid "
+                  "%.9e kg\n",
+                  step,
+                  time,
+                  output.n_outputs(),
+                  point_mass,
+                  grid_mass);
+    pcout << line;
+  }
+
+  template class Scene<2>;
+} // namespace frost

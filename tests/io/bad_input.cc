@@ -1,0 +1,102 @@
+// Bad input is refused with one clear message, exit status 1 and nothing written: unknown entry or
+// subsection, a value outside its pattern, a missing file, a malformed expression, an occupied
+// output directory. Under MPI the message is printed once.
+#include <filesystem>
+#include <frost_test_paths.h>
+#include <frost_tests.h>
+#include <fstream>
+#include <string>
+
+namespace
+{
+  const std::string results = "bad_input_results";
+
+  std::string
+  write_file(const std::string &name, const std::string &body)
+  {
+    std::ofstream(name) << "subsection Output\n  set Directory = " << results
+                        << "\n  set Progress = false\n  set Timer summary = false\nend\n"
+                        << body;
+    return name;
+  }
+
+  void
+  expect_refused(const std::string &label, const std::string &command)
+  {
+    std::filesystem::remove_all(results);
+    const auto r = frost_tests::run_command(command);
+    std::cout << "[" << label << "] " << r.output;
+    frost_tests::check(r.status == 1, label + ": exit status 1");
+    frost_tests::check(!std::filesystem::exists(results), label + ": no output written");
+  }
+} // namespace
+
+
+int
+main()
+{
+  const std::string frost = FROST_EXECUTABLE;
+
+  expect_refused("unknown entry",
+                 frost + " " + write_file("b1.prm", "subsection Grid\n  set Cels = 4, 4\nend\n"));
+  expect_refused("unknown subsection",
+                 frost + " " + write_file("b2.prm", "subsection Gird\n  set Cells = 4, 4\nend\n"));
+  expect_refused("value outside pattern",
+                 frost + " " + write_file("b3.prm", "subsection Grid\n  set Cells = 4, 0\nend\n"));
+  expect_refused("malformed line",
+                 frost + " " + write_file("b4.prm", "subsection Grid\n  sett Cells = 4\nend\n"));
+  expect_refused("unbalanced subsection", frost + " " + write_file("b5.prm", "subsection Grid\n"));
+  expect_refused("missing file", frost + " does_not_exist.prm");
+  expect_refused("malformed expression",
+                 frost + " " +
+                     write_file("b6.prm",
+                                "subsection Material points\n  set Initial temperature = "
+                                "5 - 5*sin(2*pi*t\nend\n"));
+  expect_refused(
+      "unknown variable",
+      frost + " " +
+          write_file("b7.prm", "subsection Material points\n  set Region = y < h\nend\n"));
+  expect_refused("inverted grid corners",
+                 frost + " " +
+                     write_file("b8.prm", "subsection Grid\n  set Upper corner = 1, -1\nend\n"));
+  expect_refused("invalid --print-parameters format", frost + " --print-parameters html");
+
+  // A bad file under two MPI ranks: the message appears exactly once.
+  {
+    std::filesystem::remove_all(results);
+    const auto r =
+        frost_tests::run_command(std::string(FROST_MPIEXEC) + " -np 2 " + frost + " " +
+                                 write_file("b9.prm", "subsection Grid\n  set Cels = 4, 4\nend\n"));
+    std::size_t count = 0;
+    for (std::size_t pos = r.output.find("frost: error:"); pos != std::string::npos;
+         pos             = r.output.find("frost: error:", pos + 1))
+      ++count;
+    frost_tests::check(count == 1, "two ranks: the message is printed once");
+    frost_tests::check(r.status != 0, "two ranks: non-zero exit status");
+    frost_tests::check(!std::filesystem::exists(results), "two ranks: no output written");
+  }
+
+  // An occupied output directory is not overwritten unless the user says so.
+  {
+    std::filesystem::remove_all(results);
+    std::filesystem::create_directories(results);
+    std::ofstream(results + "/earlier_result.txt") << "keep me\n";
+    const auto r = frost_tests::run_command(frost + " " + write_file("b10.prm", ""));
+    std::cout << "[occupied output directory] " << r.output;
+    frost_tests::check(r.status == 1, "occupied output directory: exit status 1");
+    frost_tests::check(std::filesystem::exists(results + "/earlier_result.txt") &&
+                           std::distance(std::filesystem::directory_iterator(results),
+                                         std::filesystem::directory_iterator()) == 1,
+                       "occupied output directory: left untouched");
+    std::filesystem::remove_all(results);
+  }
+
+  // --validate parses only.
+  {
+    const auto r = frost_tests::run_command(frost + " --validate " + write_file("ok.prm", ""));
+    std::cout << "[validate] " << r.output;
+    frost_tests::check(r.status == 0 && !std::filesystem::exists(results),
+                       "--validate: exit 0, nothing written");
+  }
+  return frost_tests::finish();
+}
