@@ -1,0 +1,108 @@
+#pragma once
+
+#include <frost/dem/contact_force.h>
+#include <frost/dem/neighbor_search.h>
+#include <frost/dem/rve_state.h>
+
+namespace frost
+{
+  namespace dem
+  {
+    /// How one macroscale increment is applied to the RVE (PAPER_NOTES: the main speed-accuracy
+    /// knob of the method).
+    struct IncrementControl
+    {
+      unsigned int steps            = 1; ///< DEM steps the increment is spread over evenly
+      unsigned int relaxation_steps = 0; ///< further steps at a fixed cell
+    };
+
+    /// What an RVE returns after an increment.
+    struct RveResult
+    {
+      Mat2          stress;                 ///< homogenised Cauchy stress (Pa, tension +; Eq. 53)
+      double        mean_stress       = 0;  ///< sigma_v (Eq. 54)
+      double        deviatoric_stress = 0;  ///< sigma_d (Eq. 55)
+      unsigned int  n_contacts        = 0;  ///< pairs carrying force (touching or bonded)
+      unsigned int  n_bonds           = 0;  ///< intact bonds
+      double        coordination      = 0;  ///< 2 n_contacts / n_grains
+      double        max_overlap       = 0;  ///< largest overlap / harmonic radius
+      double        porosity          = 0;  ///< 1 - grain area / cell area (dry grains)
+      double        unbalanced_force  = 0;  ///< mean |net force| / mean |contact force|
+      BondCounters  bonds;                  ///< cumulative bond events
+      std::uint64_t n_steps = 0;            ///< DEM steps done so far
+    };
+
+    /**
+     * A periodic RVE of ice-bonded discs (paper Sec. 4), driven by a displacement-gradient
+     * increment per macroscale step.
+     */
+    class Rve
+    {
+    public:
+      explicit Rve(RveState state);
+
+      /**
+       * Applies the displacement-gradient increment @p grad_u (Eq. 51, thermal part included by the
+       * caller) at ice saturation @p S_c: the cell follows F^{k+1} = (I + L dt) F^k (Eq. 52) with
+       * L = grad_u / (steps dt) over control.steps DEM steps, then control.relaxation_steps steps at
+       * a fixed cell. S_c moves linearly from its previous value over the steps; the grain radii
+       * follow Eq. 45; bonds form (or melt) as S_c requires.
+       */
+      RveResult
+      apply(const Mat2 &grad_u, double S_c, const IncrementControl &control = {});
+
+      /// One DEM step with the velocity gradient L (1/s).
+      void
+      step(const Mat2 &L);
+
+      /// Diagnostics of the current state.
+      RveResult
+      result() const;
+
+      /// Homogenised stress of the last step (Pa, tension positive, Eq. 53).
+      Mat2
+      stress() const;
+
+      /// F = H H_0^-1, the deformation of the cell since the prepared packing.
+      Mat2
+      deformation_gradient() const
+      {
+        return s.cell * s.reference_cell.inverse();
+      }
+
+      double
+      time_step() const
+      {
+        return s.time_step;
+      }
+
+      const RveState &
+      state() const
+      {
+        return s;
+      }
+
+      /// Changes parameters (e.g. friction after compaction); the time step is recomputed.
+      void
+      set_parameters(const ContactParameters &parameters);
+
+      /// DEM time step for these grains and parameters (stiffest, frozen state).
+      static double
+      stable_time_step(const RveState &state);
+
+      /// Sets S_c at once (radii, stiffness, bonds), without deforming the cell.
+      void
+      set_ice_saturation(double S_c);
+
+    private:
+      void
+      update_radii(double S_c);
+      void
+      form_or_melt_bonds(double S_c);
+
+      RveState       s;
+      NeighborSearch search;
+      ContactLaw     law;
+    };
+  } // namespace dem
+} // namespace frost

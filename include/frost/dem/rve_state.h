@@ -1,0 +1,88 @@
+#pragma once
+
+#include <frost/dem/contact_parameters.h>
+#include <frost/dem/tensor2.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace frost
+{
+  namespace dem
+  {
+    /**
+     * The grains of an RVE, as structure of arrays. Positions are fractional coordinates s of the
+     * periodic cell (x = H s); velocities are the fluctuations about the homogeneous flow L x.
+     */
+    struct Grains
+    {
+      std::vector<double> sx, sy;         ///< fractional position
+      std::vector<double> vx, vy;         ///< fluctuating velocity (m/s)
+      std::vector<double> rotation;       ///< rotation angle (rad)
+      std::vector<double> omega;          ///< angular velocity (rad/s)
+      std::vector<double> r0;             ///< dry radius (m)
+      std::vector<double> r;              ///< current (soil-ice, Eq. 45) radius (m)
+      std::vector<double> inv_mass;       ///< 1 / m
+      std::vector<double> inv_inertia;    ///< 1 / I
+      std::vector<double> fx, fy, torque; ///< resultant force and torque of the last step
+
+      std::size_t
+      size() const
+      {
+        return sx.size();
+      }
+      void
+      resize(std::size_t n);
+    };
+
+    /// Bit flags of a pair.
+    enum PairFlags : std::uint32_t
+    {
+      pair_bonded = 1u, ///< an intact ice bond joins the two grains
+      pair_broken = 2u  ///< a bond broke and may not re-form before the ice melts
+    };
+
+    /**
+     * A candidate pair of the Verlet list with its persistent contact state. Grain j is seen from
+     * grain i at the periodic image (image_x, image_y): d = H (s_j - s_i + image).
+     */
+    struct Pair
+    {
+      std::uint32_t i, j;
+      std::int32_t  image_x, image_y;
+      double        ft;    ///< tangential force along t = (-n_y, n_x), on grain j (N)
+      double        gap0;  ///< gap at bond formation (m): bonded overlap = r_i + r_j - |d| + gap0
+      std::uint32_t flags; ///< PairFlags
+      std::uint32_t pad = 0;
+    };
+
+    /// Cumulative bond events.
+    struct BondCounters
+    {
+      std::uint64_t formed = 0, broken_tension = 0, broken_shear = 0, melted = 0;
+    };
+
+    /**
+     * The complete state of an RVE: what a state file holds and what continues a run bitwise.
+     */
+    struct RveState
+    {
+      ContactParameters parameters;
+      Grains            grains;
+      Mat2              cell;               ///< H: columns are the cell vectors (m)
+      Mat2              reference_cell;     ///< H_0 of the prepared packing
+      double            initial_porosity = 0; ///< phi_0 of Eq. 45
+      double            ice_saturation   = 0; ///< S_c
+      double            time_step        = 0; ///< DEM time step (s)
+      std::uint64_t     n_steps          = 0;
+      BondCounters      bonds;
+      std::vector<Pair> pairs;              ///< Verlet list with contact state, sorted by (i, j)
+      std::vector<double> list_sx, list_sy; ///< positions when the list was built
+      std::vector<double> list_r;           ///< radii when the list was built
+      Mat2                list_cell;        ///< H when the list was built
+      double              list_skin = 0;    ///< skin of the current list (m)
+      Mat2                stress;           ///< Love-Weber stress of the last step (Pa), tension +
+      double              sum_contact_force = 0; ///< sum of |f| over contacts of the last step
+    };
+  } // namespace dem
+} // namespace frost

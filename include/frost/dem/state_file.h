@@ -1,0 +1,38 @@
+#pragma once
+
+#include <frost/dem/rve_state.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace frost
+{
+  namespace dem
+  {
+    /// A state file that cannot be read: missing, truncated, corrupted, foreign or of an unknown
+    /// version. The message names the file and the reason.
+    class StateFileError : public std::runtime_error
+    {
+    public:
+      using std::runtime_error::runtime_error;
+    };
+
+    /// Version of the binary RVE state format written by save_state().
+    constexpr std::uint32_t state_file_version = 1;
+
+    /// The complete state in Frost's versioned binary format (with a checksum).
+    std::string
+    serialize_state(const RveState &state);
+
+    /// Inverse of serialize_state(); @p source names the data in error messages.
+    RveState
+    deserialize_state(const std::string &bytes, const std::string &source);
+
+    /// Writes the state to @p filename atomically (a temporary file renamed into place).
+    void
+    save_state(const RveState &state, const std::string &filename);
+
+    RveState
+    load_state(const std::string &filename);
+  } // namespace dem
+} // namespace frost

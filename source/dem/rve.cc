@@ -1,0 +1,248 @@
+#include <frost/dem/rve.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace frost
+{
+  namespace dem
+  {
+    void
+    Grains::resize(const std::size_t n)
+    {
+      for (auto *v : {&sx, &sy, &vx, &vy, &rotation, &omega, &r0, &r, &inv_mass, &inv_inertia, &fx,
+                      &fy, &torque})
+        v->resize(n, 0.0);
+    }
+
+
+    Rve::Rve(RveState state)
+      : s(std::move(state))
+    {
+      if (s.grains.size() < 2)
+        throw std::runtime_error("an RVE needs at least two grains");
+      if (s.time_step <= 0)
+        s.time_step = stable_time_step(s);
+      law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+      // A state that carries its Verlet list (a loaded state file) keeps it, so that it continues
+      // bitwise as the RVE it was saved from.
+      if (s.list_sx.size() != s.grains.size())
+        search.rebuild(s);
+    }
+
+
+    double
+    Rve::stable_time_step(const RveState &state)
+    {
+      const Grains &g         = state.grains;
+      double        max_inv_m = 0, r_max = 0;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        {
+          max_inv_m = std::max(max_inv_m, g.inv_mass[k]);
+          r_max     = std::max(r_max, g.r[k]);
+        }
+      const auto  &b     = state.parameters.bond_law;
+      const double E_max = b.E_c0 + std::max(b.dE_c_max, 0.0);
+      // Ice grows the radii by at most sqrt(1 / (1 - phi_0)) (Eq. 45 with S_c = 1).
+      const double r_frozen = r_max / std::sqrt(std::max(1.0 - state.initial_porosity, 0.5));
+      const double k_max    = E_max * r_frozen;
+      return state.parameters.time_step_safety * std::sqrt(1.0 / (max_inv_m * k_max));
+    }
+
+
+    void
+    Rve::set_parameters(const ContactParameters &parameters)
+    {
+      s.parameters = parameters;
+      s.time_step  = stable_time_step(s);
+      law          = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+    }
+
+
+    void
+    Rve::step(const Mat2 &L)
+    {
+      Grains     &g  = s.grains;
+      const auto  n  = g.size();
+      const double dt = s.time_step;
+
+      if (NeighborSearch::needs_rebuild(s))
+        search.rebuild(s);
+
+      std::fill(g.fx.begin(), g.fx.end(), 0.0);
+      std::fill(g.fy.begin(), g.fy.end(), 0.0);
+      std::fill(g.torque.begin(), g.torque.end(), 0.0);
+      compute_contact_forces(s, law, L, dt, s.bonds);
+
+      // Leapfrog with local non-viscous damping of the fluctuating motion.
+      const double alpha = s.parameters.local_damping;
+      double *__restrict vx = g.vx.data(), *__restrict vy = g.vy.data(), *__restrict om = g.omega.data();
+      double *__restrict rot = g.rotation.data();
+      const double *__restrict fx = g.fx.data(), *__restrict fy = g.fy.data(), *__restrict tq = g.torque.data();
+      const double *__restrict im = g.inv_mass.data(), *__restrict ii = g.inv_inertia.data();
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const double ax = fx[k] - alpha * std::abs(fx[k]) * (vx[k] > 0 ? 1 : (vx[k] < 0 ? -1 : 0));
+          const double ay = fy[k] - alpha * std::abs(fy[k]) * (vy[k] > 0 ? 1 : (vy[k] < 0 ? -1 : 0));
+          const double at = tq[k] - alpha * std::abs(tq[k]) * (om[k] > 0 ? 1 : (om[k] < 0 ? -1 : 0));
+          vx[k] += dt * im[k] * ax;
+          vy[k] += dt * im[k] * ay;
+          om[k] += dt * ii[k] * at;
+          rot[k] += dt * om[k];
+        }
+
+      // Cell: F^{k+1} = (I + L dt) F^k (Eq. 52); grains carried affinely plus their fluctuation.
+      s.cell             = (Mat2::identity() + dt * L) * s.cell;
+      const Mat2 H_inv   = s.cell.inverse();
+      double *__restrict sx = g.sx.data(), *__restrict sy = g.sy.data();
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          sx[k] += dt * (H_inv.xx * vx[k] + H_inv.xy * vy[k]);
+          sy[k] += dt * (H_inv.yx * vx[k] + H_inv.yy * vy[k]);
+        }
+      ++s.n_steps;
+    }
+
+
+    void
+    Rve::update_radii(const double S_c)
+    {
+      const double eps_v = std::abs(s.cell.determinant() / s.reference_cell.determinant()) - 1.0;
+      Grains      &g     = s.grains;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        g.r[k] = equivalent_radius(g.r0[k], s.initial_porosity, eps_v, S_c);
+    }
+
+
+    void
+    Rve::form_or_melt_bonds(const double S_c)
+    {
+      const ContactParameters &p = s.parameters;
+      if (S_c <= p.melting_saturation)
+        {
+          for (Pair &q : s.pairs)
+            {
+              if (q.flags & pair_bonded)
+                ++s.bonds.melted;
+              q.flags = 0;
+              q.gap0  = 0;
+            }
+          return;
+        }
+      if (S_c < p.formation_saturation)
+        return;
+      const Grains &g = s.grains;
+      for (Pair &q : s.pairs)
+        {
+          if (q.flags & (pair_bonded | pair_broken))
+            continue;
+          const Vec2 d =
+            s.cell * Vec2{g.sx[q.j] - g.sx[q.i] + q.image_x, g.sy[q.j] - g.sy[q.i] + q.image_y};
+          const double R      = g.r[q.i] + g.r[q.j];
+          const double gap    = norm(d) - R;
+          const double r_harm = 2 * g.r[q.i] * g.r[q.j] / R;
+          if (gap <= p.bond_gap_tolerance * r_harm)
+            {
+              q.flags |= pair_bonded;
+              q.gap0 = std::max(gap, 0.0); // the bond forms free of force
+              ++s.bonds.formed;
+            }
+        }
+    }
+
+
+    void
+    Rve::set_ice_saturation(const double S_c)
+    {
+      s.ice_saturation = std::clamp(S_c, 0.0, 1.0);
+      law              = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+      update_radii(s.ice_saturation);
+      if (NeighborSearch::needs_rebuild(s))
+        search.rebuild(s);
+      form_or_melt_bonds(s.ice_saturation);
+    }
+
+
+    RveResult
+    Rve::apply(const Mat2 &grad_u, const double S_c_new, const IncrementControl &control)
+    {
+      const double       S_old = s.ice_saturation;
+      const double       S_new = std::clamp(S_c_new, 0.0, 1.0);
+      const unsigned int n     = std::max(1u, control.steps);
+      const Mat2         L     = (1.0 / (n * s.time_step)) * grad_u;
+      const bool         ice   = S_old > 0 || S_new > 0;
+
+      if (S_new <= s.parameters.melting_saturation && S_old > s.parameters.melting_saturation)
+        form_or_melt_bonds(S_new);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          if (ice)
+            {
+              s.ice_saturation = S_old + (S_new - S_old) * (k + 1.0) / n;
+              law              = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+              update_radii(s.ice_saturation);
+            }
+          step(L);
+        }
+      s.ice_saturation = S_new;
+      if (S_new >= s.parameters.formation_saturation)
+        form_or_melt_bonds(S_new);
+      for (unsigned int k = 0; k < control.relaxation_steps; ++k)
+        step(Mat2{});
+      return result();
+    }
+
+
+    Mat2
+    Rve::stress() const
+    {
+      const double volume = std::abs(s.cell.determinant()) * s.parameters.thickness;
+      return (1.0 / volume) * s.stress;
+    }
+
+
+    RveResult
+    Rve::result() const
+    {
+      RveResult     res;
+      const Grains &g = s.grains;
+      res.stress      = stress();
+      // Moment balance makes the Love-Weber tensor symmetric at equilibrium; report its
+      // symmetric part.
+      const double sym = 0.5 * (res.stress.xy + res.stress.yx);
+      res.stress.xy = res.stress.yx = sym;
+      res.mean_stress               = mean_stress(res.stress);
+      res.deviatoric_stress         = deviatoric_stress(res.stress);
+      for (const Pair &q : s.pairs)
+        {
+          const Vec2 d =
+            s.cell * Vec2{g.sx[q.j] - g.sx[q.i] + q.image_x, g.sy[q.j] - g.sy[q.i] + q.image_y};
+          const double R       = g.r[q.i] + g.r[q.j];
+          const bool   bonded  = q.flags & pair_bonded;
+          const double overlap = R - norm(d) + (bonded ? q.gap0 : 0.0);
+          if (bonded)
+            ++res.n_bonds;
+          if (bonded || overlap > 0)
+            {
+              ++res.n_contacts;
+              res.max_overlap = std::max(res.max_overlap, overlap * R / (2 * g.r[q.i] * g.r[q.j]));
+            }
+        }
+      res.coordination = 2.0 * res.n_contacts / g.size();
+      double grain_area = 0, net = 0;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        {
+          grain_area += M_PI * g.r0[k] * g.r0[k];
+          net += std::hypot(g.fx[k], g.fy[k]);
+        }
+      res.porosity         = 1.0 - grain_area / std::abs(s.cell.determinant());
+      res.unbalanced_force = res.n_contacts > 0 && s.sum_contact_force > 0 ?
+                               (net / g.size()) / (s.sum_contact_force / res.n_contacts) :
+                               0.0;
+      res.bonds            = s.bonds;
+      res.n_steps          = s.n_steps;
+      return res;
+    }
+  } // namespace dem
+} // namespace frost
