@@ -40,77 +40,77 @@ namespace frost
       double       s_xx = 0, s_xy = 0, s_yx = 0, s_yy = 0, sum_f = 0;
 
       for (Pair &p : state.pairs)
+      {
+        const unsigned int i = p.i, j = p.j;
+        const double       dsx = sx[j] - sx[i] + p.image_x, dsy = sy[j] - sy[i] + p.image_y;
+        const double       dx = H.xx * dsx + H.xy * dsy, dy = H.yx * dsx + H.yy * dsy;
+        const double       dist2 = dx * dx + dy * dy;
+        const double       ri = r[i], rj = r[j], R = ri + rj;
+        const bool         bonded = p.flags & pair_bonded;
+        if (!bonded && dist2 >= R * R)
         {
-          const unsigned int i = p.i, j = p.j;
-          const double       dsx = sx[j] - sx[i] + p.image_x, dsy = sy[j] - sy[i] + p.image_y;
-          const double       dx = H.xx * dsx + H.xy * dsy, dy = H.yx * dsx + H.yy * dsy;
-          const double       dist2 = dx * dx + dy * dy;
-          const double       ri = r[i], rj = r[j], R = ri + rj;
-          const bool         bonded = p.flags & pair_bonded;
-          if (!bonded && dist2 >= R * R)
+          p.ft = 0; // out of contact: the tangential spring is released
+          continue;
+        }
+        const double dist = std::sqrt(dist2), inv = 1.0 / dist;
+        const double nx = dx * inv, ny = dy * inv, tx = -ny, ty = nx;
+        const double overlap = R - dist + (bonded ? p.gap0 : 0.0);
+        const double r_harm  = 2 * ri * rj / R;
+        const double kn = E * r_harm, kt = kt_ratio * kn;
+        double       fn = kn * overlap; // compression positive
+
+        // Relative velocity of j's contact point with respect to i's, homogeneous part L d.
+        const double rvx = vx[j] - vx[i] + L.xx * dx + L.xy * dy;
+        const double rvy = vy[j] - vy[i] + L.yx * dx + L.yy * dy;
+        const double vt  = rvx * tx + rvy * ty - om[i] * ri - om[j] * rj;
+        double       ft  = p.ft - kt * vt * dt;
+
+        if (bonded)
+        {
+          const double rmin2 = std::min(ri, rj) * std::min(ri, rj);
+          if (-fn > Cn * rmin2)
+          {
+            p.flags = (p.flags & ~pair_bonded) | pair_broken;
+            ++events.broken_tension;
+            p.ft = 0;
+            continue; // tension: the contact is lost
+          }
+          if (std::abs(ft) > mu * std::max(fn, 0.0) + Ct * rmin2)
+          {
+            p.flags = (p.flags & ~pair_bonded) | pair_broken;
+            ++events.broken_shear;
+            if (fn <= 0)
             {
-              p.ft = 0; // out of contact: the tangential spring is released
+              p.ft = 0;
               continue;
             }
-          const double dist = std::sqrt(dist2), inv = 1.0 / dist;
-          const double nx = dx * inv, ny = dy * inv, tx = -ny, ty = nx;
-          const double overlap = R - dist + (bonded ? p.gap0 : 0.0);
-          const double r_harm  = 2 * ri * rj / R;
-          const double kn = E * r_harm, kt = kt_ratio * kn;
-          double       fn = kn * overlap; // compression positive
-
-          // Relative velocity of j's contact point with respect to i's, homogeneous part L d.
-          const double rvx = vx[j] - vx[i] + L.xx * dx + L.xy * dy;
-          const double rvy = vy[j] - vy[i] + L.yx * dx + L.yy * dy;
-          const double vt  = rvx * tx + rvy * ty - om[i] * ri - om[j] * rj;
-          double       ft  = p.ft - kt * vt * dt;
-
-          if (bonded)
-            {
-              const double rmin2 = std::min(ri, rj) * std::min(ri, rj);
-              if (-fn > Cn * rmin2)
-                {
-                  p.flags = (p.flags & ~pair_bonded) | pair_broken;
-                  ++events.broken_tension;
-                  p.ft = 0;
-                  continue; // tension: the contact is lost
-                }
-              if (std::abs(ft) > mu * std::max(fn, 0.0) + Ct * rmin2)
-                {
-                  p.flags = (p.flags & ~pair_bonded) | pair_broken;
-                  ++events.broken_shear;
-                  if (fn <= 0)
-                    {
-                      p.ft = 0;
-                      continue;
-                    }
-                  const double cap = mu * fn;
-                  ft               = std::clamp(ft, -cap, cap);
-                }
-            }
-          else
-            {
-              const double cap = mu * fn;
-              ft               = std::clamp(ft, -cap, cap);
-            }
-          p.ft = ft;
-
-          // Force on j (on i the opposite), torques about the grain centres.
-          const double Fx = fn * nx + ft * tx, Fy = fn * ny + ft * ty;
-          fx[j] += Fx;
-          fy[j] += Fy;
-          fx[i] -= Fx;
-          fy[i] -= Fy;
-          tq[i] -= ri * ft;
-          tq[j] -= rj * ft;
-
-          // Love-Weber: branch vector i -> j times the force on i from j (tension positive).
-          s_xx -= dx * Fx;
-          s_xy -= dx * Fy;
-          s_yx -= dy * Fx;
-          s_yy -= dy * Fy;
-          sum_f += std::sqrt(Fx * Fx + Fy * Fy);
+            const double cap = mu * fn;
+            ft               = std::clamp(ft, -cap, cap);
+          }
         }
+        else
+        {
+          const double cap = mu * fn;
+          ft               = std::clamp(ft, -cap, cap);
+        }
+        p.ft = ft;
+
+        // Force on j (on i the opposite), torques about the grain centres.
+        const double Fx = fn * nx + ft * tx, Fy = fn * ny + ft * ty;
+        fx[j] += Fx;
+        fy[j] += Fy;
+        fx[i] -= Fx;
+        fy[i] -= Fy;
+        tq[i] -= ri * ft;
+        tq[j] -= rj * ft;
+
+        // Love-Weber: branch vector i -> j times the force on i from j (tension positive).
+        s_xx -= dx * Fx;
+        s_xy -= dx * Fy;
+        s_yx -= dy * Fx;
+        s_yy -= dy * Fy;
+        sum_f += std::sqrt(Fx * Fx + Fy * Fy);
+      }
       state.stress            = {s_xx, s_xy, s_yx, s_yy};
       state.sum_contact_force = sum_f;
     }

@@ -17,12 +17,12 @@ namespace frost
 
       double r_max = 0, r_min = 1e300;
       for (std::size_t k = 0; k < n; ++k)
-        {
-          r_max = std::max(r_max, g.r[k]);
-          r_min = std::min(r_min, g.r[k]);
-          g.sx[k] -= std::floor(g.sx[k]);
-          g.sy[k] -= std::floor(g.sy[k]);
-        }
+      {
+        r_max = std::max(r_max, g.r[k]);
+        r_min = std::min(r_min, g.r[k]);
+        g.sx[k] -= std::floor(g.sx[k]);
+        g.sy[k] -= std::floor(g.sy[k]);
+      }
       const double skin  = state.parameters.verlet_skin * r_min;
       const double range = 2 * r_max + skin;
 
@@ -45,12 +45,12 @@ namespace frost
       bin_of.resize(n);
       sorted.resize(n);
       for (std::size_t k = 0; k < n; ++k)
-        {
-          const int a = std::min(na - 1, static_cast<int>(g.sx[k] * na));
-          const int b = std::min(nb - 1, static_cast<int>(g.sy[k] * nb));
-          bin_of[k]   = a + na * b;
-          ++bin_start[bin_of[k] + 1];
-        }
+      {
+        const int a = std::min(na - 1, static_cast<int>(g.sx[k] * na));
+        const int b = std::min(nb - 1, static_cast<int>(g.sy[k] * nb));
+        bin_of[k]   = a + na * b;
+        ++bin_start[bin_of[k] + 1];
+      }
       for (unsigned int b = 0; b < n_bins; ++b)
         bin_start[b + 1] += bin_start[b];
       next.assign(bin_start.begin(), bin_start.end() - 1);
@@ -60,45 +60,48 @@ namespace frost
       new_pairs.clear();
       const int d_a = na == 1 ? 0 : 1, d_b = nb == 1 ? 0 : 1;
       for (std::size_t i = 0; i < n; ++i)
-        {
-          const int          ai  = bin_of[i] % na, bi = bin_of[i] / na;
-          const double       sxi = g.sx[i], syi = g.sy[i], ri = g.r[i];
-          for (int db = -d_b; db <= d_b; ++db)
-            for (int da = -d_a; da <= d_a; ++da)
-              {
-                int       a = ai + da, b = bi + db;
-                const int wrap_a = a < 0 ? -1 : (a >= na ? 1 : 0);
-                const int wrap_b = b < 0 ? -1 : (b >= nb ? 1 : 0);
-                a -= wrap_a * na;
-                b -= wrap_b * nb;
-                const unsigned int bin = a + na * b;
-                for (unsigned int q = bin_start[bin]; q < bin_start[bin + 1]; ++q)
-                  {
-                    const unsigned int j = sorted[q];
-                    if (j <= i)
-                      continue;
-                    for (int ia = (na == 1 ? -1 : wrap_a); ia <= (na == 1 ? 1 : wrap_a); ++ia)
-                      for (int ib = (nb == 1 ? -1 : wrap_b); ib <= (nb == 1 ? 1 : wrap_b); ++ib)
-                        {
-                          const Vec2   d   = H * Vec2{g.sx[j] - sxi + ia, g.sy[j] - syi + ib};
-                          const double cut = ri + g.r[j] + skin;
-                          if (dot(d, d) < cut * cut)
-                            new_pairs.push_back(
-                              Pair{static_cast<std::uint32_t>(i), j, ia, ib, 0.0, 0.0, 0u, 0u});
-                        }
-                  }
-              }
-        }
+      {
+        const int    ai = bin_of[i] % na, bi = bin_of[i] / na;
+        const double sxi = g.sx[i], syi = g.sy[i], ri = g.r[i];
+        for (int db = -d_b; db <= d_b; ++db)
+          for (int da = -d_a; da <= d_a; ++da)
+          {
+            int       a = ai + da, b = bi + db;
+            const int wrap_a = a < 0 ? -1 : (a >= na ? 1 : 0);
+            const int wrap_b = b < 0 ? -1 : (b >= nb ? 1 : 0);
+            a -= wrap_a * na;
+            b -= wrap_b * nb;
+            const unsigned int bin = a + na * b;
+            for (unsigned int q = bin_start[bin]; q < bin_start[bin + 1]; ++q)
+            {
+              const unsigned int j = sorted[q];
+              if (j <= i)
+                continue;
+              for (int ia = (na == 1 ? -1 : wrap_a); ia <= (na == 1 ? 1 : wrap_a); ++ia)
+                for (int ib = (nb == 1 ? -1 : wrap_b); ib <= (nb == 1 ? 1 : wrap_b); ++ib)
+                {
+                  const Vec2   d   = H * Vec2{g.sx[j] - sxi + ia, g.sy[j] - syi + ib};
+                  const double cut = ri + g.r[j] + skin;
+                  if (dot(d, d) < cut * cut)
+                    new_pairs.push_back(
+                        Pair{static_cast<std::uint32_t>(i), j, ia, ib, 0.0, 0.0, 0u, 0u});
+                }
+            }
+          }
+      }
       // With few bins the same (pair, image) can be found from several bin offsets.
-      std::sort(new_pairs.begin(), new_pairs.end(), [](const Pair &p, const Pair &q) {
-        if (p.i != q.i)
-          return p.i < q.i;
-        if (p.j != q.j)
-          return p.j < q.j;
-        if (p.image_x != q.image_x)
-          return p.image_x < q.image_x;
-        return p.image_y < q.image_y;
-      });
+      std::sort(new_pairs.begin(),
+                new_pairs.end(),
+                [](const Pair &p, const Pair &q)
+                {
+                  if (p.i != q.i)
+                    return p.i < q.i;
+                  if (p.j != q.j)
+                    return p.j < q.j;
+                  if (p.image_x != q.image_x)
+                    return p.image_x < q.image_x;
+                  return p.image_y < q.image_y;
+                });
       new_pairs.erase(std::unique(new_pairs.begin(),
                                   new_pairs.end(),
                                   [](const Pair &p, const Pair &q) {
@@ -111,17 +114,17 @@ namespace frost
       // matched by (i, j) only (the cell is wider than twice the range: one image per pair).
       std::size_t o = 0;
       for (Pair &p : new_pairs)
+      {
+        while (o < state.pairs.size() &&
+               (state.pairs[o].i < p.i || (state.pairs[o].i == p.i && state.pairs[o].j < p.j)))
+          ++o;
+        if (o < state.pairs.size() && state.pairs[o].i == p.i && state.pairs[o].j == p.j)
         {
-          while (o < state.pairs.size() &&
-                 (state.pairs[o].i < p.i || (state.pairs[o].i == p.i && state.pairs[o].j < p.j)))
-            ++o;
-          if (o < state.pairs.size() && state.pairs[o].i == p.i && state.pairs[o].j == p.j)
-            {
-              p.ft    = state.pairs[o].ft;
-              p.gap0  = state.pairs[o].gap0;
-              p.flags = state.pairs[o].flags;
-            }
+          p.ft    = state.pairs[o].ft;
+          p.gap0  = state.pairs[o].gap0;
+          p.flags = state.pairs[o].flags;
         }
+      }
       state.pairs.swap(new_pairs);
 
       state.list_sx   = g.sx;
@@ -142,16 +145,16 @@ namespace frost
         return true;
       double max_d2 = 0, max_dr = 0, r_max = 0;
       for (std::size_t k = 0; k < g.size(); ++k)
-        {
-          const Vec2 d = H * Vec2{g.sx[k] - state.list_sx[k], g.sy[k] - state.list_sy[k]};
-          max_d2       = std::max(max_d2, dot(d, d));
-          max_dr       = std::max(max_dr, g.r[k] - state.list_r[k]);
-          r_max        = std::max(r_max, g.r[k]);
-        }
+      {
+        const Vec2 d = H * Vec2{g.sx[k] - state.list_sx[k], g.sy[k] - state.list_sy[k]};
+        max_d2       = std::max(max_d2, dot(d, d));
+        max_dr       = std::max(max_dr, g.r[k] - state.list_r[k]);
+        r_max        = std::max(r_max, g.r[k]);
+      }
       // A pair's distance changes by at most |(H H_list^-1 - I) d| from the cell deformation plus
       // the two fluctuating displacements; radii grow by at most 2 max_dr.
-      const double affine =
-        spectral_norm(H * state.list_cell.inverse() - Mat2::identity()) * (2 * r_max + state.list_skin);
+      const double affine = spectral_norm(H * state.list_cell.inverse() - Mat2::identity()) *
+                            (2 * r_max + state.list_skin);
       return 2 * std::sqrt(max_d2) + affine + 2 * max_dr > state.list_skin;
     }
   } // namespace dem

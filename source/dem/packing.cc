@@ -34,51 +34,51 @@ namespace frost
       std::mt19937_64 rng(packing.seed);
       double          area = 0;
       for (unsigned int k = 0; k < packing.n_grains; ++k)
-        {
-          g.r0[k] = packing.r_min + (packing.r_max - packing.r_min) * uniform(rng);
-          g.r[k]  = g.r0[k];
-          area += M_PI * g.r0[k] * g.r0[k];
-          const double m   = contact.grain_density * M_PI * g.r0[k] * g.r0[k] * contact.thickness;
-          g.inv_mass[k]    = 1.0 / m;
-          g.inv_inertia[k] = 1.0 / (0.5 * m * g.r0[k] * g.r0[k]);
-        }
+      {
+        g.r0[k] = packing.r_min + (packing.r_max - packing.r_min) * uniform(rng);
+        g.r[k]  = g.r0[k];
+        area += M_PI * g.r0[k] * g.r0[k];
+        const double m   = contact.grain_density * M_PI * g.r0[k] * g.r0[k] * contact.thickness;
+        g.inv_mass[k]    = 1.0 / m;
+        g.inv_inertia[k] = 1.0 / (0.5 * m * g.r0[k] * g.r0[k]);
+      }
       // Larger grains first makes random sequential placement succeed at higher density.
       std::sort(g.r0.begin(), g.r0.end(), std::greater<double>());
       for (unsigned int k = 0; k < packing.n_grains; ++k)
-        {
-          g.r[k]           = g.r0[k];
-          const double m   = contact.grain_density * M_PI * g.r0[k] * g.r0[k] * contact.thickness;
-          g.inv_mass[k]    = 1.0 / m;
-          g.inv_inertia[k] = 1.0 / (0.5 * m * g.r0[k] * g.r0[k]);
-        }
+      {
+        g.r[k]           = g.r0[k];
+        const double m   = contact.grain_density * M_PI * g.r0[k] * g.r0[k] * contact.thickness;
+        g.inv_mass[k]    = 1.0 / m;
+        g.inv_inertia[k] = 1.0 / (0.5 * m * g.r0[k] * g.r0[k]);
+      }
       const double side = std::sqrt(area / packing.initial_solid_fraction);
       state.cell        = {side, 0, 0, side};
 
       for (unsigned int k = 0; k < packing.n_grains; ++k)
+      {
+        bool placed = false;
+        for (unsigned int attempt = 0; attempt < 100000 && !placed; ++attempt)
         {
-          bool placed = false;
-          for (unsigned int attempt = 0; attempt < 100000 && !placed; ++attempt)
-            {
-              const double x = uniform(rng), y = uniform(rng);
-              placed         = true;
-              for (unsigned int q = 0; q < k && placed; ++q)
-                {
-                  double dx = x - g.sx[q], dy = y - g.sy[q];
-                  dx -= std::round(dx);
-                  dy -= std::round(dy);
-                  const double dist = side * std::hypot(dx, dy);
-                  placed            = dist > g.r0[k] + g.r0[q];
-                }
-              if (placed)
-                {
-                  g.sx[k] = x;
-                  g.sy[k] = y;
-                }
-            }
-          if (!placed)
-            throw std::runtime_error("packing: could not place grain " + std::to_string(k) +
-                                     " without overlap; lower the initial solid fraction");
+          const double x = uniform(rng), y = uniform(rng);
+          placed = true;
+          for (unsigned int q = 0; q < k && placed; ++q)
+          {
+            double dx = x - g.sx[q], dy = y - g.sy[q];
+            dx -= std::round(dx);
+            dy -= std::round(dy);
+            const double dist = side * std::hypot(dx, dy);
+            placed            = dist > g.r0[k] + g.r0[q];
+          }
+          if (placed)
+          {
+            g.sx[k] = x;
+            g.sy[k] = y;
+          }
         }
+        if (!placed)
+          throw std::runtime_error("packing: could not place grain " + std::to_string(k) +
+                                   " without overlap; lower the initial solid fraction");
+      }
       state.reference_cell   = state.cell;
       state.initial_porosity = 1.0 - area / (side * side);
       return state;
@@ -97,44 +97,43 @@ namespace frost
 
       unsigned long steps = 0;
       for (int stage = 0; stage < 2; ++stage)
+      {
+        if (stage == 1)
+          rve.set_parameters(final_parameters);
+        unsigned long settled = 0;
+        while (steps < packing.max_steps)
         {
-          if (stage == 1)
-            rve.set_parameters(final_parameters);
-          unsigned long settled = 0;
-          while (steps < packing.max_steps)
-            {
-              const double pressure = -mean_stress(rve.stress());
-              const double error    = (packing.target_pressure - pressure) / packing.target_pressure;
-              // Compress (L < 0) while the pressure is below the target, at most max_strain_per_step.
-              const double rate = -std::clamp(error, -1.0, 1.0) * packing.max_strain_per_step /
-                                  rve.time_step();
-              rve.step(Mat2{rate, 0, 0, rate});
-              ++steps;
-              if (steps % 50 == 0)
-                {
-                  const RveResult r = rve.result();
-                  if (std::abs(error) < packing.pressure_tolerance &&
-                      r.unbalanced_force < packing.unbalanced_tolerance)
-                    ++settled;
-                  else
-                    settled = 0;
-                  if (log && steps % 20000 == 0)
-                    *log << "  compaction stage " << stage << " step " << steps
-                         << ": pressure " << pressure << " Pa, porosity " << r.porosity
-                         << ", unbalanced " << r.unbalanced_force << ", coordination "
-                         << r.coordination << "\n";
-                  if (settled >= 10)
-                    break;
-                }
-            }
+          const double pressure = -mean_stress(rve.stress());
+          const double error    = (packing.target_pressure - pressure) / packing.target_pressure;
+          // Compress (L < 0) while the pressure is below the target, at most max_strain_per_step.
+          const double rate =
+              -std::clamp(error, -1.0, 1.0) * packing.max_strain_per_step / rve.time_step();
+          rve.step(Mat2{rate, 0, 0, rate});
+          ++steps;
+          if (steps % 50 == 0)
+          {
+            const RveResult r = rve.result();
+            if (std::abs(error) < packing.pressure_tolerance &&
+                r.unbalanced_force < packing.unbalanced_tolerance)
+              ++settled;
+            else
+              settled = 0;
+            if (log && steps % 20000 == 0)
+              *log << "  compaction stage " << stage << " step " << steps << ": pressure "
+                   << pressure << " Pa, porosity " << r.porosity << ", unbalanced "
+                   << r.unbalanced_force << ", coordination " << r.coordination << "\n";
+            if (settled >= 10)
+              break;
+          }
         }
+      }
       if (steps >= packing.max_steps)
         throw std::runtime_error("packing: compaction did not settle within the step limit");
 
-      state                  = rve.state();
+      state = rve.state();
       // Velocities of the settled packing are left as they are: the prepared state continues.
-      state.reference_cell   = state.cell;
-      double area            = 0;
+      state.reference_cell = state.cell;
+      double area          = 0;
       for (std::size_t k = 0; k < state.grains.size(); ++k)
         area += M_PI * state.grains.r0[k] * state.grains.r0[k];
       state.initial_porosity = 1.0 - area / std::abs(state.cell.determinant());

@@ -11,14 +11,25 @@ namespace frost
     void
     Grains::resize(const std::size_t n)
     {
-      for (auto *v : {&sx, &sy, &vx, &vy, &rotation, &omega, &r0, &r, &inv_mass, &inv_inertia, &fx,
-                      &fy, &torque})
+      for (auto *v : {&sx,
+                      &sy,
+                      &vx,
+                      &vy,
+                      &rotation,
+                      &omega,
+                      &r0,
+                      &r,
+                      &inv_mass,
+                      &inv_inertia,
+                      &fx,
+                      &fy,
+                      &torque})
         v->resize(n, 0.0);
     }
 
 
     Rve::Rve(RveState state)
-      : s(std::move(state))
+        : s(std::move(state))
     {
       if (s.grains.size() < 2)
         throw std::runtime_error("an RVE needs at least two grains");
@@ -38,10 +49,10 @@ namespace frost
       const Grains &g         = state.grains;
       double        max_inv_m = 0, r_max = 0;
       for (std::size_t k = 0; k < g.size(); ++k)
-        {
-          max_inv_m = std::max(max_inv_m, g.inv_mass[k]);
-          r_max     = std::max(r_max, g.r[k]);
-        }
+      {
+        max_inv_m = std::max(max_inv_m, g.inv_mass[k]);
+        r_max     = std::max(r_max, g.r[k]);
+      }
       const auto  &b     = state.parameters.bond_law;
       const double E_max = b.E_c0 + std::max(b.dE_c_max, 0.0);
       // Ice grows the radii by at most sqrt(1 / (1 - phi_0)) (Eq. 45 with S_c = 1).
@@ -63,8 +74,8 @@ namespace frost
     void
     Rve::step(const Mat2 &L)
     {
-      Grains     &g  = s.grains;
-      const auto  n  = g.size();
+      Grains      &g  = s.grains;
+      const auto   n  = g.size();
       const double dt = s.time_step;
 
       if (NeighborSearch::needs_rebuild(s))
@@ -75,32 +86,38 @@ namespace frost
       std::fill(g.torque.begin(), g.torque.end(), 0.0);
       compute_contact_forces(s, law, L, dt, s.bonds);
 
-      // Leapfrog with local non-viscous damping of the fluctuating motion.
-      const double alpha = s.parameters.local_damping;
-      double *__restrict vx = g.vx.data(), *__restrict vy = g.vy.data(), *__restrict om = g.omega.data();
-      double *__restrict rot = g.rotation.data();
-      const double *__restrict fx = g.fx.data(), *__restrict fy = g.fy.data(), *__restrict tq = g.torque.data();
+      // Leapfrog with local non-viscous damping of the fluctuating motion, in the objective vector
+      // form F - alpha |F| v / |v| (the per-component form of Cundall would depend on the frame,
+      // and the RVE of a material point rotates).
+      const double alpha    = s.parameters.local_damping;
+      double *__restrict vx = g.vx.data(), *__restrict vy = g.vy.data();
+      double *__restrict om = g.omega.data(), *__restrict rot = g.rotation.data();
+      const double *__restrict fx = g.fx.data(), *__restrict fy = g.fy.data();
+      const double *__restrict tq = g.torque.data();
       const double *__restrict im = g.inv_mass.data(), *__restrict ii = g.inv_inertia.data();
       for (std::size_t k = 0; k < n; ++k)
-        {
-          const double ax = fx[k] - alpha * std::abs(fx[k]) * (vx[k] > 0 ? 1 : (vx[k] < 0 ? -1 : 0));
-          const double ay = fy[k] - alpha * std::abs(fy[k]) * (vy[k] > 0 ? 1 : (vy[k] < 0 ? -1 : 0));
-          const double at = tq[k] - alpha * std::abs(tq[k]) * (om[k] > 0 ? 1 : (om[k] < 0 ? -1 : 0));
-          vx[k] += dt * im[k] * ax;
-          vy[k] += dt * im[k] * ay;
-          om[k] += dt * ii[k] * at;
-          rot[k] += dt * om[k];
-        }
+      {
+        const double v2 = vx[k] * vx[k] + vy[k] * vy[k];
+        const double f2 = fx[k] * fx[k] + fy[k] * fy[k];
+        const double c  = v2 > 0 ? alpha * std::sqrt(f2 / v2) : 0.0;
+        const double ax = fx[k] - c * vx[k];
+        const double ay = fy[k] - c * vy[k];
+        const double at = tq[k] - alpha * std::abs(tq[k]) * ((om[k] > 0) - (om[k] < 0));
+        vx[k] += dt * im[k] * ax;
+        vy[k] += dt * im[k] * ay;
+        om[k] += dt * ii[k] * at;
+        rot[k] += dt * om[k];
+      }
 
       // Cell: F^{k+1} = (I + L dt) F^k (Eq. 52); grains carried affinely plus their fluctuation.
-      s.cell             = (Mat2::identity() + dt * L) * s.cell;
-      const Mat2 H_inv   = s.cell.inverse();
+      s.cell                = (Mat2::identity() + dt * L) * s.cell;
+      const Mat2 H_inv      = s.cell.inverse();
       double *__restrict sx = g.sx.data(), *__restrict sy = g.sy.data();
       for (std::size_t k = 0; k < n; ++k)
-        {
-          sx[k] += dt * (H_inv.xx * vx[k] + H_inv.xy * vy[k]);
-          sy[k] += dt * (H_inv.yx * vx[k] + H_inv.yy * vy[k]);
-        }
+      {
+        sx[k] += dt * (H_inv.xx * vx[k] + H_inv.xy * vy[k]);
+        sy[k] += dt * (H_inv.yx * vx[k] + H_inv.yy * vy[k]);
+      }
       ++s.n_steps;
     }
 
@@ -120,35 +137,35 @@ namespace frost
     {
       const ContactParameters &p = s.parameters;
       if (S_c <= p.melting_saturation)
+      {
+        for (Pair &q : s.pairs)
         {
-          for (Pair &q : s.pairs)
-            {
-              if (q.flags & pair_bonded)
-                ++s.bonds.melted;
-              q.flags = 0;
-              q.gap0  = 0;
-            }
-          return;
+          if (q.flags & pair_bonded)
+            ++s.bonds.melted;
+          q.flags = 0;
+          q.gap0  = 0;
         }
+        return;
+      }
       if (S_c < p.formation_saturation)
         return;
       const Grains &g = s.grains;
       for (Pair &q : s.pairs)
-        {
-          if (q.flags & (pair_bonded | pair_broken))
-            continue;
-          const Vec2 d =
+      {
+        if (q.flags & (pair_bonded | pair_broken))
+          continue;
+        const Vec2 d =
             s.cell * Vec2{g.sx[q.j] - g.sx[q.i] + q.image_x, g.sy[q.j] - g.sy[q.i] + q.image_y};
-          const double R      = g.r[q.i] + g.r[q.j];
-          const double gap    = norm(d) - R;
-          const double r_harm = 2 * g.r[q.i] * g.r[q.j] / R;
-          if (gap <= p.bond_gap_tolerance * r_harm)
-            {
-              q.flags |= pair_bonded;
-              q.gap0 = std::max(gap, 0.0); // the bond forms free of force
-              ++s.bonds.formed;
-            }
+        const double R      = g.r[q.i] + g.r[q.j];
+        const double gap    = norm(d) - R;
+        const double r_harm = 2 * g.r[q.i] * g.r[q.j] / R;
+        if (gap <= p.bond_gap_tolerance * r_harm)
+        {
+          q.flags |= pair_bonded;
+          q.gap0 = std::max(gap, 0.0); // the bond forms free of force
+          ++s.bonds.formed;
         }
+      }
     }
 
 
@@ -176,15 +193,15 @@ namespace frost
       if (S_new <= s.parameters.melting_saturation && S_old > s.parameters.melting_saturation)
         form_or_melt_bonds(S_new);
       for (unsigned int k = 0; k < n; ++k)
+      {
+        if (ice)
         {
-          if (ice)
-            {
-              s.ice_saturation = S_old + (S_new - S_old) * (k + 1.0) / n;
-              law              = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
-              update_radii(s.ice_saturation);
-            }
-          step(L);
+          s.ice_saturation = S_old + (S_new - S_old) * (k + 1.0) / n;
+          law              = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+          update_radii(s.ice_saturation);
         }
+        step(L);
+      }
       s.ice_saturation = S_new;
       if (S_new >= s.parameters.formation_saturation)
         form_or_melt_bonds(S_new);
@@ -215,31 +232,31 @@ namespace frost
       res.mean_stress               = mean_stress(res.stress);
       res.deviatoric_stress         = deviatoric_stress(res.stress);
       for (const Pair &q : s.pairs)
-        {
-          const Vec2 d =
+      {
+        const Vec2 d =
             s.cell * Vec2{g.sx[q.j] - g.sx[q.i] + q.image_x, g.sy[q.j] - g.sy[q.i] + q.image_y};
-          const double R       = g.r[q.i] + g.r[q.j];
-          const bool   bonded  = q.flags & pair_bonded;
-          const double overlap = R - norm(d) + (bonded ? q.gap0 : 0.0);
-          if (bonded)
-            ++res.n_bonds;
-          if (bonded || overlap > 0)
-            {
-              ++res.n_contacts;
-              res.max_overlap = std::max(res.max_overlap, overlap * R / (2 * g.r[q.i] * g.r[q.j]));
-            }
+        const double R       = g.r[q.i] + g.r[q.j];
+        const bool   bonded  = q.flags & pair_bonded;
+        const double overlap = R - norm(d) + (bonded ? q.gap0 : 0.0);
+        if (bonded)
+          ++res.n_bonds;
+        if (bonded || overlap > 0)
+        {
+          ++res.n_contacts;
+          res.max_overlap = std::max(res.max_overlap, overlap * R / (2 * g.r[q.i] * g.r[q.j]));
         }
-      res.coordination = 2.0 * res.n_contacts / g.size();
+      }
+      res.coordination  = 2.0 * res.n_contacts / g.size();
       double grain_area = 0, net = 0;
       for (std::size_t k = 0; k < g.size(); ++k)
-        {
-          grain_area += M_PI * g.r0[k] * g.r0[k];
-          net += std::hypot(g.fx[k], g.fy[k]);
-        }
+      {
+        grain_area += M_PI * g.r0[k] * g.r0[k];
+        net += std::hypot(g.fx[k], g.fy[k]);
+      }
       res.porosity         = 1.0 - grain_area / std::abs(s.cell.determinant());
-      res.unbalanced_force = res.n_contacts > 0 && s.sum_contact_force > 0 ?
-                               (net / g.size()) / (s.sum_contact_force / res.n_contacts) :
-                               0.0;
+      res.unbalanced_force = res.n_contacts > 0 && s.sum_contact_force > 0
+                                 ? (net / g.size()) / (s.sum_contact_force / res.n_contacts)
+                                 : 0.0;
       res.bonds            = s.bonds;
       res.n_steps          = s.n_steps;
       return res;

@@ -19,10 +19,10 @@ namespace frost
       {
         std::uint64_t h = 1469598103934665603ull;
         for (std::size_t k = 0; k < n; ++k)
-          {
-            h ^= static_cast<unsigned char>(data[k]);
-            h *= 1099511628211ull;
-          }
+        {
+          h ^= static_cast<unsigned char>(data[k]);
+          h *= 1099511628211ull;
+        }
         return h;
       }
 
@@ -49,10 +49,11 @@ namespace frost
       {
       public:
         Reader(const std::string &bytes, std::size_t end, const std::string &source)
-          : bytes(bytes)
-          , end(end)
-          , source(source)
-        {}
+            : bytes(bytes)
+            , end(end)
+            , source(source)
+        {
+        }
         template <typename T>
         T
         get()
@@ -126,8 +127,19 @@ namespace frost
       visit_parameters(state.parameters, [&](double &v) { w.put(v); });
       const Grains &g = state.grains;
       w.put<std::uint64_t>(g.size());
-      for (const auto *v : {&g.sx, &g.sy, &g.vx, &g.vy, &g.rotation, &g.omega, &g.r0, &g.r,
-                            &g.inv_mass, &g.inv_inertia, &g.fx, &g.fy, &g.torque})
+      for (const auto *v : {&g.sx,
+                            &g.sy,
+                            &g.vx,
+                            &g.vy,
+                            &g.rotation,
+                            &g.omega,
+                            &g.r0,
+                            &g.r,
+                            &g.inv_mass,
+                            &g.inv_inertia,
+                            &g.fx,
+                            &g.fy,
+                            &g.torque})
         w.put(*v);
       w.put(state.cell);
       w.put(state.reference_cell);
@@ -154,11 +166,12 @@ namespace frost
     RveState
     deserialize_state(const std::string &bytes, const std::string &source)
     {
-      const std::size_t min_size = sizeof(magic) + 2 * sizeof(std::uint32_t) + sizeof(std::uint64_t);
-      Reader            header(bytes, bytes.size(), source);
+      const std::size_t min_size =
+          sizeof(magic) + 2 * sizeof(std::uint32_t) + sizeof(std::uint64_t);
+      Reader header(bytes, bytes.size(), source);
       if (bytes.size() < min_size || std::memcmp(bytes.data(), magic, sizeof(magic)) != 0)
         header.fail("it is not a Frost RVE state file (wrong signature)");
-      header.pos = sizeof(magic);
+      header.pos         = sizeof(magic);
       const auto version = header.get<std::uint32_t>();
       if (version != state_file_version)
         header.fail("it has format version " + std::to_string(version) +
@@ -179,8 +192,19 @@ namespace frost
       if (n > (1u << 26))
         r.fail("implausible number of grains");
       Grains &g = state.grains;
-      for (auto *v : {&g.sx, &g.sy, &g.vx, &g.vy, &g.rotation, &g.omega, &g.r0, &g.r, &g.inv_mass,
-                      &g.inv_inertia, &g.fx, &g.fy, &g.torque})
+      for (auto *v : {&g.sx,
+                      &g.sy,
+                      &g.vx,
+                      &g.vy,
+                      &g.rotation,
+                      &g.omega,
+                      &g.r0,
+                      &g.r,
+                      &g.inv_mass,
+                      &g.inv_inertia,
+                      &g.fx,
+                      &g.fy,
+                      &g.torque})
         r.get(*v, n);
       state.cell             = r.get<Mat2>();
       state.reference_cell   = r.get<Mat2>();
@@ -193,11 +217,11 @@ namespace frost
       r.need(n_pairs * sizeof(Pair));
       state.pairs.resize(n_pairs);
       for (Pair &p : state.pairs)
-        {
-          p = r.get<Pair>();
-          if (p.i >= n || p.j >= n)
-            r.fail("a contact refers to a grain that does not exist");
-        }
+      {
+        p = r.get<Pair>();
+        if (p.i >= n || p.j >= n)
+          r.fail("a contact refers to a grain that does not exist");
+      }
       r.get(state.list_sx, n);
       r.get(state.list_sy, n);
       r.get(state.list_r, n);

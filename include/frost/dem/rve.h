@@ -19,17 +19,17 @@ namespace frost
     /// What an RVE returns after an increment.
     struct RveResult
     {
-      Mat2          stress;                 ///< homogenised Cauchy stress (Pa, tension +; Eq. 53)
-      double        mean_stress       = 0;  ///< sigma_v (Eq. 54)
-      double        deviatoric_stress = 0;  ///< sigma_d (Eq. 55)
-      unsigned int  n_contacts        = 0;  ///< pairs carrying force (touching or bonded)
-      unsigned int  n_bonds           = 0;  ///< intact bonds
-      double        coordination      = 0;  ///< 2 n_contacts / n_grains
-      double        max_overlap       = 0;  ///< largest overlap / harmonic radius
-      double        porosity          = 0;  ///< 1 - grain area / cell area (dry grains)
-      double        unbalanced_force  = 0;  ///< mean |net force| / mean |contact force|
-      BondCounters  bonds;                  ///< cumulative bond events
-      std::uint64_t n_steps = 0;            ///< DEM steps done so far
+      Mat2          stress;                ///< homogenised Cauchy stress (Pa, tension +; Eq. 53)
+      double        mean_stress       = 0; ///< sigma_v (Eq. 54)
+      double        deviatoric_stress = 0; ///< sigma_d (Eq. 55)
+      unsigned int  n_contacts        = 0; ///< pairs carrying force (touching or bonded)
+      unsigned int  n_bonds           = 0; ///< intact bonds
+      double        coordination      = 0; ///< 2 n_contacts / n_grains
+      double        max_overlap       = 0; ///< largest overlap / harmonic radius
+      double        porosity          = 0; ///< 1 - grain area / cell area (dry grains)
+      double        unbalanced_force  = 0; ///< mean |net force| / mean |contact force|
+      BondCounters  bonds;                 ///< cumulative bond events
+      std::uint64_t n_steps = 0;           ///< DEM steps done so far
     };
 
     /**
@@ -44,8 +44,8 @@ namespace frost
       /**
        * Applies the displacement-gradient increment @p grad_u (Eq. 51, thermal part included by the
        * caller) at ice saturation @p S_c: the cell follows F^{k+1} = (I + L dt) F^k (Eq. 52) with
-       * L = grad_u / (steps dt) over control.steps DEM steps, then control.relaxation_steps steps at
-       * a fixed cell. S_c moves linearly from its previous value over the steps; the grain radii
+       * L = grad_u / (steps dt) over control.steps DEM steps, then control.relaxation_steps steps
+       * at a fixed cell. S_c moves linearly from its previous value over the steps; the grain radii
        * follow Eq. 45; bonds form (or melt) as S_c requires.
        */
       RveResult

@@ -105,7 +105,7 @@ namespace frost
     spectral_norm(const Mat2 &m)
     {
       const double a = m.xx * m.xx + m.yx * m.yx, b = m.xx * m.xy + m.yx * m.yy,
-                   c = m.xy * m.xy + m.yy * m.yy;
+                   c          = m.xy * m.xy + m.yy * m.yy;
       const double half_trace = 0.5 * (a + c);
       const double disc       = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
       return std::sqrt(half_trace + disc);
