@@ -74,3 +74,10 @@ add_subdirectory(tests)
 # The format check is part of the test suite, so the README's test command (and CI) runs it.
 add_test(NAME format_check COMMAND ${CMAKE_SOURCE_DIR}/contrib/utilities/indent --check
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# Benchmarks: built with everything, run by hand (they print figures, they assert nothing).
+add_executable(dem_throughput ${CMAKE_SOURCE_DIR}/contrib/benchmarks/dem_throughput.cc)
+target_link_libraries(dem_throughput frost-dem)
+target_compile_options(dem_throughput PRIVATE $<$<CONFIG:Release>:-O3>)
+add_executable(rve_oedometer ${CMAKE_SOURCE_DIR}/contrib/benchmarks/rve_oedometer.cc)
+target_link_libraries(rve_oedometer frost-dem)

@@ -6,8 +6,9 @@
 #include <frost/dem/neighbor_search.h>
 #include <frost/dem/rve.h>
 
-#include "dem_test_tools.h"
 #include <frost_tests.h>
+
+#include "dem_test_tools.h"
 
 using namespace frost::dem;
 
@@ -38,71 +39,78 @@ main()
                            1e-14);
 
   // Two bonded discs in tension.
-  ContactParameters p   = dem_test::plain_parameters();
-  p.bond_law            = law;
+  ContactParameters p = dem_test::plain_parameters();
+  p.bond_law          = law;
   const double ra = 4e-3, rb = 5e-3, r_h = 2 * ra * rb / (ra + rb);
   const double S  = 0.5;
   const double kn = law.youngs_modulus(S) * r_h, Cn = law.normal_strength(S) * ra * ra,
                Ct = law.tangential_strength(S) * ra * ra;
-  auto pair_state = [&](const double gap) {
-    return dem_test::make_state(Mat2{0.1, 0, 0, 0.1}, {{0.05, 0.05}, {0.05 + ra + rb + gap, 0.05}},
-                                {ra, rb}, p);
+  auto pair_state = [&](const double gap)
+  {
+    return dem_test::make_state(Mat2{0.1, 0, 0, 0.1},
+                                {{0.05, 0.05}, {0.05 + ra + rb + gap, 0.05}},
+                                {ra, rb},
+                                p);
   };
-  const ContactLaw at_S = ContactLaw::at_saturation(p, S);
-  auto             one_step = [&](RveState &st, BondCounters &ev) {
+  const ContactLaw at_S     = ContactLaw::at_saturation(p, S);
+  auto             one_step = [&](RveState &st, BondCounters &ev)
+  {
     for (auto *v : {&st.grains.fx, &st.grains.fy, &st.grains.torque})
       std::fill(v->begin(), v->end(), 0.0);
     compute_contact_forces(st, at_S, Mat2{}, 1e-7, ev);
   };
   for (const double factor : {0.999, 1.001})
-    {
-      RveState       st = pair_state(factor * Cn / kn); // tension kn gap = factor Cn
-      NeighborSearch search;
-      search.rebuild(st);
-      st.pairs[0].flags = pair_bonded;
-      BondCounters ev;
-      one_step(st, ev);
-      const bool intact = st.pairs[0].flags & pair_bonded;
-      if (factor < 1)
-        frost_tests::check(intact && ev.broken_tension == 0 &&
+  {
+    RveState       st = pair_state(factor * Cn / kn); // tension kn gap = factor Cn
+    NeighborSearch search;
+    search.rebuild(st);
+    st.pairs[0].flags = pair_bonded;
+    BondCounters ev;
+    one_step(st, ev);
+    const bool intact = st.pairs[0].flags & pair_bonded;
+    if (factor < 1)
+      frost_tests::check(intact && ev.broken_tension == 0 &&
                              std::abs(st.grains.fx[1] + factor * Cn) < 1e-9 * Cn,
-                           "tension 0.999 C_n r^2: bond holds and pulls with k_n gap");
-      else
-        frost_tests::check(!intact && ev.broken_tension == 1 && st.grains.fx[1] == 0 &&
+                         "tension 0.999 C_n r^2: bond holds and pulls with k_n gap");
+    else
+      frost_tests::check(!intact && ev.broken_tension == 1 && st.grains.fx[1] == 0 &&
                              (st.pairs[0].flags & pair_broken),
-                           "tension 1.001 C_n r^2: bond breaks, contact lost");
-    }
+                         "tension 1.001 C_n r^2: bond breaks, contact lost");
+  }
 
   // Shear: a compressed bonded pair with a tangential force just below / above its strength.
   const double overlap = 2e-6, fn = kn * overlap;
   for (const double factor : {0.999, 1.001})
-    {
-      RveState       st = pair_state(-overlap);
-      NeighborSearch search;
-      search.rebuild(st);
-      st.pairs[0].flags = pair_bonded;
-      st.pairs[0].ft    = factor * (p.friction * fn + Ct);
-      BondCounters ev;
-      one_step(st, ev);
-      const bool intact = st.pairs[0].flags & pair_bonded;
-      if (factor < 1)
-        frost_tests::check(intact && ev.broken_shear == 0,
-                           "shear 0.999 (mu f_n + C_t r^2): bond holds");
-      else
-        frost_tests::check(!intact && ev.broken_shear == 1 &&
+  {
+    RveState       st = pair_state(-overlap);
+    NeighborSearch search;
+    search.rebuild(st);
+    st.pairs[0].flags = pair_bonded;
+    st.pairs[0].ft    = factor * (p.friction * fn + Ct);
+    BondCounters ev;
+    one_step(st, ev);
+    const bool intact = st.pairs[0].flags & pair_bonded;
+    if (factor < 1)
+      frost_tests::check(intact && ev.broken_shear == 0,
+                         "shear 0.999 (mu f_n + C_t r^2): bond holds");
+    else
+      frost_tests::check(!intact && ev.broken_shear == 1 &&
                              std::abs(std::abs(st.pairs[0].ft) - p.friction * fn) < 1e-9 * fn,
-                           "shear 1.001 (mu f_n + C_t r^2): bond breaks, friction mu f_n remains");
-    }
+                         "shear 1.001 (mu f_n + C_t r^2): bond breaks, friction mu f_n remains");
+  }
 
   // Formation and melting through the RVE: a pair with a small gap bonds when ice appears, a
   // pair with a larger gap does not, and both are free when the ice melts.
   {
     ContactParameters q  = p;
     q.bond_gap_tolerance = 0.05;
-    RveState st = dem_test::make_state(Mat2{0.1, 0, 0, 0.1},
-                                       {{0.02, 0.05}, {0.02 + ra + rb + 0.01 * r_h, 0.05},
-                                        {0.07, 0.05}, {0.07 + ra + rb + 0.2 * r_h, 0.05}},
-                                       {ra, rb, ra, rb}, q);
+    RveState st          = dem_test::make_state(Mat2{0.1, 0, 0, 0.1},
+                                       {{0.02, 0.05},
+                                                 {0.02 + ra + rb + 0.01 * r_h, 0.05},
+                                                 {0.07, 0.05},
+                                                 {0.07 + ra + rb + 0.2 * r_h, 0.05}},
+                                       {ra, rb, ra, rb},
+                                       q);
     // No volume change: radii grow by Eq. 45 only through S_c; switch that off here by a
     // porosity of 0 so that the gaps stay as built.
     st.initial_porosity = 0.0;

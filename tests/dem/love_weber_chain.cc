@@ -4,18 +4,19 @@
 // stretch by eps_xx changes the overlap to 2r - (2r - delta)(1 + eps) and the stress accordingly.
 #include <frost/dem/rve.h>
 
-#include "dem_test_tools.h"
 #include <frost_tests.h>
+
+#include "dem_test_tools.h"
 
 using namespace frost::dem;
 
 int
 main()
 {
-  ContactParameters p = dem_test::plain_parameters();
-  p.thickness         = 0.1;
-  const unsigned int n = 8;
-  const double       r = 5e-3, delta = 2e-5, spacing = 2 * r - delta, Lx = n * spacing, Ly = 0.05;
+  ContactParameters p   = dem_test::plain_parameters();
+  p.thickness           = 0.1;
+  const unsigned int  n = 8;
+  const double        r = 5e-3, delta = 2e-5, spacing = 2 * r - delta, Lx = n * spacing, Ly = 0.05;
   std::vector<Vec2>   x;
   std::vector<double> radii(n, r);
   for (unsigned int k = 0; k < n; ++k)

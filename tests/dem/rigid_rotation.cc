@@ -31,21 +31,22 @@ main()
   rotated.cell         = Q * state.cell;
   rotated.list_cell    = Q * state.list_cell;
   for (std::size_t k = 0; k < state.grains.size(); ++k)
-    {
-      const Vec2 v            = Q * Vec2{state.grains.vx[k], state.grains.vy[k]};
-      rotated.grains.vx[k]    = v.x;
-      rotated.grains.vy[k]    = v.y;
-    }
+  {
+    const Vec2 v         = Q * Vec2{state.grains.vx[k], state.grains.vy[k]};
+    rotated.grains.vx[k] = v.x;
+    rotated.grains.vy[k] = v.y;
+  }
   Rve a(state), b(rotated);
   for (int k = 0; k < 20; ++k)
-    {
-      a.step(Mat2{});
-      b.step(Mat2{});
-    }
+  {
+    a.step(Mat2{});
+    b.step(Mat2{});
+  }
   const RveResult ra = a.result(), rb = b.result();
   const Mat2      expected = Q * ra.stress * Q.transpose();
   const double    scale    = std::abs(ra.mean_stress);
-  frost_tests::check(ra.deviatoric_stress > 0.05 * scale, "the sheared RVE carries deviatoric stress");
+  frost_tests::check(ra.deviatoric_stress > 0.05 * scale,
+                     "the sheared RVE carries deviatoric stress");
   frost_tests::check_close("rotated sigma_xx", rb.stress.xx, expected.xx, 1e-9, scale);
   frost_tests::check_close("rotated sigma_xy", rb.stress.xy, expected.xy, 1e-9, scale);
   frost_tests::check_close("rotated sigma_yy", rb.stress.yy, expected.yy, 1e-9, scale);

@@ -5,7 +5,6 @@
 #include <frost/dem/state_file.h>
 
 #include <frost_tests.h>
-
 #include <fstream>
 
 using namespace frost::dem;
@@ -17,7 +16,7 @@ main()
   pk.n_grains = 60;
   pk.seed     = 7;
   ContactParameters cp;
-  cp.thickness  = 0.1;
+  cp.thickness   = 0.1;
   RveState state = generate_random_packing(pk, cp);
   compact_isotropically(state, pk, nullptr);
 
@@ -29,25 +28,26 @@ main()
   frost_tests::check(serialize_state(restarted.state()) == serialize_state(original.state()),
                      "round trip: the loaded state is bitwise the saved one");
   for (int k = 0; k < 5; ++k)
-    {
-      original.apply(Mat2{-2e-5, 3e-5, 0, 1e-5}, 0.0, {80, 20});
-      restarted.apply(Mat2{-2e-5, 3e-5, 0, 1e-5}, 0.0, {80, 20});
-    }
+  {
+    original.apply(Mat2{-2e-5, 3e-5, 0, 1e-5}, 0.0, {80, 20});
+    restarted.apply(Mat2{-2e-5, 3e-5, 0, 1e-5}, 0.0, {80, 20});
+  }
   frost_tests::check(serialize_state(restarted.state()) == serialize_state(original.state()),
                      "a reloaded RVE continues bitwise identically (400 further steps)");
 
-  const std::string bytes = serialize_state(original.state());
-  auto              refused = [](const std::string &data, const std::string &label) {
+  const std::string bytes   = serialize_state(original.state());
+  auto              refused = [](const std::string &data, const std::string &label)
+  {
     try
-      {
-        deserialize_state(data, label);
-        frost_tests::check(false, label + " is refused");
-      }
+    {
+      deserialize_state(data, label);
+      frost_tests::check(false, label + " is refused");
+    }
     catch (const StateFileError &e)
-      {
-        std::cout << e.what() << std::endl;
-        frost_tests::check(true, label + " is refused");
-      }
+    {
+      std::cout << e.what() << std::endl;
+      frost_tests::check(true, label + " is refused");
+    }
   };
   refused(bytes.substr(0, bytes.size() - 100), "truncated.state");
   std::string corrupted = bytes;
@@ -58,14 +58,14 @@ main()
   other_version[8]          = 9;
   refused(other_version, "version9.state");
   try
-    {
-      load_state("missing.state");
-      frost_tests::check(false, "a missing file is refused");
-    }
+  {
+    load_state("missing.state");
+    frost_tests::check(false, "a missing file is refused");
+  }
   catch (const StateFileError &e)
-    {
-      std::cout << e.what() << std::endl;
-      frost_tests::check(true, "a missing file is refused");
-    }
+  {
+    std::cout << e.what() << std::endl;
+    frost_tests::check(true, "a missing file is refused");
+  }
   return frost_tests::finish();
 }

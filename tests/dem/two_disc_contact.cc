@@ -4,22 +4,25 @@
 #include <frost/dem/contact_force.h>
 #include <frost/dem/neighbor_search.h>
 
-#include "dem_test_tools.h"
 #include <frost_tests.h>
+
+#include "dem_test_tools.h"
 
 using namespace frost::dem;
 
 int
 main()
 {
-  const ContactParameters p = dem_test::plain_parameters();
+  const ContactParameters p  = dem_test::plain_parameters();
   const double            ra = 4e-3, rb = 6e-3, overlap = 1e-5;
   const double            r_h = 2 * ra * rb / (ra + rb), kn = p.bond_law.E_c0 * r_h,
-               kt     = p.stiffness_ratio * kn;
+               kt = p.stiffness_ratio * kn;
   // The pair along a direction at 30 degrees, to test the frame, in a large cell.
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6), dist = ra + rb - overlap;
-  RveState     state = dem_test::make_state(
-    Mat2{0.2, 0, 0, 0.2}, {{0.1, 0.1}, {0.1 + dist * c, 0.1 + dist * s}}, {ra, rb}, p);
+  RveState     state = dem_test::make_state(Mat2{0.2, 0, 0, 0.2},
+                                        {{0.1, 0.1}, {0.1 + dist * c, 0.1 + dist * s}},
+                                        {ra, rb},
+                                        p);
 
   NeighborSearch search;
   search.rebuild(state);
@@ -28,7 +31,8 @@ main()
   BondCounters     events;
   const double     dt = 1e-6;
 
-  auto forces = [&]() {
+  auto forces = [&]()
+  {
     for (auto *v : {&state.grains.fx, &state.grains.fy, &state.grains.torque})
       std::fill(v->begin(), v->end(), 0.0);
     compute_contact_forces(state, law, Mat2{}, dt, events);
@@ -41,7 +45,7 @@ main()
   frost_tests::check_close("Newton's third law", g.fx[0] + g.fx[1], 0.0, 1e-12, kn * overlap);
 
   // Tangential: b slides along t = (-s, c) at v; after one step f_t = -k_t v dt.
-  const double v = 1e-3;
+  const double v     = 1e-3;
   state.grains.vx[1] = -s * v;
   state.grains.vy[1] = c * v;
   state.pairs[0].ft  = 0;
@@ -56,7 +60,10 @@ main()
   state.grains.omega[1]                   = -0.5 * ra / rb;
   state.pairs[0].ft                       = 0;
   forces();
-  frost_tests::check_close("rolling: no tangential force", state.pairs[0].ft, 0.0, 1e-12,
+  frost_tests::check_close("rolling: no tangential force",
+                           state.pairs[0].ft,
+                           0.0,
+                           1e-12,
                            kt * v * dt);
   state.grains.omega[0] = state.grains.omega[1] = 0;
 

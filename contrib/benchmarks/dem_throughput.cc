@@ -1,0 +1,112 @@
+// frost-dem throughput benchmark: prints figures, asserts nothing.
+//
+//   build/dem_throughput [n_grains=420] [steps=20000] [n_rves=8]
+//
+// 1. One prepared RVE under a small constant strain rate on one thread: grain-steps per second
+//    (grains x DEM steps / wall second).
+// 2. n_rves independent RVEs on 1 and on all hardware threads: scaling.
+// 3. The fixed cost of one RVE call (apply with one DEM step) on a tiny RVE.
+#include <frost/dem/packing.h>
+#include <frost/dem/rve.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+using namespace frost::dem;
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+  double
+  seconds_since(const Clock::time_point t0)
+  {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+
+  void
+  drive(Rve &rve, const unsigned long steps)
+  {
+    // Oedometric compression at 1e-8 per DEM step, in calls of 10 steps (as an MPM coupling with
+    // 10 DEM steps per MPM step would do).
+    for (unsigned long k = 0; k < steps / 10; ++k)
+      rve.apply(Mat2{0, 0, 0, -1e-7}, 0.0, {10, 0});
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  const unsigned int  n_grains = argc > 1 ? std::atoi(argv[1]) : 420;
+  const unsigned long steps    = argc > 2 ? std::atol(argv[2]) : 20000;
+  const unsigned int  n_rves   = argc > 3 ? std::atoi(argv[3]) : 8;
+
+  PackingParameters pk;
+  pk.n_grains = n_grains;
+  ContactParameters cp;
+  cp.thickness = 0.1;
+  auto t0      = Clock::now();
+  RveState prepared = generate_random_packing(pk, cp);
+  const unsigned long prep_steps = compact_isotropically(prepared, pk, nullptr);
+  std::printf("packing: %u grains compacted to 100 kPa in %lu steps, %.2f s\n",
+              n_grains,
+              prep_steps,
+              seconds_since(t0));
+
+  {
+    Rve rve(prepared);
+    t0 = Clock::now();
+    drive(rve, steps);
+    const double s = seconds_since(t0);
+    const auto   r = rve.result();
+    std::printf("1 RVE, 1 thread: %lu steps in %.3f s: %.3e grain-steps/s (%u contacts, "
+                "%.2f us per step)\n",
+                steps,
+                s,
+                n_grains * double(steps) / s,
+                r.n_contacts,
+                1e6 * s / steps);
+  }
+
+  const unsigned int hw = std::max(1u, std::thread::hardware_concurrency());
+  double             one_thread = 0;
+  for (const unsigned int n_threads : {1u, hw})
+    {
+      std::vector<Rve> rves(n_rves, Rve(prepared));
+      t0 = Clock::now();
+      std::vector<std::thread> pool;
+      for (unsigned int t = 0; t < n_threads; ++t)
+        pool.emplace_back([&, t]() {
+          for (unsigned int k = t; k < n_rves; k += n_threads)
+            drive(rves[k], steps / 4);
+        });
+      for (auto &th : pool)
+        th.join();
+      const double s    = seconds_since(t0);
+      const double rate = n_rves * n_grains * double(steps / 4) / s;
+      if (n_threads == 1)
+        one_thread = rate;
+      std::printf("%u RVEs, %u thread(s): %.3e grain-steps/s (%.2fx one thread)\n",
+                  n_rves,
+                  n_threads,
+                  rate,
+                  rate / one_thread);
+    }
+
+  {
+    PackingParameters tiny = pk;
+    tiny.n_grains          = 16;
+    RveState small         = generate_random_packing(tiny, cp);
+    compact_isotropically(small, tiny, nullptr);
+    Rve                 rve(small);
+    const unsigned long calls = 200000;
+    t0                        = Clock::now();
+    for (unsigned long k = 0; k < calls; ++k)
+      rve.apply(Mat2{0, 0, 0, -1e-9}, 0.0, {1, 0});
+    const double s = seconds_since(t0);
+    std::printf("16-grain RVE, one DEM step per call: %.3f us per call\n", 1e6 * s / calls);
+  }
+  return 0;
+}
