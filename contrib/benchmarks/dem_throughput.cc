@@ -46,9 +46,9 @@ main(int argc, char **argv)
   PackingParameters pk;
   pk.n_grains = n_grains;
   ContactParameters cp;
-  cp.thickness = 0.1;
-  auto t0      = Clock::now();
-  RveState prepared = generate_random_packing(pk, cp);
+  cp.thickness                   = 0.1;
+  auto                t0         = Clock::now();
+  RveState            prepared   = generate_random_packing(pk, cp);
   const unsigned long prep_steps = compact_isotropically(prepared, pk, nullptr);
   std::printf("packing: %u grains compacted to 100 kPa in %lu steps, %.2f s\n",
               n_grains,
@@ -70,30 +70,32 @@ main(int argc, char **argv)
                 1e6 * s / steps);
   }
 
-  const unsigned int hw = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned int hw         = std::max(1u, std::thread::hardware_concurrency());
   double             one_thread = 0;
   for (const unsigned int n_threads : {1u, hw})
-    {
-      std::vector<Rve> rves(n_rves, Rve(prepared));
-      t0 = Clock::now();
-      std::vector<std::thread> pool;
-      for (unsigned int t = 0; t < n_threads; ++t)
-        pool.emplace_back([&, t]() {
-          for (unsigned int k = t; k < n_rves; k += n_threads)
-            drive(rves[k], steps / 4);
-        });
-      for (auto &th : pool)
-        th.join();
-      const double s    = seconds_since(t0);
-      const double rate = n_rves * n_grains * double(steps / 4) / s;
-      if (n_threads == 1)
-        one_thread = rate;
-      std::printf("%u RVEs, %u thread(s): %.3e grain-steps/s (%.2fx one thread)\n",
-                  n_rves,
-                  n_threads,
-                  rate,
-                  rate / one_thread);
-    }
+  {
+    std::vector<Rve> rves(n_rves, Rve(prepared));
+    t0 = Clock::now();
+    std::vector<std::thread> pool;
+    for (unsigned int t = 0; t < n_threads; ++t)
+      pool.emplace_back(
+          [&, t]()
+          {
+            for (unsigned int k = t; k < n_rves; k += n_threads)
+              drive(rves[k], steps / 4);
+          });
+    for (auto &th : pool)
+      th.join();
+    const double s    = seconds_since(t0);
+    const double rate = n_rves * n_grains * double(steps / 4) / s;
+    if (n_threads == 1)
+      one_thread = rate;
+    std::printf("%u RVEs, %u thread(s): %.3e grain-steps/s (%.2fx one thread)\n",
+                n_rves,
+                n_threads,
+                rate,
+                rate / one_thread);
+  }
 
   {
     PackingParameters tiny = pk;

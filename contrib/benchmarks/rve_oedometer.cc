@@ -18,10 +18,10 @@ int
 main(int argc, char **argv)
 {
   if (argc < 2)
-    {
-      std::fprintf(stderr, "usage: rve_oedometer THICKNESS [n_grains] [seeds] [friction]\n");
-      return 1;
-    }
+  {
+    std::fprintf(stderr, "usage: rve_oedometer THICKNESS [n_grains] [seeds] [friction]\n");
+    return 1;
+  }
   const double       thickness = std::atof(argv[1]);
   const unsigned int n_grains  = argc > 2 ? std::atoi(argv[2]) : 400;
   const unsigned int n_seeds   = argc > 3 ? std::atoi(argv[3]) : 3;
@@ -33,30 +33,30 @@ main(int argc, char **argv)
 
   double sum_M = 0, sum_M2 = 0, sum_l = 0, sum_l2 = 0;
   for (unsigned int seed = 1; seed <= n_seeds; ++seed)
-    {
-      pk.seed        = seed;
-      RveState state = generate_random_packing(pk, cp);
-      compact_isotropically(state, pk, nullptr);
-      Rve          rve(state);
-      RveResult    r0  = rve.result();
-      const double eps = -4e-4;
-      RveResult    r   = r0;
-      for (int k = 0; k < 4; ++k)
-        r = rve.apply(Mat2{0, 0, 0, eps / 4}, 0.0, {100, 400});
-      const double M = (r.stress.yy - r0.stress.yy) / eps, l = (r.stress.xx - r0.stress.xx) / eps;
-      std::printf("seed %u: porosity %.4f, coordination %.3f, max overlap/r %.4f, M = %.3f MPa, "
-                  "lambda = %.3f MPa\n",
-                  seed,
-                  r0.porosity,
-                  r0.coordination,
-                  r0.max_overlap,
-                  M / 1e6,
-                  l / 1e6);
-      sum_M += M;
-      sum_M2 += M * M;
-      sum_l += l;
-      sum_l2 += l * l;
-    }
+  {
+    pk.seed        = seed;
+    RveState state = generate_random_packing(pk, cp);
+    compact_isotropically(state, pk, nullptr);
+    Rve          rve(state);
+    RveResult    r0  = rve.result();
+    const double eps = -4e-4;
+    RveResult    r   = r0;
+    for (int k = 0; k < 4; ++k)
+      r = rve.apply(Mat2{0, 0, 0, eps / 4}, 0.0, {100, 400});
+    const double M = (r.stress.yy - r0.stress.yy) / eps, l = (r.stress.xx - r0.stress.xx) / eps;
+    std::printf("seed %u: porosity %.4f, coordination %.3f, max overlap/r %.4f, M = %.3f MPa, "
+                "lambda = %.3f MPa\n",
+                seed,
+                r0.porosity,
+                r0.coordination,
+                r0.max_overlap,
+                M / 1e6,
+                l / 1e6);
+    sum_M += M;
+    sum_M2 += M * M;
+    sum_l += l;
+    sum_l2 += l * l;
+  }
   const double n = n_seeds;
   std::printf("t = %.4g m, %u grains: M = %.3f +- %.3f MPa, lambda = %.3f +- %.3f MPa "
               "(mean +- standard deviation over %u seeds)\n",

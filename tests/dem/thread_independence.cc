@@ -5,7 +5,6 @@
 #include <frost/dem/state_file.h>
 
 #include <frost_tests.h>
-
 #include <thread>
 
 using namespace frost::dem;
@@ -26,11 +25,11 @@ main()
   PackingParameters pk;
   pk.n_grains = 40;
   ContactParameters cp;
-  cp.thickness           = 0.1;
-  cp.bond_law.dC_n_max   = 5e6;
-  cp.bond_law.dC_t_max   = 5e6;
-  cp.bond_law.dE_c_max   = 1e9;
-  RveState prepared      = generate_random_packing(pk, cp);
+  cp.thickness         = 0.1;
+  cp.bond_law.dC_n_max = 5e6;
+  cp.bond_law.dC_t_max = 5e6;
+  cp.bond_law.dE_c_max = 1e9;
+  RveState prepared    = generate_random_packing(pk, cp);
   compact_isotropically(prepared, pk, nullptr);
 
   const unsigned int n = 8;
@@ -40,10 +39,12 @@ main()
 
   std::vector<std::thread> pool;
   for (unsigned int t = 0; t < 4; ++t)
-    pool.emplace_back([&, t]() {
-      for (int k = n - 1 - t; k >= 0; k -= 4)
-        drive(threaded[k], k);
-    });
+    pool.emplace_back(
+        [&, t]()
+        {
+          for (int k = n - 1 - t; k >= 0; k -= 4)
+            drive(threaded[k], k);
+        });
   for (auto &th : pool)
     th.join();
 
