@@ -36,11 +36,7 @@ namespace frost
       for (unsigned int k = 0; k < packing.n_grains; ++k)
       {
         g.r0[k] = packing.r_min + (packing.r_max - packing.r_min) * uniform(rng);
-        g.r[k]  = g.r0[k];
         area += M_PI * g.r0[k] * g.r0[k];
-        const double m   = contact.grain_density * M_PI * g.r0[k] * g.r0[k] * contact.thickness;
-        g.inv_mass[k]    = 1.0 / m;
-        g.inv_inertia[k] = 1.0 / (0.5 * m * g.r0[k] * g.r0[k]);
       }
       // Larger grains first makes random sequential placement succeed at higher density.
       std::sort(g.r0.begin(), g.r0.end(), std::greater<double>());
