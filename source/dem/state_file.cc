@@ -26,25 +26,29 @@ namespace frost
         return h;
       }
 
+      /// Appends values to a byte string.
       class Writer
       {
       public:
         template <typename T>
         void
-        put(const T &v)
+        operator()(T &v)
         {
           static_assert(std::is_trivially_copyable_v<T>);
           bytes.append(reinterpret_cast<const char *>(&v), sizeof(T));
         }
+        template <typename T>
         void
-        put(const std::vector<double> &v)
+        operator()(std::vector<T> &v)
         {
-          put<std::uint64_t>(v.size());
-          bytes.append(reinterpret_cast<const char *>(v.data()), v.size() * sizeof(double));
+          std::uint64_t n = v.size();
+          (*this)(n);
+          bytes.append(reinterpret_cast<const char *>(v.data()), n * sizeof(T));
         }
         std::string bytes;
       };
 
+      /// Reads values back, refusing to read past the end.
       class Reader
       {
       public:
@@ -55,25 +59,25 @@ namespace frost
         {
         }
         template <typename T>
-        T
-        get()
+        void
+        operator()(T &v)
         {
-          T v;
+          static_assert(std::is_trivially_copyable_v<T>);
           need(sizeof(T));
           std::memcpy(&v, bytes.data() + pos, sizeof(T));
           pos += sizeof(T);
-          return v;
         }
+        template <typename T>
         void
-        get(std::vector<double> &v, const std::uint64_t expected)
+        operator()(std::vector<T> &v)
         {
-          const auto n = get<std::uint64_t>();
-          if (n != expected)
-            fail("inconsistent array length");
-          need(n * sizeof(double));
+          std::uint64_t n;
+          (*this)(n);
+          if (n > (end - pos) / sizeof(T))
+            fail("truncated");
           v.resize(n);
-          std::memcpy(v.data(), bytes.data() + pos, n * sizeof(double));
-          pos += n * sizeof(double);
+          std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
+          pos += n * sizeof(T);
         }
         void
         need(std::size_t n)
@@ -91,74 +95,76 @@ namespace frost
         std::string        source;
       };
 
-      template <class Visitor>
+      /// The one list of what a state file holds, in order, for writing and reading alike.
+      template <class Archive>
       void
-      visit_parameters(ContactParameters &p, Visitor &&f)
+      visit_state(Archive &ar, RveState &state)
       {
-        f(p.bond_law.m);
-        f(p.bond_law.E_c0);
-        f(p.bond_law.dE_c_max);
-        f(p.bond_law.C_n0);
-        f(p.bond_law.dC_n_max);
-        f(p.bond_law.C_t0);
-        f(p.bond_law.dC_t_max);
-        f(p.stiffness_ratio);
-        f(p.friction);
-        f(p.local_damping);
-        f(p.thickness);
-        f(p.grain_density);
-        f(p.bond_gap_tolerance);
-        f(p.formation_saturation);
-        f(p.melting_saturation);
-        f(p.time_step_safety);
-        f(p.verlet_skin);
+        ContactParameters &p = state.parameters;
+        for (double *v : {&p.bond_law.m,
+                          &p.bond_law.E_c0,
+                          &p.bond_law.dE_c_max,
+                          &p.bond_law.C_n0,
+                          &p.bond_law.dC_n_max,
+                          &p.bond_law.C_t0,
+                          &p.bond_law.dC_t_max,
+                          &p.stiffness_ratio,
+                          &p.friction,
+                          &p.local_damping,
+                          &p.thickness,
+                          &p.grain_density,
+                          &p.bond_gap_tolerance,
+                          &p.formation_saturation,
+                          &p.melting_saturation,
+                          &p.time_step_safety,
+                          &p.verlet_skin})
+          ar(*v);
+        Grains &g = state.grains;
+        for (auto *v : {&g.sx,
+                        &g.sy,
+                        &g.vx,
+                        &g.vy,
+                        &g.rotation,
+                        &g.omega,
+                        &g.r0,
+                        &g.r,
+                        &g.inv_mass,
+                        &g.inv_inertia,
+                        &g.fx,
+                        &g.fy,
+                        &g.torque})
+          ar(*v);
+        ar(state.cell);
+        ar(state.reference_cell);
+        ar(state.initial_porosity);
+        ar(state.ice_saturation);
+        ar(state.time_step);
+        ar(state.n_steps);
+        ar(state.bonds);
+        ar(state.pairs);
+        ar(state.list_sx);
+        ar(state.list_sy);
+        ar(state.list_r);
+        ar(state.list_cell);
+        ar(state.list_skin);
+        ar(state.stress);
+        ar(state.sum_contact_force);
       }
     } // namespace
 
 
     std::string
-    serialize_state(const RveState &state_in)
+    serialize_state(const RveState &state)
     {
-      RveState &state = const_cast<RveState &>(state_in); // visitors only read here
-      Writer    w;
+      Writer w;
       w.bytes.append(magic, sizeof(magic));
-      w.put(state_file_version);
-      w.put(endian_tag);
-      visit_parameters(state.parameters, [&](double &v) { w.put(v); });
-      const Grains &g = state.grains;
-      w.put<std::uint64_t>(g.size());
-      for (const auto *v : {&g.sx,
-                            &g.sy,
-                            &g.vx,
-                            &g.vy,
-                            &g.rotation,
-                            &g.omega,
-                            &g.r0,
-                            &g.r,
-                            &g.inv_mass,
-                            &g.inv_inertia,
-                            &g.fx,
-                            &g.fy,
-                            &g.torque})
-        w.put(*v);
-      w.put(state.cell);
-      w.put(state.reference_cell);
-      w.put(state.initial_porosity);
-      w.put(state.ice_saturation);
-      w.put(state.time_step);
-      w.put(state.n_steps);
-      w.put(state.bonds);
-      w.put<std::uint64_t>(state.pairs.size());
-      for (const Pair &p : state.pairs)
-        w.put(p);
-      w.put(state.list_sx);
-      w.put(state.list_sy);
-      w.put(state.list_r);
-      w.put(state.list_cell);
-      w.put(state.list_skin);
-      w.put(state.stress);
-      w.put(state.sum_contact_force);
-      w.put(fnv1a(w.bytes.data(), w.bytes.size()));
+      std::uint32_t version = state_file_version, tag = endian_tag;
+      w(version);
+      w(tag);
+      // visit_state serves reading and writing, so it takes a mutable state; the Writer only reads.
+      visit_state(w, const_cast<RveState &>(state));
+      std::uint64_t checksum = fnv1a(w.bytes.data(), w.bytes.size());
+      w(checksum);
       return w.bytes;
     }
 
@@ -166,71 +172,54 @@ namespace frost
     RveState
     deserialize_state(const std::string &bytes, const std::string &source)
     {
-      const std::size_t min_size =
-          sizeof(magic) + 2 * sizeof(std::uint32_t) + sizeof(std::uint64_t);
-      Reader header(bytes, bytes.size(), source);
-      if (bytes.size() < min_size || std::memcmp(bytes.data(), magic, sizeof(magic)) != 0)
-        header.fail("it is not a Frost RVE state file (wrong signature)");
-      header.pos         = sizeof(magic);
-      const auto version = header.get<std::uint32_t>();
+      const std::size_t header_size = sizeof(magic) + 2 * sizeof(std::uint32_t);
+      Reader            r(bytes, bytes.size(), source);
+      if (bytes.size() < header_size + sizeof(std::uint64_t) ||
+          std::memcmp(bytes.data(), magic, sizeof(magic)) != 0)
+        r.fail("it is not a Frost RVE state file (wrong signature)");
+      r.pos = sizeof(magic);
+      std::uint32_t version, tag;
+      r(version);
       if (version != state_file_version)
-        header.fail("it has format version " + std::to_string(version) +
-                    "; this Frost reads version " + std::to_string(state_file_version));
-      if (header.get<std::uint32_t>() != endian_tag)
-        header.fail("it was written on a machine of other byte order");
-      const std::size_t body = bytes.size() - sizeof(std::uint64_t);
-      std::uint64_t     stored;
-      std::memcpy(&stored, bytes.data() + body, sizeof(stored));
-      if (stored != fnv1a(bytes.data(), body))
-        header.fail("it is truncated or corrupted (checksum mismatch)");
+        r.fail("it has format version " + std::to_string(version) + "; this Frost reads version " +
+               std::to_string(state_file_version));
+      r(tag);
+      if (tag != endian_tag)
+        r.fail("it was written on a machine of other byte order");
 
-      Reader r(bytes, body, source);
-      r.pos = header.pos;
+      r.end = bytes.size() - sizeof(std::uint64_t);
+      std::uint64_t stored;
+      std::memcpy(&stored, bytes.data() + r.end, sizeof(stored));
+      if (stored != fnv1a(bytes.data(), r.end))
+        r.fail("it is truncated or corrupted (checksum mismatch)");
+
       RveState state;
-      visit_parameters(state.parameters, [&](double &v) { v = r.get<double>(); });
-      const auto n = r.get<std::uint64_t>();
-      if (n > (1u << 26))
-        r.fail("implausible number of grains");
-      Grains &g = state.grains;
-      for (auto *v : {&g.sx,
-                      &g.sy,
-                      &g.vx,
-                      &g.vy,
-                      &g.rotation,
-                      &g.omega,
-                      &g.r0,
-                      &g.r,
-                      &g.inv_mass,
-                      &g.inv_inertia,
-                      &g.fx,
-                      &g.fy,
-                      &g.torque})
-        r.get(*v, n);
-      state.cell             = r.get<Mat2>();
-      state.reference_cell   = r.get<Mat2>();
-      state.initial_porosity = r.get<double>();
-      state.ice_saturation   = r.get<double>();
-      state.time_step        = r.get<double>();
-      state.n_steps          = r.get<std::uint64_t>();
-      state.bonds            = r.get<BondCounters>();
-      const auto n_pairs     = r.get<std::uint64_t>();
-      r.need(n_pairs * sizeof(Pair));
-      state.pairs.resize(n_pairs);
-      for (Pair &p : state.pairs)
-      {
-        p = r.get<Pair>();
+      visit_state(r, state);
+      if (r.pos != r.end)
+        r.fail("it has trailing data");
+
+      // Consistency of a file whose checksum holds but which another program could have written.
+      const std::size_t n = state.grains.size();
+      for (const auto *v : {&state.grains.sy,
+                            &state.grains.vx,
+                            &state.grains.vy,
+                            &state.grains.rotation,
+                            &state.grains.omega,
+                            &state.grains.r0,
+                            &state.grains.r,
+                            &state.grains.inv_mass,
+                            &state.grains.inv_inertia,
+                            &state.grains.fx,
+                            &state.grains.fy,
+                            &state.grains.torque,
+                            &state.list_sx,
+                            &state.list_sy,
+                            &state.list_r})
+        if (v->size() != n)
+          r.fail("inconsistent array length");
+      for (const Pair &p : state.pairs)
         if (p.i >= n || p.j >= n)
           r.fail("a contact refers to a grain that does not exist");
-      }
-      r.get(state.list_sx, n);
-      r.get(state.list_sy, n);
-      r.get(state.list_r, n);
-      state.list_cell         = r.get<Mat2>();
-      state.list_skin         = r.get<double>();
-      state.stress            = r.get<Mat2>();
-      state.sum_contact_force = r.get<double>();
-      if (r.pos != body)
-        r.fail("it has trailing data");
       return state;
     }
 

@@ -1,6 +1,7 @@
 // Small hand-built RVE states for the frost-dem tests.
 #pragma once
 
+#include <frost/dem/packing.h>
 #include <frost/dem/rve_state.h>
 
 #include <cmath>
@@ -51,5 +52,27 @@ namespace dem_test
     p.local_damping   = 0.0;
     p.thickness       = 1.0;
     return p;
+  }
+  /// A packing of @p n grains (radii 3-7 mm) compacted to 100 kPa, with the default contact law,
+  /// out-of-plane thickness 0.1 m and the changes @p adjust makes to the parameters.
+  template <class Adjust>
+  RveState
+  compacted_packing(const unsigned int n, const std::uint64_t seed, Adjust adjust)
+  {
+    PackingParameters pk;
+    pk.n_grains = n;
+    pk.seed     = seed;
+    ContactParameters cp;
+    cp.thickness = 0.1;
+    adjust(cp);
+    RveState state = generate_random_packing(pk, cp);
+    compact_isotropically(state, pk, nullptr);
+    return state;
+  }
+
+  inline RveState
+  compacted_packing(const unsigned int n, const std::uint64_t seed)
+  {
+    return compacted_packing(n, seed, [](ContactParameters &) {});
   }
 } // namespace dem_test

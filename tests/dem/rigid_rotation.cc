@@ -6,18 +6,14 @@
 
 #include <frost_tests.h>
 
+#include "dem_test_tools.h"
+
 using namespace frost::dem;
 
 int
 main()
 {
-  PackingParameters pk;
-  pk.n_grains = 80;
-  pk.seed     = 3;
-  ContactParameters cp;
-  cp.thickness   = 0.1;
-  RveState state = generate_random_packing(pk, cp);
-  compact_isotropically(state, pk, nullptr);
+  RveState state = dem_test::compacted_packing(80, 3);
   {
     // A sheared state with deviatoric stress.
     Rve shear(state);

@@ -7,18 +7,14 @@
 #include <frost_tests.h>
 #include <fstream>
 
+#include "dem_test_tools.h"
+
 using namespace frost::dem;
 
 int
 main()
 {
-  PackingParameters pk;
-  pk.n_grains = 60;
-  pk.seed     = 7;
-  ContactParameters cp;
-  cp.thickness   = 0.1;
-  RveState state = generate_random_packing(pk, cp);
-  compact_isotropically(state, pk, nullptr);
+  const RveState state = dem_test::compacted_packing(60, 7);
 
   Rve original(state);
   for (int k = 0; k < 3; ++k)

@@ -7,6 +7,8 @@
 #include <frost_tests.h>
 #include <thread>
 
+#include "dem_test_tools.h"
+
 using namespace frost::dem;
 
 namespace
@@ -22,15 +24,14 @@ namespace
 int
 main()
 {
-  PackingParameters pk;
-  pk.n_grains = 40;
-  ContactParameters cp;
-  cp.thickness         = 0.1;
-  cp.bond_law.dC_n_max = 5e6;
-  cp.bond_law.dC_t_max = 5e6;
-  cp.bond_law.dE_c_max = 1e9;
-  RveState prepared    = generate_random_packing(pk, cp);
-  compact_isotropically(prepared, pk, nullptr);
+  const RveState prepared = dem_test::compacted_packing(40,
+                                                        1,
+                                                        [](ContactParameters &cp)
+                                                        {
+                                                          cp.bond_law.dC_n_max = 5e6;
+                                                          cp.bond_law.dC_t_max = 5e6;
+                                                          cp.bond_law.dE_c_max = 1e9;
+                                                        });
 
   const unsigned int n = 8;
   std::vector<Rve>   serial(n, Rve(prepared)), threaded(n, Rve(prepared));
