@@ -2,6 +2,7 @@
 #include <frost/base/input_error.h>
 #include <frost/io/parameter_file.h>
 #include <frost/io/parameter_reference.h>
+#include <frost/scene/rve_laboratory.h>
 #include <frost/scene/scene.h>
 
 #include <deal.II/base/mpi.h>
@@ -46,7 +47,13 @@ main(int argc, char **argv)
     }
 
     dealii::ParameterHandler prm;
+    prm.declare_entry("Scene",
+                      "mpm",
+                      dealii::Patterns::Selection("mpm|rve laboratory"),
+                      "What the file describes: an MPM scene on a background grid (mpm), or "
+                      "element tests of one DEM RVE (rve laboratory).");
     frost::Scene<dim>::declare_parameters(prm);
+    frost::RveLaboratory::declare_parameters(prm);
 
     if ((argc == 2 || argc == 3) && first == "--print-parameters")
     {
@@ -82,14 +89,23 @@ main(int argc, char **argv)
     }
 
     frost::parse_parameter_file(prm, filename, comm);
-    frost::Scene<dim> scene(prm, comm);
-    if (validate_only)
+    const auto run_or_validate = [&](auto &scene)
     {
-      if (is_root)
+      if (!validate_only)
+        scene.run();
+      else if (is_root)
         std::cout << filename << ": valid\n";
-      return 0;
+    };
+    if (prm.get("Scene") == "rve laboratory")
+    {
+      frost::RveLaboratory laboratory(prm, comm);
+      run_or_validate(laboratory);
     }
-    scene.run();
+    else
+    {
+      frost::Scene<dim> scene(prm, comm);
+      run_or_validate(scene);
+    }
   }
   catch (const frost::InputError &e)
   {

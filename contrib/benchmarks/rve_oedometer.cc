@@ -1,7 +1,7 @@
 // Oedometer test of prepared RVEs (paper Fig. 6c), for the 2D convention study of PAPER_NOTES:
 // prints the constrained modulus M = d sigma_yy / d eps_yy and lambda = d sigma_xx / d eps_yy.
 //
-//   build/rve_oedometer THICKNESS [n_grains=400] [seeds=3] [compaction_friction=0]
+//   build/rve_oedometer THICKNESS [n_grains=400] [seeds=3] [compaction_friction=0.08]
 //
 // Each seed: a packing compacted isotropically to 100 kPa, then eps_yy = -4e-4 applied in 4
 // increments of 100 DEM steps plus 400 relaxation steps each, lateral strain zero.
@@ -27,7 +27,7 @@ main(int argc, char **argv)
   const unsigned int n_seeds   = argc > 3 ? std::atoi(argv[3]) : 3;
   PackingParameters  pk;
   pk.n_grains            = n_grains;
-  pk.compaction_friction = argc > 4 ? std::atof(argv[4]) : 0.0;
+  pk.compaction_friction = argc > 4 ? std::atof(argv[4]) : 0.08;
   ContactParameters cp;
   cp.thickness = thickness;
 

@@ -16,13 +16,13 @@ namespace frost
       double        r_min                  = 3e-3; ///< m
       double        r_max                  = 7e-3; ///< m
       std::uint64_t seed                   = 1;
-      double        initial_solid_fraction = 0.4;  ///< of the random gas the compaction starts from
-      double        target_pressure        = 1e5;  ///< mean compressive stress to reach (Pa)
-      double        compaction_friction    = 0.0;  ///< friction during compaction (dense packings)
-      double        max_strain_per_step    = 2e-5; ///< servo limit on |L dt|
-      double        pressure_tolerance     = 0.01; ///< relative
-      double        unbalanced_tolerance   = 0.01;
-      unsigned long max_steps              = 2000000;
+      double        initial_solid_fraction = 0.4; ///< of the random gas the compaction starts from
+      double        target_pressure        = 1e5; ///< mean compressive stress to reach (Pa)
+      double compaction_friction  = 0.08; ///< friction during compaction (calibrated: doc/dem.md)
+      double max_strain_per_step  = 2e-5; ///< servo limit on |L dt|
+      double pressure_tolerance   = 0.01; ///< relative
+      double unbalanced_tolerance = 0.01;
+      unsigned long max_steps     = 2000000;
     };
 
     /// Dry grains with radii uniform in [r_min, r_max], placed without overlap at random in a

@@ -82,6 +82,13 @@ namespace frost
         return s;
       }
 
+      /// The contact law at the current S_c.
+      const ContactLaw &
+      contact_law() const
+      {
+        return law;
+      }
+
       /// Changes parameters (e.g. friction after compaction); the time step is recomputed.
       void
       set_parameters(const ContactParameters &parameters);

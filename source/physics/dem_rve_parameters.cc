@@ -1,0 +1,207 @@
+#include <frost/base/input_error.h>
+#include <frost/physics/dem_rve_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace frost
+{
+  namespace physics
+  {
+    using dealii::Patterns::Bool;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::FileName;
+    using dealii::Patterns::Integer;
+
+    void
+    DemRveParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("DEM RVE");
+      {
+        prm.enter_subsection("Contact");
+        prm.declare_entry("Young's modulus",
+                          "6e8",
+                          Double(0),
+                          "E_c0 of unfrozen grains (Pa); k_n = E_c r_harmonic (Eq. 42).");
+        prm.declare_entry("Additional frozen modulus",
+                          "3e9",
+                          Double(0),
+                          "Delta E_c^max (Pa): E_c = E_c0 + Delta E_c^max Phi(S_c) (Eq. 49).");
+        prm.declare_entry("Stiffness ratio",
+                          "0.8",
+                          Double(0),
+                          "k_t / k_n (Table 1's 'Poisson's ratio' nu_c).");
+        prm.declare_entry("Friction coefficient",
+                          "0.5",
+                          Double(0),
+                          "Coulomb friction mu (Eq. 44).");
+        prm.declare_entry(
+            "Local damping",
+            "0.7",
+            Double(0, 1),
+            "Local non-viscous damping coefficient of the grains' fluctuating motion.");
+        prm.declare_entry(
+            "Thickness",
+            "0.1",
+            Double(0),
+            "Out-of-plane thickness t (m) of the 2D RVE: V_RVE = A t in Eq. 53 and grain mass rho "
+            "pi r^2 t. Calibrated to the paper's moduli in doc/dem.md.");
+        prm.declare_entry("Grain density", "2650", Double(0), "Density of the grains (kg/m^3).");
+        prm.declare_entry("Phi shape",
+                          "2",
+                          Double(0),
+                          "Shape parameter m of Phi(S_c) = 1 - (1 - S_c^m)^m (Eq. 50).");
+        prm.declare_entry("Normal bond strength",
+                          "2e5",
+                          Double(0),
+                          "C_n0 (Pa): bond strength without ice (Eq. 48); tensile strength C_n "
+                          "min(r_A, r_B)^2 (Eq. 46).");
+        prm.declare_entry("Additional normal bond strength",
+                          "5e7",
+                          Double(0),
+                          "Delta C_n^max (Pa) (Eq. 48).");
+        prm.declare_entry("Tangential bond strength",
+                          "2e5",
+                          Double(0),
+                          "C_t0 (Pa); shear strength mu f_n + C_t min(r_A, r_B)^2 (Eq. 47).");
+        prm.declare_entry("Additional tangential bond strength",
+                          "5e7",
+                          Double(0),
+                          "Delta C_t^max (Pa) (Eq. 48).");
+        prm.declare_entry("Bond gap tolerance",
+                          "0.05",
+                          Double(0),
+                          "Bonds form between grains whose gap is at most this fraction of their "
+                          "harmonic radius.");
+        prm.declare_entry("Bond formation saturation",
+                          "1e-3",
+                          Double(0, 1),
+                          "Ice saturation S_c at and above which bonds form.");
+        prm.declare_entry("Bond melting saturation",
+                          "0",
+                          Double(0, 1),
+                          "Ice saturation S_c at and below which all bonds melt.");
+        prm.declare_entry(
+            "Time step safety factor",
+            "0.2",
+            Double(0, 1),
+            "DEM time step = factor sqrt(m_min / k_max), k_max with the frozen modulus.");
+        prm.declare_entry("Verlet skin",
+                          "0.4",
+                          Double(0),
+                          "Verlet skin as a fraction of the smallest grain radius.");
+        prm.leave_subsection();
+      }
+      {
+        prm.enter_subsection("Packing");
+        prm.declare_entry(
+            "Packing file",
+            "",
+            dealii::Patterns::Anything(),
+            "A prepared packing (Frost RVE state file) to load; empty: prepare one as below.");
+        prm.declare_entry("Save packing to",
+                          "",
+                          dealii::Patterns::Anything(),
+                          "Save the prepared packing to this state file (empty: do not save). "
+                          "Relative to the output directory.");
+        prm.declare_entry("Number of grains", "400", Integer(2), "Grains of a prepared packing.");
+        prm.declare_entry("Minimum radius",
+                          "3e-3",
+                          Double(0),
+                          "Grain radii are uniform in [minimum, maximum] (m).");
+        prm.declare_entry("Maximum radius",
+                          "7e-3",
+                          Double(0),
+                          "Grain radii are uniform in [minimum, maximum] (m).");
+        prm.declare_entry("Seed", "1", Integer(0), "Seed of the random packing.");
+        prm.declare_entry("Target pressure",
+                          "1e5",
+                          Double(0),
+                          "Mean compressive stress of the prepared packing (Pa).");
+        prm.declare_entry("Compaction friction",
+                          "0.08",
+                          Double(0),
+                          "Friction during compaction; lower gives denser packings.");
+        prm.declare_entry("Initial solid fraction",
+                          "0.4",
+                          Double(0.01, 0.6),
+                          "Solid fraction of the random gas the compaction starts from.");
+        prm.leave_subsection();
+      }
+      {
+        prm.enter_subsection("Increment");
+        prm.declare_entry(
+            "DEM steps per increment",
+            "1",
+            Integer(1),
+            "DEM steps a macroscale increment is spread over (1 as in the paper, Sec. 4.3).");
+        prm.declare_entry("Relaxation steps",
+                          "0",
+                          Integer(0),
+                          "Further DEM steps at a fixed cell after each increment.");
+        prm.leave_subsection();
+      }
+      prm.leave_subsection();
+    }
+
+
+    void
+    DemRveParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("DEM RVE");
+      {
+        prm.enter_subsection("Contact");
+        auto &c                = contact;
+        c.bond_law.E_c0        = prm.get_double("Young's modulus");
+        c.bond_law.dE_c_max    = prm.get_double("Additional frozen modulus");
+        c.stiffness_ratio      = prm.get_double("Stiffness ratio");
+        c.friction             = prm.get_double("Friction coefficient");
+        c.local_damping        = prm.get_double("Local damping");
+        c.thickness            = prm.get_double("Thickness");
+        c.grain_density        = prm.get_double("Grain density");
+        c.bond_law.m           = prm.get_double("Phi shape");
+        c.bond_law.C_n0        = prm.get_double("Normal bond strength");
+        c.bond_law.dC_n_max    = prm.get_double("Additional normal bond strength");
+        c.bond_law.C_t0        = prm.get_double("Tangential bond strength");
+        c.bond_law.dC_t_max    = prm.get_double("Additional tangential bond strength");
+        c.bond_gap_tolerance   = prm.get_double("Bond gap tolerance");
+        c.formation_saturation = prm.get_double("Bond formation saturation");
+        c.melting_saturation   = prm.get_double("Bond melting saturation");
+        c.time_step_safety     = prm.get_double("Time step safety factor");
+        c.verlet_skin          = prm.get_double("Verlet skin");
+        prm.leave_subsection();
+      }
+      {
+        prm.enter_subsection("Packing");
+        packing_file                   = prm.get("Packing file");
+        save_packing_file              = prm.get("Save packing to");
+        packing.n_grains               = prm.get_integer("Number of grains");
+        packing.r_min                  = prm.get_double("Minimum radius");
+        packing.r_max                  = prm.get_double("Maximum radius");
+        packing.seed                   = prm.get_integer("Seed");
+        packing.target_pressure        = prm.get_double("Target pressure");
+        packing.compaction_friction    = prm.get_double("Compaction friction");
+        packing.initial_solid_fraction = prm.get_double("Initial solid fraction");
+        prm.leave_subsection();
+      }
+      {
+        prm.enter_subsection("Increment");
+        increment.steps            = prm.get_integer("DEM steps per increment");
+        increment.relaxation_steps = prm.get_integer("Relaxation steps");
+        prm.leave_subsection();
+      }
+      prm.leave_subsection();
+
+      if (!(contact.thickness > 0) || !(contact.grain_density > 0) || !(contact.bond_law.E_c0 > 0))
+        throw InputError("Subsection 'DEM RVE/Contact': 'Thickness', 'Grain density' and "
+                         "'Young's modulus' must be positive.");
+      if (!(packing.r_min > 0) || packing.r_max < packing.r_min)
+        throw InputError("Subsection 'DEM RVE/Packing': need 0 < 'Minimum radius' <= 'Maximum "
+                         "radius' (have " +
+                         std::to_string(packing.r_min) + " and " + std::to_string(packing.r_max) +
+                         ").");
+      if (contact.melting_saturation >= contact.formation_saturation)
+        throw InputError("Subsection 'DEM RVE/Contact': 'Bond melting saturation' must be below "
+                         "'Bond formation saturation'.");
+    }
+  } // namespace physics
+} // namespace frost

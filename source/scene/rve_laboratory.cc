@@ -1,0 +1,396 @@
+#include <frost/base/input_error.h>
+#include <frost/dem/fabric.h>
+#include <frost/dem/packing.h>
+#include <frost/dem/rve.h>
+#include <frost/dem/state_file.h>
+#include <frost/scene/rve_laboratory.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace frost
+{
+  void
+  RveLaboratoryParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii::Patterns;
+    prm.enter_subsection("RVE laboratory");
+    prm.declare_entry("Test",
+                      "oedometer",
+                      Selection("none|oedometer|biaxial|isotropic"),
+                      "The loading after preparation and freezing: none (prepare, freeze and save "
+                      "only), oedometer (lateral strain zero), biaxial (lateral stress held at the "
+                      "confining pressure), isotropic (equal strains).");
+    prm.declare_entry("Ice saturation",
+                      "0",
+                      Double(0, 1),
+                      "S_c reached in the freezing stage before loading (0: no freezing stage).");
+    prm.declare_entry("Freezing increments",
+                      "100",
+                      Integer(1),
+                      "Increments over which S_c rises from 0 to its final value, at constant "
+                      "confining pressure.");
+    prm.declare_entry("Confining pressure",
+                      "1e5",
+                      Double(0),
+                      "Compressive stress (Pa) held during freezing and, in the biaxial test, on "
+                      "the lateral faces.");
+    prm.declare_entry("Strain increment",
+                      "1e-5",
+                      Double(0),
+                      "Axial compressive strain per increment of the loading stage.");
+    prm.declare_entry("Final strain",
+                      "1e-3",
+                      Double(0),
+                      "Axial compressive strain at which the "
+                      "loading stage ends.");
+    prm.declare_entry("Output every",
+                      "10",
+                      Integer(1),
+                      "Write a row of rve_test.csv every this "
+                      "many increments.");
+    prm.declare_entry("Snapshots",
+                      "true",
+                      Bool(),
+                      "Write grains and contacts (CSV) before and after loading, for force-chain "
+                      "and rose-diagram plots.");
+    prm.leave_subsection();
+  }
+
+
+  void
+  RveLaboratoryParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("RVE laboratory");
+    const std::string t = prm.get("Test");
+    test                = t == "none"        ? Test::none
+                          : t == "oedometer" ? Test::oedometer
+                          : t == "biaxial"   ? Test::biaxial
+                                             : Test::isotropic;
+    ice_saturation      = prm.get_double("Ice saturation");
+    freezing_increments = prm.get_integer("Freezing increments");
+    confining_pressure  = prm.get_double("Confining pressure");
+    strain_increment    = prm.get_double("Strain increment");
+    final_strain        = prm.get_double("Final strain");
+    output_every        = prm.get_integer("Output every");
+    snapshots           = prm.get_bool("Snapshots");
+    prm.leave_subsection();
+    if (test != Test::none && !(strain_increment > 0))
+      throw InputError("Entry 'RVE laboratory/Strain increment' must be positive for a loading "
+                       "test.");
+  }
+
+
+  void
+  RveLaboratory::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    RveLaboratoryParameters::declare_parameters(prm);
+    physics::DemRveParameters::declare_parameters(prm);
+  }
+
+
+  RveLaboratory::RveLaboratory(dealii::ParameterHandler &prm, MPI_Comm comm)
+      : comm(comm)
+  {
+    lab.parse_parameters(prm);
+    rve_parameters.parse_parameters(prm);
+    output_parameters.parse_parameters(prm);
+    if (!rve_parameters.packing_file.empty())
+    {
+      try
+      {
+        loaded_packing = dem::load_state(rve_parameters.packing_file);
+        have_packing   = true;
+      }
+      catch (const dem::StateFileError &e)
+      {
+        throw InputError(std::string(e.what()) + " (entry 'DEM RVE/Packing/Packing file')");
+      }
+    }
+  }
+
+
+  namespace
+  {
+    /// Small-strain tensor of the cell since the prepared packing: sym(F) - I.
+    dem::Mat2
+    small_strain(const dem::Rve &rve)
+    {
+      const dem::Mat2 F = rve.deformation_gradient();
+      const double    s = 0.5 * (F.xy + F.yx);
+      return {F.xx - 1, s, s, F.yy - 1};
+    }
+
+    /// Least-squares slope of y against x.
+    double
+    slope(const std::vector<double> &x, const std::vector<double> &y)
+    {
+      const double n  = x.size();
+      double       mx = 0, my = 0, sxx = 0, sxy = 0;
+      for (std::size_t k = 0; k < x.size(); ++k)
+      {
+        mx += x[k] / n;
+        my += y[k] / n;
+      }
+      for (std::size_t k = 0; k < x.size(); ++k)
+      {
+        sxx += (x[k] - mx) * (x[k] - mx);
+        sxy += (x[k] - mx) * (y[k] - my);
+      }
+      return sxx > 0 ? sxy / sxx : 0.0;
+    }
+  } // namespace
+
+
+  void
+  RveLaboratory::run()
+  {
+    prepare_output_directory(output_parameters, comm);
+    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+
+    dealii::ConditionalOStream pcout(std::cout, true);
+    dealii::TimerOutput        timer(pcout,
+                              output_parameters.timer_summary ? dealii::TimerOutput::summary
+                                                                     : dealii::TimerOutput::never,
+                              dealii::TimerOutput::wall_times);
+    const std::string          dir = output_parameters.directory + "/";
+    char                       line[400];
+
+    // 1. The packing.
+    dem::RveState state;
+    {
+      dealii::TimerOutput::Scope t(timer, "packing");
+      if (have_packing)
+        state = loaded_packing;
+      else
+      {
+        state = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
+        std::ostringstream log;
+        const auto         steps = dem::compact_isotropically(state,
+                                                      rve_parameters.packing,
+                                                      output_parameters.progress ? &log : nullptr);
+        pcout << log.str();
+        std::snprintf(line,
+                      sizeof(line),
+                      "Packing: %u grains compacted in %lu DEM steps\n",
+                      static_cast<unsigned int>(state.grains.size()),
+                      steps);
+        pcout << line;
+      }
+      if (!rve_parameters.save_packing_file.empty())
+        dem::save_state(state, dir + rve_parameters.save_packing_file);
+    }
+    // The test runs with the contact law of the parameter file (a packing is prepared frictional,
+    // the bonds are switched on for the test, as in the paper's Sec. 7).
+    state.time_step = 0;
+    dem::Rve rve(state);
+    rve.set_parameters(rve_parameters.contact);
+    const dem::IncrementControl control = rve_parameters.increment;
+    {
+      const dem::RveResult r = rve.result();
+      std::snprintf(line,
+                    sizeof(line),
+                    "Prepared RVE: porosity %.4f, mean stress %.4e Pa, coordination %.3f, DEM "
+                    "time step %.3e s\n",
+                    r.porosity,
+                    r.mean_stress,
+                    r.coordination,
+                    rve.time_step());
+      pcout << line;
+    }
+
+    std::ofstream csv(dir + "rve_test.csv");
+    csv << "stage,increment,S_c,eps_xx,eps_yy,eps_xy,eps_v,eps_d,sxx,syy,sxy,sigma_v,sigma_d,"
+           "porosity,coordination,bonds,formed,broken_tension,broken_shear,melted,unbalanced,"
+           "dem_steps\n";
+    auto write_row = [&](const char *stage, const unsigned int increment, const dem::RveResult &r)
+    {
+      const dem::Mat2 e = small_strain(rve);
+      std::snprintf(
+          line,
+          sizeof(line),
+          "%s,%u,%.6g,%.8e,%.8e,%.8e,%.8e,%.8e,%.8e,%.8e,%.8e,%.8e,%.8e,%.6f,%.4f,%u,%llu,"
+          "%llu,%llu,%llu,%.4e,%llu\n",
+          stage,
+          increment,
+          rve.state().ice_saturation,
+          e.xx,
+          e.yy,
+          e.xy,
+          dem::volumetric_strain(e),
+          dem::deviatoric_strain(e),
+          r.stress.xx,
+          r.stress.yy,
+          r.stress.xy,
+          r.mean_stress,
+          r.deviatoric_stress,
+          r.porosity,
+          r.coordination,
+          r.n_bonds,
+          (unsigned long long)r.bonds.formed,
+          (unsigned long long)r.bonds.broken_tension,
+          (unsigned long long)r.bonds.broken_shear,
+          (unsigned long long)r.bonds.melted,
+          r.unbalanced_force,
+          (unsigned long long)r.n_steps);
+      csv << line;
+    };
+
+    // Servo control of the stress components xx (and yy) towards -p (tension positive): strain
+    // corrections from a secant stiffness of each component, started from the contact modulus
+    // (doc/dem.md: M is about 0.004 E_c / t) and updated from the response to each correction.
+    const double tolerance = 0.01 * lab.confining_pressure;
+    const double K_start =
+        0.005 * rve.contact_law().youngs_modulus / rve_parameters.contact.thickness;
+    double K[2] = {K_start, K_start};
+    auto   hold_pressure =
+        [&](dem::RveResult &r, const double S, const bool both, const unsigned int max_iterations)
+    {
+      unsigned int it = 0;
+      for (; it < max_iterations; ++it)
+      {
+        const double err[2] = {r.stress.xx + lab.confining_pressure,
+                               both ? r.stress.yy + lab.confining_pressure : 0.0};
+        if (std::abs(err[0]) < tolerance && std::abs(err[1]) < tolerance)
+          break;
+        double de[2];
+        for (int c = 0; c < 2; ++c)
+          de[c] = std::clamp(-0.7 * err[c] / K[c], -5e-3, 5e-3);
+        const double before[2] = {r.stress.xx, r.stress.yy};
+        r                      = rve.apply(dem::Mat2{de[0], 0, 0, de[1]}, S, control);
+        const double after[2]  = {r.stress.xx, r.stress.yy};
+        for (int c = 0; c < (both ? 2 : 1); ++c)
+          if (std::abs(de[c]) > 0)
+          {
+            const double secant = (after[c] - before[c]) / de[c];
+            if (secant > 0)
+              K[c] = std::clamp(secant, 1e-3 * K_start, 10 * K_start);
+          }
+      }
+      return it;
+    };
+
+    dem::RveResult r = rve.result();
+    write_row("prepared", 0, r);
+
+    // 2. Freezing at constant confining pressure.
+    if (lab.ice_saturation > 0)
+    {
+      dealii::TimerOutput::Scope t(timer, "freezing");
+      const unsigned int         n = lab.freezing_increments;
+      for (unsigned int k = 1; k <= n; ++k)
+      {
+        const double S = lab.ice_saturation * k / n;
+        r              = rve.apply(dem::Mat2{}, S, control);
+        hold_pressure(r, S, true, 50);
+        if (k % lab.output_every == 0 || k == n)
+          write_row("freezing", k, r);
+      }
+      const unsigned int extra = hold_pressure(r, lab.ice_saturation, true, 20 * n);
+      write_row("frozen", extra, r);
+      std::snprintf(line,
+                    sizeof(line),
+                    "Frozen to S_c = %.3f: eps_v %.4e, mean stress %.4e Pa, %u bonds\n",
+                    lab.ice_saturation,
+                    dem::volumetric_strain(small_strain(rve)),
+                    r.mean_stress,
+                    r.n_bonds);
+      pcout << line;
+    }
+    if (lab.snapshots)
+      dem::write_snapshot(rve.state(), rve.contact_law(), dir + "rve_before_loading");
+
+    // 3. Loading.
+    if (lab.test != RveLaboratoryParameters::Test::none)
+    {
+      dealii::TimerOutput::Scope t(timer, "loading");
+      const unsigned int         n  = std::ceil(lab.final_strain / lab.strain_increment - 1e-9);
+      const double               de = lab.strain_increment;
+      const dem::Mat2            e0 = small_strain(rve);
+      const dem::Mat2            s0 = r.stress;
+      std::vector<double>        ey, sy, sx;
+      double                     peak = r.deviatoric_stress, peak_strain = 0;
+      for (unsigned int k = 1; k <= n; ++k)
+      {
+        dem::Mat2 grad_u{0, 0, 0, -de};
+        if (lab.test == RveLaboratoryParameters::Test::isotropic)
+          grad_u.xx = -de;
+        r = rve.apply(grad_u, lab.ice_saturation, control);
+        if (lab.test == RveLaboratoryParameters::Test::biaxial)
+          hold_pressure(r, lab.ice_saturation, false, 50);
+        const dem::Mat2 e = small_strain(rve);
+        ey.push_back(e.yy - e0.yy);
+        sy.push_back(r.stress.yy - s0.yy);
+        sx.push_back(r.stress.xx - s0.xx);
+        if (r.deviatoric_stress > peak)
+        {
+          peak        = r.deviatoric_stress;
+          peak_strain = -(e.yy - e0.yy);
+        }
+        if (k % lab.output_every == 0 || k == n)
+          write_row("loading", k, r);
+        if (output_parameters.progress && k % std::max(1u, n / 10) == 0)
+        {
+          std::snprintf(line,
+                        sizeof(line),
+                        "  loading increment %u of %u: sigma_v %.4e Pa, "
+                        "sigma_d %.4e Pa, bonds %u\n",
+                        k,
+                        n,
+                        r.mean_stress,
+                        r.deviatoric_stress,
+                        r.n_bonds);
+          pcout << line;
+        }
+      }
+
+      std::ofstream summary(dir + "rve_summary.txt");
+      if (lab.test == RveLaboratoryParameters::Test::oedometer)
+        std::snprintf(line,
+                      sizeof(line),
+                      "Oedometer: constrained modulus M = %.4e Pa, lambda = %.4e Pa "
+                      "(least-squares slopes of sigma_yy and sigma_xx against eps_yy)\n",
+                      slope(ey, sy),
+                      slope(ey, sx));
+      else if (lab.test == RveLaboratoryParameters::Test::biaxial)
+        std::snprintf(line,
+                      sizeof(line),
+                      "Biaxial: peak deviatoric stress %.4e Pa at axial strain %.4e; bonds "
+                      "broken %llu in tension, %llu in shear; %u intact\n",
+                      peak,
+                      peak_strain,
+                      (unsigned long long)r.bonds.broken_tension,
+                      (unsigned long long)r.bonds.broken_shear,
+                      r.n_bonds);
+      else
+        std::snprintf(line,
+                      sizeof(line),
+                      "Isotropic: bulk modulus (d sigma_v / d eps_v) %.4e Pa\n",
+                      0.5 * (slope(ey, sy) + slope(ey, sx)) / 2);
+      pcout << line;
+      summary << line;
+      if (lab.snapshots)
+        dem::write_snapshot(rve.state(), rve.contact_law(), dir + "rve_after_loading");
+    }
+
+    const dem::Fabric f = dem::contact_fabric(rve.state());
+    std::snprintf(line,
+                  sizeof(line),
+                  "Final state: %u contacts, fabric anisotropy a = %.4f at theta_a = %.2f deg, "
+                  "%llu DEM steps\n",
+                  f.n_contacts,
+                  f.anisotropy,
+                  f.principal_direction * 180 / M_PI,
+                  (unsigned long long)rve.state().n_steps);
+    pcout << line;
+  }
+} // namespace frost
