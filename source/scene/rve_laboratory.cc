@@ -38,6 +38,14 @@ namespace frost
                       Integer(1),
                       "Increments over which S_c rises from 0 to its final value, at constant "
                       "confining pressure.");
+    prm.declare_entry(
+        "Freezing condition",
+        "constant pressure",
+        Selection("constant pressure|constant volume"),
+        "Freeze holding the confining pressure (the RVE heaves: with Eq. 45 a packing "
+        "keeping its solid fraction expands by eps_v = phi_0 S_c / (1 - phi_0 - "
+        "S_c), without bound as S_c approaches 1 - phi_0), or in a fixed cell (the "
+        "pressure rises; the loading then holds the frozen lateral stress).");
     prm.declare_entry("Confining pressure",
                       "1e5",
                       Double(0),
@@ -70,18 +78,19 @@ namespace frost
   RveLaboratoryParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("RVE laboratory");
-    const std::string t = prm.get("Test");
-    test                = t == "none"        ? Test::none
-                          : t == "oedometer" ? Test::oedometer
-                          : t == "biaxial"   ? Test::biaxial
-                                             : Test::isotropic;
-    ice_saturation      = prm.get_double("Ice saturation");
-    freezing_increments = prm.get_integer("Freezing increments");
-    confining_pressure  = prm.get_double("Confining pressure");
-    strain_increment    = prm.get_double("Strain increment");
-    final_strain        = prm.get_double("Final strain");
-    output_every        = prm.get_integer("Output every");
-    snapshots           = prm.get_bool("Snapshots");
+    const std::string t      = prm.get("Test");
+    test                     = t == "none"        ? Test::none
+                               : t == "oedometer" ? Test::oedometer
+                               : t == "biaxial"   ? Test::biaxial
+                                                  : Test::isotropic;
+    ice_saturation           = prm.get_double("Ice saturation");
+    freezing_increments      = prm.get_integer("Freezing increments");
+    confining_pressure       = prm.get_double("Confining pressure");
+    constant_volume_freezing = prm.get("Freezing condition") == "constant volume";
+    strain_increment         = prm.get_double("Strain increment");
+    final_strain             = prm.get_double("Final strain");
+    output_every             = prm.get_integer("Output every");
+    snapshots                = prm.get_bool("Snapshots");
     prm.leave_subsection();
     if (test != Test::none && !(strain_increment > 0))
       throw InputError("Entry 'RVE laboratory/Strain increment' must be positive for a loading "
@@ -95,6 +104,26 @@ namespace frost
     RveLaboratoryParameters::declare_parameters(prm);
     physics::DemRveParameters::declare_parameters(prm);
   }
+
+
+  namespace
+  {
+    /// Freezing at constant pressure heaves the RVE by phi_0 S_c / (1 - phi_0 - S_c) (Eq. 45 with
+    /// the solid fraction kept), which has no bound near S_c = 1 - phi_0.
+    void
+    check_freezing_target(const RveLaboratoryParameters &lab, const double phi_0)
+    {
+      if (lab.ice_saturation > 0 && !lab.constant_volume_freezing &&
+          lab.ice_saturation > 0.8 * (1 - phi_0))
+        throw InputError(
+            "Entry 'RVE laboratory/Ice saturation' = " + std::to_string(lab.ice_saturation) +
+            " cannot be reached at constant pressure: with Eq. 45 the RVE would heave "
+            "by phi_0 S_c / (1 - phi_0 - S_c), without bound near S_c = 1 - phi_0 = " +
+            std::to_string(1 - phi_0) +
+            ". Allowed: S_c <= 0.8 (1 - phi_0), or 'Freezing condition = constant "
+            "volume'.");
+    }
+  } // namespace
 
 
   RveLaboratory::RveLaboratory(dealii::ParameterHandler &prm, MPI_Comm comm)
@@ -114,6 +143,7 @@ namespace frost
       {
         throw InputError(std::string(e.what()) + " (entry 'DEM RVE/Packing/Packing file')");
       }
+      check_freezing_target(lab, loaded_packing.initial_porosity);
     }
   }
 
@@ -248,6 +278,7 @@ namespace frost
     // Servo control of the stress components xx (and yy) towards -p (tension positive): strain
     // corrections from a secant stiffness of each component, started from the contact modulus
     // (doc/dem.md: M is about 0.004 E_c / t) and updated from the response to each correction.
+    double confining = lab.confining_pressure; // the frozen state's, after constant-volume freezing
     const double tolerance = 0.01 * lab.confining_pressure;
     const double K_start =
         0.005 * rve.contact_law().youngs_modulus / rve_parameters.contact.thickness;
@@ -258,9 +289,9 @@ namespace frost
       unsigned int it = 0;
       for (; it < max_iterations; ++it)
       {
-        const double err[2] = {r.stress.xx + lab.confining_pressure,
-                               both ? r.stress.yy + lab.confining_pressure : 0.0};
-        if (std::abs(err[0]) < tolerance && std::abs(err[1]) < tolerance)
+        const double err[2] = {r.stress.xx + confining, both ? r.stress.yy + confining : 0.0};
+        if (std::abs(err[0]) < std::max(tolerance, 0.01 * confining) &&
+            std::abs(err[1]) < std::max(tolerance, 0.01 * confining))
           break;
         double de[2];
         for (int c = 0; c < 2; ++c)
@@ -281,6 +312,7 @@ namespace frost
 
     dem::RveResult r = rve.result();
     write_row("prepared", 0, r);
+    check_freezing_target(lab, rve.state().initial_porosity);
 
     // 2. Freezing at constant confining pressure.
     if (lab.ice_saturation > 0)
@@ -291,19 +323,24 @@ namespace frost
       {
         const double S = lab.ice_saturation * k / n;
         r              = rve.apply(dem::Mat2{}, S, control);
-        hold_pressure(r, S, true, 50);
+        if (!lab.constant_volume_freezing)
+          hold_pressure(r, S, true, 50);
         if (k % lab.output_every == 0 || k == n)
           write_row("freezing", k, r);
       }
-      const unsigned int extra = hold_pressure(r, lab.ice_saturation, true, 20 * n);
-      write_row("frozen", extra, r);
+      if (lab.constant_volume_freezing)
+        confining = -r.stress.xx; // the lateral stress of the frozen state is held from now on
+      else
+        write_row("frozen", hold_pressure(r, lab.ice_saturation, true, 20 * n), r);
       std::snprintf(line,
                     sizeof(line),
-                    "Frozen to S_c = %.3f: eps_v %.4e, mean stress %.4e Pa, %u bonds\n",
+                    "Frozen to S_c = %.3f: eps_v %.4e, mean stress %.4e Pa, %u bonds; lateral "
+                    "stress held during loading %.4e Pa\n",
                     lab.ice_saturation,
                     dem::volumetric_strain(small_strain(rve)),
                     r.mean_stress,
-                    r.n_bonds);
+                    r.n_bonds,
+                    -confining);
       pcout << line;
     }
     if (lab.snapshots)
@@ -317,7 +354,7 @@ namespace frost
       const double               de = lab.strain_increment;
       const dem::Mat2            e0 = small_strain(rve);
       const dem::Mat2            s0 = r.stress;
-      std::vector<double>        ey, sy, sx;
+      std::vector<double>        ey{0.0}, sy{0.0}, sx{0.0}; // the loading curve from its origin
       double                     peak = r.deviatoric_stress, peak_strain = 0;
       for (unsigned int k = 1; k <= n; ++k)
       {

@@ -5,6 +5,7 @@
 #include <frost_test_paths.h>
 #include <frost_tests.h>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace
@@ -60,6 +61,44 @@ main()
                  frost + " " +
                      write_file("b8.prm", "subsection Grid\n  set Upper corner = 1, -1\nend\n"));
   expect_refused("invalid --print-parameters format", frost + " --print-parameters html");
+  expect_refused("unknown scene", frost + " " + write_file("b11.prm", "set Scene = lab\n"));
+
+  // RVE packing files: missing, corrupted, and a freezing target the packing cannot reach.
+  const std::string lab = "set Scene = rve laboratory\n";
+  expect_refused("missing packing file",
+                 frost + " " +
+                     write_file("b12.prm",
+                                lab + "subsection DEM RVE\n  subsection Packing\n    set Packing "
+                                      "file = no_such.state\n  end\nend\n"));
+  {
+    std::filesystem::remove_all("packing_dir");
+    std::ofstream("prepare.prm")
+        << lab
+        << "subsection RVE laboratory\n  set Test = none\n  set Snapshots = false\nend\n"
+           "subsection DEM RVE\n  subsection Packing\n    set Number of grains = 30\n    set Save "
+           "packing to = packing.state\n  end\nend\nsubsection Output\n  set Directory = "
+           "packing_dir\n  set Progress = false\n  set Timer summary = false\nend\n";
+    const auto made = frost_tests::run_command(frost + " prepare.prm");
+    frost_tests::check(made.status == 0, "a packing file is prepared");
+    std::string bytes;
+    {
+      std::ifstream in("packing_dir/packing.state", std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    bytes[bytes.size() / 3] ^= 0x40;
+    std::ofstream("corrupted.state", std::ios::binary) << bytes;
+  }
+  expect_refused("corrupted packing file",
+                 frost + " " +
+                     write_file("b13.prm",
+                                lab + "subsection DEM RVE\n  subsection Packing\n    set Packing "
+                                      "file = corrupted.state\n  end\nend\n"));
+  expect_refused("freezing target beyond the packing's pore space",
+                 frost + " " +
+                     write_file("b14.prm",
+                                lab + "subsection RVE laboratory\n  set Ice saturation = 0.9\nend\n"
+                                      "subsection DEM RVE\n  subsection Packing\n    set Packing "
+                                      "file = packing_dir/packing.state\n  end\nend\n"));
 
   // A bad file under two MPI ranks: the message appears exactly once.
   {

@@ -28,14 +28,15 @@ namespace frost
       biaxial,
       isotropic
     };
-    Test         test                = Test::oedometer;
-    double       ice_saturation      = 0;
-    unsigned int freezing_increments = 100;
-    double       confining_pressure  = 1e5;
-    double       strain_increment    = 1e-5;
-    double       final_strain        = 1e-3;
-    unsigned int output_every        = 10;
-    bool         snapshots           = true;
+    Test         test                     = Test::oedometer;
+    double       ice_saturation           = 0;
+    unsigned int freezing_increments      = 100;
+    double       confining_pressure       = 1e5;
+    bool         constant_volume_freezing = false;
+    double       strain_increment         = 1e-5;
+    double       final_strain             = 1e-3;
+    unsigned int output_every             = 10;
+    bool         snapshots                = true;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
