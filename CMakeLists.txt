@@ -45,6 +45,14 @@ add_library(frost-dem SHARED ${FROST_DEM_SOURCES})
 target_include_directories(frost-dem PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(frost-dem PRIVATE -Wall -Wextra -Wpedantic
   $<$<CONFIG:Release>:-O3 -fno-math-errno>)
+# Tuning frost-dem for the building machine's processor (AVX, FMA) is off by default, so that a
+# build runs on any x86-64 machine; doc/dem.md gives the measured gain. It also lets the compiler
+# fuse multiply-adds, which changes results in the last bits: the test outputs are those of the
+# default build.
+option(FROST_NATIVE "Compile frost-dem with -march=native" OFF)
+if(FROST_NATIVE)
+  target_compile_options(frost-dem PRIVATE -march=native)
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(frost-dem PUBLIC Threads::Threads)
 

@@ -5,7 +5,8 @@
 // 1. One prepared RVE under a small constant strain rate on one thread: grain-steps per second
 //    (grains x DEM steps / wall second).
 // 2. n_rves independent RVEs on 1 and on all hardware threads: scaling.
-// 3. The fixed cost of one RVE call (apply with one DEM step) on a tiny RVE.
+// 3. The same RVE with one DEM step per call, and the fixed cost of one RVE call (apply with one
+// DEM step) on a tiny RVE.
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
 
@@ -67,6 +68,18 @@ main(int argc, char **argv)
                 s,
                 n_grains * double(steps) / s,
                 r.n_contacts,
+                1e6 * s / steps);
+  }
+
+  {
+    // One DEM step per call, as the paper couples (PAPER_NOTES): the call overhead shows here.
+    Rve rve(prepared);
+    t0 = Clock::now();
+    for (unsigned long k = 0; k < steps; ++k)
+      rve.apply(Mat2{0, 0, 0, -1e-8}, 0.0, {1, 0});
+    const double s = seconds_since(t0);
+    std::printf("1 RVE, 1 thread, one DEM step per call: %.3e grain-steps/s (%.2f us per call)\n",
+                n_grains * double(steps) / s,
                 1e6 * s / steps);
   }
 

@@ -34,10 +34,11 @@ namespace frost
       double *__restrict fx = g.fx.data(), *__restrict fy = g.fy.data();
       double *__restrict tq = g.torque.data();
 
-      const Mat2   H = state.cell;
-      const double E = law.youngs_modulus, kt_ratio = law.stiffness_ratio, mu = law.friction;
-      const double Cn = law.normal_strength, Ct = law.shear_strength;
-      double       s_xx = 0, s_xy = 0, s_yx = 0, s_yy = 0, sum_f = 0;
+      const Mat2    H = state.cell;
+      const double  E = law.youngs_modulus, kt_ratio = law.stiffness_ratio, mu = law.friction;
+      const double  Cn = law.normal_strength, Ct = law.shear_strength;
+      double        s_xx = 0, s_xy = 0, s_yx = 0, s_yy = 0, sum_f = 0, max_overlap = 0;
+      std::uint32_t n_contacts = 0, n_bonds = 0;
 
       for (Pair &p : state.pairs)
       {
@@ -94,6 +95,9 @@ namespace frost
           ft               = std::clamp(ft, -cap, cap);
         }
         p.ft = ft;
+        ++n_contacts;
+        n_bonds += (p.flags & pair_bonded) ? 1 : 0;
+        max_overlap = std::max(max_overlap, overlap / r_harm);
 
         // Force on j (on i the opposite), torques about the grain centres.
         const double Fx = fn * nx + ft * tx, Fy = fn * ny + ft * ty;
@@ -113,6 +117,9 @@ namespace frost
       }
       state.stress            = {s_xx, s_xy, s_yx, s_yy};
       state.sum_contact_force = sum_f;
+      state.max_overlap       = max_overlap;
+      state.n_contacts        = n_contacts;
+      state.n_bonds           = n_bonds;
     }
   } // namespace dem
 } // namespace frost

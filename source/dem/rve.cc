@@ -36,6 +36,8 @@ namespace frost
       if (s.time_step <= 0)
         s.time_step = stable_time_step(s);
       law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+      for (std::size_t k = 0; k < s.grains.size(); ++k)
+        grain_area += M_PI * s.grains.r0[k] * s.grains.r0[k];
       // A state that carries its Verlet list (a loaded state file) keeps it, so that it continues
       // bitwise as the RVE it was saved from.
       if (s.list_sx.size() != s.grains.size())
@@ -95,11 +97,13 @@ namespace frost
       const double *__restrict fx = g.fx.data(), *__restrict fy = g.fy.data();
       const double *__restrict tq = g.torque.data();
       const double *__restrict im = g.inv_mass.data(), *__restrict ii = g.inv_inertia.data();
+      double net = 0; // sum of |net force|, for the unbalanced-force ratio
       for (std::size_t k = 0; k < n; ++k)
       {
         const double v2 = vx[k] * vx[k] + vy[k] * vy[k];
         const double f2 = fx[k] * fx[k] + fy[k] * fy[k];
         const double c  = v2 > 0 ? alpha * std::sqrt(f2 / v2) : 0.0;
+        net += std::sqrt(f2);
         const double ax = fx[k] - c * vx[k];
         const double ay = fy[k] - c * vy[k];
         const double at = tq[k] - alpha * std::abs(tq[k]) * ((om[k] > 0) - (om[k] < 0));
@@ -108,6 +112,7 @@ namespace frost
         om[k] += dt * ii[k] * at;
         rot[k] += dt * om[k];
       }
+      s.sum_net_force = net;
 
       // Cell: F^{k+1} = (I + L dt) F^k (Eq. 52); grains carried affinely plus their fluctuation.
       s.cell                = (Mat2::identity() + dt * L) * s.cell;
@@ -231,34 +236,18 @@ namespace frost
       res.stress.xy = res.stress.yx = sym;
       res.mean_stress               = mean_stress(res.stress);
       res.deviatoric_stress         = deviatoric_stress(res.stress);
-      for (const Pair &q : s.pairs)
-      {
-        const Vec2 d =
-            s.cell * Vec2{g.sx[q.j] - g.sx[q.i] + q.image_x, g.sy[q.j] - g.sy[q.i] + q.image_y};
-        const double R       = g.r[q.i] + g.r[q.j];
-        const bool   bonded  = q.flags & pair_bonded;
-        const double overlap = R - norm(d) + (bonded ? q.gap0 : 0.0);
-        if (bonded)
-          ++res.n_bonds;
-        if (bonded || overlap > 0)
-        {
-          ++res.n_contacts;
-          res.max_overlap = std::max(res.max_overlap, overlap * R / (2 * g.r[q.i] * g.r[q.j]));
-        }
-      }
-      res.coordination  = 2.0 * res.n_contacts / g.size();
-      double grain_area = 0, net = 0;
-      for (std::size_t k = 0; k < g.size(); ++k)
-      {
-        grain_area += M_PI * g.r0[k] * g.r0[k];
-        net += std::hypot(g.fx[k], g.fy[k]);
-      }
-      res.porosity         = 1.0 - grain_area / std::abs(s.cell.determinant());
-      res.unbalanced_force = res.n_contacts > 0 && s.sum_contact_force > 0
-                                 ? (net / g.size()) / (s.sum_contact_force / res.n_contacts)
-                                 : 0.0;
-      res.bonds            = s.bonds;
-      res.n_steps          = s.n_steps;
+      // The diagnostics of the last step, gathered in its force and integration loops.
+      res.n_contacts   = s.n_contacts;
+      res.n_bonds      = s.n_bonds;
+      res.max_overlap  = s.max_overlap;
+      res.coordination = 2.0 * res.n_contacts / g.size();
+      res.porosity     = 1.0 - grain_area / std::abs(s.cell.determinant());
+      res.unbalanced_force =
+          res.n_contacts > 0 && s.sum_contact_force > 0
+              ? (s.sum_net_force / g.size()) / (s.sum_contact_force / res.n_contacts)
+              : 0.0;
+      res.bonds   = s.bonds;
+      res.n_steps = s.n_steps;
       return res;
     }
   } // namespace dem

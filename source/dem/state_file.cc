@@ -149,6 +149,10 @@ namespace frost
         ar(state.list_skin);
         ar(state.stress);
         ar(state.sum_contact_force);
+        ar(state.sum_net_force);
+        ar(state.max_overlap);
+        ar(state.n_contacts);
+        ar(state.n_bonds);
       }
     } // namespace
 

@@ -116,11 +116,13 @@ main()
     st.initial_porosity = 0.0;
     Rve rve(st);
     rve.set_ice_saturation(0.5);
+    rve.step(Mat2{}); // result() reports the diagnostics of the last DEM step
     RveResult res = rve.result();
     frost_tests::check(res.n_bonds == 1 && res.bonds.formed == 1,
                        "freezing: the pair within the gap tolerance bonds, the other does not");
     frost_tests::check(res.max_overlap < 1e-12, "a bond forms free of force");
     rve.set_ice_saturation(0.0);
+    rve.step(Mat2{});
     res = rve.result();
     frost_tests::check(res.n_bonds == 0 && res.bonds.melted == 1, "thawing: the bond melts");
   }

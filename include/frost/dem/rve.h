@@ -55,7 +55,8 @@ namespace frost
       void
       step(const Mat2 &L);
 
-      /// Diagnostics of the current state.
+      /// Stress and diagnostics of the last DEM step (gathered in its loops: the call costs
+      /// nothing per grain or contact); porosity and bond counters are those of now.
       RveResult
       result() const;
 
@@ -110,6 +111,7 @@ namespace frost
       RveState       s;
       NeighborSearch search;
       ContactLaw     law;
+      double         grain_area = 0; ///< sum of pi r_0^2 (the dry grains do not change)
     };
   } // namespace dem
 } // namespace frost

@@ -83,6 +83,10 @@ namespace frost
       double              list_skin = 0;    ///< skin of the current list (m)
       Mat2                stress;           ///< Love-Weber stress of the last step (Pa), tension +
       double              sum_contact_force = 0; ///< sum of |f| over contacts of the last step
+      double              sum_net_force     = 0; ///< sum of |net force| over grains, last step
+      double              max_overlap       = 0; ///< largest overlap / harmonic radius, last step
+      std::uint32_t       n_contacts        = 0; ///< pairs that carried force in the last step
+      std::uint32_t       n_bonds           = 0; ///< intact bonds after the last step
     };
   } // namespace dem
 } // namespace frost
