@@ -1,0 +1,50 @@
+#include <frost/physics/effective_stress_model.h>
+
+#include <deal.II/base/exceptions.h>
+
+namespace frost
+{
+  namespace physics
+  {
+    template <int dim>
+    LinearThermoElastic<dim>::LinearThermoElastic(const double lambda,
+                                                  const double shear_modulus,
+                                                  const double beta_s)
+        : lambda(lambda)
+        , G(shear_modulus)
+        , beta_s(beta_s)
+    {
+      AssertThrow(shear_modulus > 0 && lambda + 2 * shear_modulus > 0,
+                  dealii::ExcMessage("Linear thermo-elastic model: need G > 0 and "
+                                     "lambda + 2 G > 0."));
+    }
+
+
+    template <int dim>
+    void
+    LinearThermoElastic<dim>::update_stresses(
+        const std::vector<unsigned long long>        &ids,
+        const std::vector<StressIncrement<dim>>      &increments,
+        std::vector<dealii::SymmetricTensor<2, dim>> &stresses)
+    {
+      AssertDimension(ids.size(), increments.size());
+      AssertDimension(ids.size(), stresses.size());
+      const double thermal = beta_s * (3 * lambda + 2 * G);
+      for (std::size_t k = 0; k < increments.size(); ++k)
+      {
+        const dealii::Tensor<2, dim>   &L       = increments[k].velocity_gradient_increment;
+        const auto                      de      = dealii::symmetrize(L);
+        const dealii::Tensor<2, dim>    W       = 0.5 * (L - dealii::transpose(L));
+        const dealii::Tensor<2, dim>    s       = stresses[k];
+        const dealii::Tensor<2, dim>    jaumann = W * s - s * W;
+        dealii::SymmetricTensor<2, dim> ds =
+            lambda * dealii::trace(de) * dealii::unit_symmetric_tensor<dim>() + 2 * G * de -
+            thermal * increments[k].temperature_increment * dealii::unit_symmetric_tensor<dim>();
+        stresses[k] += ds + dealii::symmetrize(jaumann);
+      }
+    }
+
+    template class LinearThermoElastic<2>;
+    template class LinearThermoElastic<3>;
+  } // namespace physics
+} // namespace frost
