@@ -80,6 +80,7 @@ namespace frost
           {
             p.flags = (p.flags & ~pair_bonded) | pair_broken;
             ++events.broken_shear;
+            fn = kn * (R - dist); // frictional from now on: the bond's stretch no longer counts
             if (fn <= 0)
             {
               p.ft = 0;

@@ -20,8 +20,17 @@ namespace frost
       {
         r_max = std::max(r_max, g.r[k]);
         r_min = std::min(r_min, g.r[k]);
-        g.sx[k] -= std::floor(g.sx[k]);
-        g.sy[k] -= std::floor(g.sy[k]);
+      }
+      // Wrap into [0, 1); remember by how many cells, to shift the images of kept pairs.
+      wrap_x.resize(n);
+      wrap_y.resize(n);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        const double fx = std::floor(g.sx[k]), fy = std::floor(g.sy[k]);
+        wrap_x[k] = static_cast<int>(fx);
+        wrap_y[k] = static_cast<int>(fy);
+        g.sx[k] -= fx;
+        g.sy[k] -= fy;
       }
       const double skin  = state.parameters.verlet_skin * r_min;
       const double range = 2 * r_max + skin;
@@ -110,20 +119,36 @@ namespace frost
                                   }),
                       new_pairs.end());
 
-      // Carry the contact state over; the images changed where a grain was wrapped, so pairs are
-      // matched by (i, j) only (the cell is wider than twice the range: one image per pair).
-      std::size_t o = 0;
-      for (Pair &p : new_pairs)
+      // Carry the contact state over, matching pairs by (i, j) (the cell is wider than twice the
+      // range: one image per pair). A pair with a bond, or with a broken bond that may not re-form
+      // before the ice melts, is kept even beyond the range, its image shifted by the wrap.
+      kept.clear();
+      std::size_t q = 0;
+      for (const Pair &old : state.pairs)
       {
-        while (o < state.pairs.size() &&
-               (state.pairs[o].i < p.i || (state.pairs[o].i == p.i && state.pairs[o].j < p.j)))
-          ++o;
-        if (o < state.pairs.size() && state.pairs[o].i == p.i && state.pairs[o].j == p.j)
+        while (q < new_pairs.size() &&
+               (new_pairs[q].i < old.i || (new_pairs[q].i == old.i && new_pairs[q].j < old.j)))
+          ++q;
+        if (q < new_pairs.size() && new_pairs[q].i == old.i && new_pairs[q].j == old.j)
         {
-          p.ft    = state.pairs[o].ft;
-          p.gap0  = state.pairs[o].gap0;
-          p.flags = state.pairs[o].flags;
+          new_pairs[q].ft    = old.ft;
+          new_pairs[q].gap0  = old.gap0;
+          new_pairs[q].flags = old.flags;
         }
+        else if (old.flags != 0)
+        {
+          Pair p = old;
+          p.image_x += wrap_x[p.j] - wrap_x[p.i];
+          p.image_y += wrap_y[p.j] - wrap_y[p.i];
+          kept.push_back(p);
+        }
+      }
+      if (!kept.empty())
+      {
+        new_pairs.insert(new_pairs.end(), kept.begin(), kept.end());
+        std::sort(new_pairs.begin(),
+                  new_pairs.end(),
+                  [](const Pair &a, const Pair &b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
       }
       state.pairs.swap(new_pairs);
 
@@ -137,7 +162,7 @@ namespace frost
 
 
     bool
-    NeighborSearch::needs_rebuild(const RveState &state)
+    NeighborSearch::needs_rebuild(const RveState &state, const double reserve)
     {
       const Grains &g = state.grains;
       const Mat2   &H = state.cell;
@@ -155,7 +180,7 @@ namespace frost
       // the two fluctuating displacements; radii grow by at most 2 max_dr.
       const double affine = spectral_norm(H * state.list_cell.inverse() - Mat2::identity()) *
                             (2 * r_max + state.list_skin);
-      return 2 * std::sqrt(max_d2) + affine + 2 * max_dr > state.list_skin;
+      return 2 * std::sqrt(max_d2) + affine + 2 * max_dr > state.list_skin - reserve;
     }
   } // namespace dem
 } // namespace frost

@@ -34,7 +34,7 @@ namespace frost
       if (s.grains.size() < 2)
         throw std::runtime_error("an RVE needs at least two grains");
       if (s.time_step <= 0)
-        s.time_step = stable_time_step(s);
+        update_time_step();
       law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
       for (std::size_t k = 0; k < s.grains.size(); ++k)
         grain_area += M_PI * s.grains.r0[k] * s.grains.r0[k];
@@ -55,12 +55,26 @@ namespace frost
         max_inv_m = std::max(max_inv_m, g.inv_mass[k]);
         r_max     = std::max(r_max, g.r[k]);
       }
+      // The stiffest contact: the frozen modulus at the largest current radius. apply()
+      // recomputes the step when ice has grown the grains beyond that radius.
       const auto  &b     = state.parameters.bond_law;
       const double E_max = b.E_c0 + std::max(b.dE_c_max, 0.0);
-      // Ice grows the radii by at most sqrt(1 / (1 - phi_0)) (Eq. 45 with S_c = 1).
-      const double r_frozen = r_max / std::sqrt(std::max(1.0 - state.initial_porosity, 0.5));
-      const double k_max    = E_max * r_frozen;
-      return state.parameters.time_step_safety * std::sqrt(1.0 / (max_inv_m * k_max));
+      return state.parameters.time_step_safety * std::sqrt(1.0 / (max_inv_m * E_max * r_max));
+    }
+
+
+    double
+    Rve::largest_radius() const
+    {
+      return *std::max_element(s.grains.r.begin(), s.grains.r.end());
+    }
+
+
+    void
+    Rve::update_time_step()
+    {
+      s.time_step        = stable_time_step(s);
+      s.time_step_radius = largest_radius();
     }
 
 
@@ -68,8 +82,17 @@ namespace frost
     Rve::set_parameters(const ContactParameters &parameters)
     {
       s.parameters = parameters;
-      s.time_step  = stable_time_step(s);
-      law          = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+      // Masses follow the density and the out-of-plane thickness (the same expression as a
+      // generated packing's).
+      Grains &g = s.grains;
+      for (std::size_t k = 0; k < g.size(); ++k)
+      {
+        const double m = parameters.grain_density * M_PI * g.r0[k] * g.r0[k] * parameters.thickness;
+        g.inv_mass[k]  = 1.0 / m;
+        g.inv_inertia[k] = 1.0 / (0.5 * m * g.r0[k] * g.r0[k]);
+      }
+      update_time_step();
+      law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
     }
 
 
@@ -86,7 +109,9 @@ namespace frost
       std::fill(g.fx.begin(), g.fx.end(), 0.0);
       std::fill(g.fy.begin(), g.fy.end(), 0.0);
       std::fill(g.torque.begin(), g.torque.end(), 0.0);
-      compute_contact_forces(s, law, L, dt, s.bonds);
+      // The relative motion of this step's forces is the one that brought the grains here: their
+      // fluctuating velocities and the previous step's homogeneous flow.
+      compute_contact_forces(s, law, s.previous_velocity_gradient, dt, s.bonds);
 
       // Leapfrog with local non-viscous damping of the fluctuating motion, in the objective vector
       // form F - alpha |F| v / |v| (the per-component form of Cundall would depend on the frame,
@@ -115,8 +140,9 @@ namespace frost
       s.sum_net_force = net;
 
       // Cell: F^{k+1} = (I + L dt) F^k (Eq. 52); grains carried affinely plus their fluctuation.
-      s.cell                = (Mat2::identity() + dt * L) * s.cell;
-      const Mat2 H_inv      = s.cell.inverse();
+      s.cell                       = (Mat2::identity() + dt * L) * s.cell;
+      s.previous_velocity_gradient = L;
+      const Mat2 H_inv             = s.cell.inverse();
       double *__restrict sx = g.sx.data(), *__restrict sy = g.sy.data();
       for (std::size_t k = 0; k < n; ++k)
       {
@@ -154,6 +180,9 @@ namespace frost
       }
       if (S_c < p.formation_saturation)
         return;
+      // Every pair within the bond gap tolerance must be in the list.
+      if (NeighborSearch::needs_rebuild(s, p.bond_gap_tolerance * largest_radius()))
+        search.rebuild(s);
       const Grains &g = s.grains;
       for (Pair &q : s.pairs)
       {
@@ -192,8 +221,10 @@ namespace frost
       const double       S_old = s.ice_saturation;
       const double       S_new = std::clamp(S_c_new, 0.0, 1.0);
       const unsigned int n     = std::max(1u, control.steps);
-      const Mat2         L     = (1.0 / (n * s.time_step)) * grad_u;
-      const bool         ice   = S_old > 0 || S_new > 0;
+      if (largest_radius() > s.time_step_radius)
+        update_time_step(); // ice has grown the grains: the contacts are stiffer
+      const Mat2 L   = (1.0 / (n * s.time_step)) * grad_u;
+      const bool ice = S_old > 0 || S_new > 0;
 
       if (S_new <= s.parameters.melting_saturation && S_old > s.parameters.melting_saturation)
         form_or_melt_bonds(S_new);
@@ -201,7 +232,7 @@ namespace frost
       {
         if (ice)
         {
-          s.ice_saturation = S_old + (S_new - S_old) * (k + 1.0) / n;
+          s.ice_saturation = k + 1 == n ? S_new : S_old + (S_new - S_old) * (k + 1.0) / n;
           law              = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
           update_radii(s.ice_saturation);
         }

@@ -43,7 +43,8 @@ namespace frost
         {
           std::uint64_t n = v.size();
           (*this)(n);
-          bytes.append(reinterpret_cast<const char *>(v.data()), n * sizeof(T));
+          if (n > 0)
+            bytes.append(reinterpret_cast<const char *>(v.data()), n * sizeof(T));
         }
         std::string bytes;
       };
@@ -76,7 +77,8 @@ namespace frost
           if (n > (end - pos) / sizeof(T))
             fail("truncated");
           v.resize(n);
-          std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
+          if (n > 0)
+            std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
           pos += n * sizeof(T);
         }
         void
@@ -139,6 +141,8 @@ namespace frost
         ar(state.initial_porosity);
         ar(state.ice_saturation);
         ar(state.time_step);
+        ar(state.time_step_radius);
+        ar(state.previous_velocity_gradient);
         ar(state.n_steps);
         ar(state.bonds);
         ar(state.pairs);
@@ -184,12 +188,12 @@ namespace frost
       r.pos = sizeof(magic);
       std::uint32_t version, tag;
       r(version);
-      if (version != state_file_version)
-        r.fail("it has format version " + std::to_string(version) + "; this Frost reads version " +
-               std::to_string(state_file_version));
       r(tag);
       if (tag != endian_tag)
         r.fail("it was written on a machine of other byte order");
+      if (version != state_file_version)
+        r.fail("it has format version " + std::to_string(version) + "; this Frost reads version " +
+               std::to_string(state_file_version));
 
       r.end = bytes.size() - sizeof(std::uint64_t);
       std::uint64_t stored;
@@ -215,12 +219,16 @@ namespace frost
                             &state.grains.inv_inertia,
                             &state.grains.fx,
                             &state.grains.fy,
-                            &state.grains.torque,
-                            &state.list_sx,
-                            &state.list_sy,
-                            &state.list_r})
+                            &state.grains.torque})
         if (v->size() != n)
           r.fail("inconsistent array length");
+      // A state may come without a Verlet list (a generated packing): then it has no pairs either.
+      const bool has_list = !state.list_sx.empty();
+      for (const auto *v : {&state.list_sx, &state.list_sy, &state.list_r})
+        if (v->size() != (has_list ? n : 0))
+          r.fail("inconsistent array length");
+      if (!has_list && !state.pairs.empty())
+        r.fail("contacts without a neighbour list");
       for (const Pair &p : state.pairs)
         if (p.i >= n || p.j >= n)
           r.fail("a contact refers to a grain that does not exist");

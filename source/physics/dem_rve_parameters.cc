@@ -199,6 +199,8 @@ namespace frost
                          "radius' (have " +
                          std::to_string(packing.r_min) + " and " + std::to_string(packing.r_max) +
                          ").");
+      if (!(packing.target_pressure > 0))
+        throw InputError("Entry 'DEM RVE/Packing/Target pressure' must be positive (Pa).");
       if (contact.melting_saturation >= contact.formation_saturation)
         throw InputError("Subsection 'DEM RVE/Contact': 'Bond melting saturation' must be below "
                          "'Bond formation saturation'.");

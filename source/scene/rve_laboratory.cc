@@ -92,6 +92,11 @@ namespace frost
     output_every             = prm.get_integer("Output every");
     snapshots                = prm.get_bool("Snapshots");
     prm.leave_subsection();
+    if (!(confining_pressure > 0))
+      throw InputError("Entry 'RVE laboratory/Confining pressure' must be positive (Pa).");
+    if (test != Test::none && strain_increment > 0 && final_strain / strain_increment > 1e7)
+      throw InputError("Entries 'RVE laboratory/Final strain' and 'Strain increment': more than "
+                       "1e7 increments; choose a larger increment.");
     if (test != Test::none && !(strain_increment > 0))
       throw InputError("Entry 'RVE laboratory/Strain increment' must be positive for a loading "
                        "test.");
@@ -144,6 +149,19 @@ namespace frost
         throw InputError(std::string(e.what()) + " (entry 'DEM RVE/Packing/Packing file')");
       }
       check_freezing_target(lab, loaded_packing.initial_porosity);
+      // Stresses of a prepared packing hold for its own thickness and grain density only.
+      const auto &saved = loaded_packing.parameters;
+      if (saved.thickness != rve_parameters.contact.thickness ||
+          saved.grain_density != rve_parameters.contact.grain_density)
+        throw InputError("The packing '" + rve_parameters.packing_file +
+                         "' was prepared with "
+                         "'Thickness' = " +
+                         std::to_string(saved.thickness) +
+                         " and 'Grain density' = " + std::to_string(saved.grain_density) +
+                         "; subsection 'DEM RVE/Contact' asks for " +
+                         std::to_string(rve_parameters.contact.thickness) + " and " +
+                         std::to_string(rve_parameters.contact.grain_density) +
+                         ". Use the same values, or prepare a new packing.");
     }
   }
 

@@ -126,5 +126,37 @@ main()
     res = rve.result();
     frost_tests::check(res.n_bonds == 0 && res.bonds.melted == 1, "thawing: the bond melts");
   }
+  // A bond broken in tension stays broken while the ice persists, even when its grains leave the
+  // neighbour list and come back into contact: a periodic chain of four touching grains is frozen,
+  // its cell stretched by 30% at once (every bond breaks, the gaps of 3 mm exceed the 2 mm Verlet
+  // skin), then closed to 99% of its length.
+  {
+    const double r      = 5e-3;
+    RveState     st     = dem_test::make_state(Mat2{8 * r, 0, 0, 0.05},
+                                       {{r, 0.025}, {3 * r, 0.025}, {5 * r, 0.025}, {7 * r, 0.025}},
+                                       {r, r, r, r},
+                                       p);
+    st.initial_porosity = 0.0;
+    Rve frozen(st);
+    frozen.set_ice_saturation(0.5);
+    frost_tests::check(frozen.result().bonds.formed == 4, "the touching chain bonds on freezing");
+
+    RveState open = frozen.state();
+    open.cell.xx *= 1.3;
+    Rve stretched(open);
+    for (int k = 0; k < 10; ++k)
+      stretched.step(Mat2{});
+    frost_tests::check(stretched.result().bonds.broken_tension == 4 &&
+                           stretched.result().n_contacts == 0,
+                       "stretched by 30%: all four bonds break in tension");
+
+    RveState shut = stretched.state();
+    shut.cell.xx  = 0.99 * 8 * r;
+    Rve             closed(shut);
+    const RveResult res = closed.apply(Mat2{}, 0.5, {10, 0});
+    frost_tests::check(res.n_contacts == 4, "closed again: the four grains touch");
+    frost_tests::check(res.bonds.formed == 4 && res.n_bonds == 0,
+                       "a broken bond does not re-form before the ice melts");
+  }
   return frost_tests::finish();
 }

@@ -63,5 +63,15 @@ main()
     std::cout << e.what() << std::endl;
     frost_tests::check(true, "a missing file is refused");
   }
+  // A generated packing carries no neighbour list; it round-trips as well.
+  {
+    frost::dem::PackingParameters pk;
+    pk.n_grains              = 20;
+    const RveState generated = generate_random_packing(pk, ContactParameters{});
+    frost_tests::check(
+        serialize_state(deserialize_state(serialize_state(generated), "generated")) ==
+            serialize_state(generated),
+        "a state without a neighbour list round-trips");
+  }
   return frost_tests::finish();
 }

@@ -33,7 +33,9 @@ namespace frost
      * (Eqs. 46-47, compression positive in the friction term). A bond broken in tension loses the
      * contact, one broken in shear becomes frictional.
      *
-     * @p velocity_gradient L adds the homogeneous relative velocity L d of the branch vector.
+     * @p velocity_gradient is the L that moved the cell over the last step: with the grains'
+     * fluctuating velocities it gives the relative motion that produced the current overlaps, and
+     * its part L d enters the tangential increment.
      */
     void
     compute_contact_forces(RveState         &state,

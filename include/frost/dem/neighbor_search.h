@@ -24,14 +24,17 @@ namespace frost
 
       /// Whether grains have moved (or grown, or the cell deformed) enough that a pair closer
       /// than contact could be missing from the list.
+      /// With @p reserve > 0: whether a pair closer than that gap could be missing.
       static bool
-      needs_rebuild(const RveState &state);
+      needs_rebuild(const RveState &state, double reserve = 0);
 
       /// Number of rebuilds since construction.
       unsigned long n_rebuilds = 0;
 
     private:
       std::vector<unsigned int> bin_start, bin_of, sorted, next;
+      std::vector<int>          wrap_x, wrap_y;
+      std::vector<Pair>         kept;
       std::vector<Pair>         new_pairs;
     };
   } // namespace dem

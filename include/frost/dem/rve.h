@@ -105,6 +105,10 @@ namespace frost
     private:
       void
       update_radii(double S_c);
+      double
+      largest_radius() const;
+      void
+      update_time_step();
       void
       form_or_melt_bonds(double S_c);
 

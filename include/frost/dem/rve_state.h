@@ -67,16 +67,18 @@ namespace frost
      */
     struct RveState
     {
-      ContactParameters   parameters;
-      Grains              grains;
-      Mat2                cell;                 ///< H: columns are the cell vectors (m)
-      Mat2                reference_cell;       ///< H_0 of the prepared packing
-      double              initial_porosity = 0; ///< phi_0 of Eq. 45
-      double              ice_saturation   = 0; ///< S_c
-      double              time_step        = 0; ///< DEM time step (s)
-      std::uint64_t       n_steps          = 0;
-      BondCounters        bonds;
-      std::vector<Pair>   pairs;            ///< Verlet list with contact state, sorted by (i, j)
+      ContactParameters parameters;
+      Grains            grains;
+      Mat2              cell;                 ///< H: columns are the cell vectors (m)
+      Mat2              reference_cell;       ///< H_0 of the prepared packing
+      double            initial_porosity = 0; ///< phi_0 of Eq. 45
+      double            ice_saturation   = 0; ///< S_c
+      double            time_step        = 0; ///< DEM time step (s)
+      double            time_step_radius = 0; ///< largest radius the time step was computed for
+      Mat2              previous_velocity_gradient; ///< L of the last step (moved the cell to now)
+      std::uint64_t     n_steps = 0;
+      BondCounters      bonds;
+      std::vector<Pair> pairs;              ///< Verlet list with contact state, sorted by (i, j)
       std::vector<double> list_sx, list_sy; ///< positions when the list was built
       std::vector<double> list_r;           ///< radii when the list was built
       Mat2                list_cell;        ///< H when the list was built
