@@ -33,7 +33,8 @@ namespace frost
       static constexpr unsigned int domain_half_length = effective_stress + n_sym; ///< GIMP, dim
 
       /// Total number of doubles per material point.
-      static constexpr unsigned int n_properties = domain_half_length + dim;
+      static constexpr unsigned int temperature_gradient = domain_half_length + dim; ///< APIC, dim
+      static constexpr unsigned int n_properties         = temperature_gradient + dim;
     };
   } // namespace mpm
 } // namespace frost

@@ -1,0 +1,105 @@
+#pragma once
+
+#include <frost/base/expression.h>
+#include <frost/mpm/background_grid.h>
+#include <frost/mpm/material_points.h>
+#include <frost/mpm/particle_to_grid.h>
+#include <frost/physics/material_parameters.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace frost
+{
+  namespace mpm
+  {
+    /**
+     * Subsection "Heat transfer": the thermal part of the scheme (Eq. 7, step 2 of the paper's
+     * Fig. 5) and its boundary conditions (Eqs. 10 and 13).
+     */
+    struct ThermalParameters
+    {
+      bool enabled = false;
+      /// How temperatures go from the grid back to the points: APIC (the points carry a
+      /// temperature gradient: no null-space noise, little smoothing) or FLIP blended with PIC.
+      enum class Transfer
+      {
+        apic,
+        flip
+      };
+      Transfer transfer            = Transfer::apic;
+      double   flip_fraction       = 1.0;
+      bool     allow_unstable_step = false;
+      /// (boundary id, expression of x, y, t) pairs.
+      std::vector<std::pair<unsigned int, std::string>> fixed_temperature, heat_flux;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      /// @p dim bounds the boundary ids (0 .. 2 dim - 1) and the expression variables.
+      void
+      parse_parameters(dealii::ParameterHandler &prm, unsigned int dim);
+    };
+
+
+    /**
+     * Explicit heat conduction on the background grid with the material points as quadrature
+     * points (Eq. 7 without convection; paper Eq. 14):
+     * - nodal heat capacity C_I = sum_p N_I(x_p) V_p C_p, with the apparent capacity
+     *   C_p = C_m + rho_c L_f phi dS_l/dT that carries the latent heat, and nodal temperature
+     *   T_I = sum_p N_I V_p C_p T_p / C_I;
+     * - nodal heat flow F_I = -sum_p V_p kappa_p grad N_I . grad T(x_p) plus the boundary flux;
+     * - T_I += dt F_I / C_I, fixed temperatures imposed on their boundary nodes;
+     * - back to the points by FLIP (increments) blended with PIC (values), then S_l = SFCC(T).
+     * With FLIP the points' heat content changes exactly by the heat that crosses the boundary.
+     * Cells must be axis-parallel boxes (the gradients use the cell extents).
+     */
+    template <int dim>
+    class HeatTransfer
+    {
+    public:
+      HeatTransfer(const BackgroundGrid<dim>         &grid,
+                   const physics::MaterialParameters &material,
+                   const ThermalParameters           &parameters);
+
+      /// Advances the points' temperature from @p time to @p time + @p dt.
+      void
+      step(MaterialPoints<dim> &points, double time, double dt);
+
+      /// dt <= h_min^2 (C / kappa)_min / (2 dim), over frozen and unfrozen states (PAPER_NOTES on
+      /// Eq. 20: the explicit heat step is the binding one, not the scale the paper prints).
+      double
+      critical_time_step() const;
+
+      /// sum_p V_p C_m(T_p) T_p (J; per unit depth in 2D): the heat content without latent heat.
+      double
+      heat_content(const MaterialPoints<dim> &points) const;
+
+      /// Nodal temperature of the last step (for output).
+      const NodalVector &
+      nodal_temperature() const
+      {
+        return temperature;
+      }
+
+    private:
+      /// Sets the fixed temperatures of @p time on the owned boundary nodes that carry material.
+      void
+      impose_fixed_temperatures(NodalVector &T, double time, NodalVector *marker = nullptr) const;
+
+      const BackgroundGrid<dim>                                             &grid;
+      const physics::MaterialParameters                                     &material;
+      const ThermalParameters                                               &parameters;
+      std::vector<std::pair<unsigned int, std::unique_ptr<Expression<dim>>>> fixed, flux;
+      NodalVector capacity, temperature, conduction_temperature, heat_flow, new_temperature,
+          fixed_marker;
+    };
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <frost/physics/freezing_curve.h>
+#include <frost/physics/mixture.h>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace frost
+{
+  namespace physics
+  {
+    /**
+     * Subsection "Material": the mixture of grains, pore water and ice (paper Sec. 2, Table 2) and
+     * its freezing curve. Defaults are Table 2 as printed (PAPER_NOTES).
+     */
+    struct MaterialParameters
+    {
+      PhaseProperties phases;
+      FreezingCurve   freezing_curve;
+      double          porosity     = 0.1647;
+      bool            phase_change = true;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /// Liquid saturation at T (1 without phase change).
+      double
+      liquid_saturation(const double T) const
+      {
+        return phase_change ? freezing_curve.liquid_saturation(T) : 1.0;
+      }
+
+      /// Heat capacity per volume including the latent heat of the ice that melts or forms with T:
+      /// C_m + rho_c L_f phi dS_l/dT (Eq. 7 with D S_l / Dt = S_l'(T) D T / Dt).
+      double
+      apparent_heat_capacity(const double T) const
+      {
+        const double S_l = liquid_saturation(T);
+        double       C   = heat_capacity(phases, VolumeFractions::of(porosity, S_l));
+        if (phase_change)
+          C += phases.rho_c * freezing_curve.latent_heat * porosity *
+               freezing_curve.liquid_saturation_derivative(T);
+        return C;
+      }
+
+      double
+      conductivity(const double T) const
+      {
+        return thermal_conductivity(phases, VolumeFractions::of(porosity, liquid_saturation(T)));
+      }
+    };
+  } // namespace physics
+} // namespace frost

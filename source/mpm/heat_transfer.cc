@@ -1,0 +1,382 @@
+#include <frost/base/input_error.h>
+#include <frost/mpm/heat_transfer.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace frost
+{
+  namespace mpm
+  {
+    namespace
+    {
+      /// Parses "id: expression; id: expression" into pairs; checks ids and expressions.
+      template <int dim>
+      std::vector<std::pair<unsigned int, std::string>>
+      parse_boundary_list(const std::string &text, const std::string &entry)
+      {
+        std::vector<std::pair<unsigned int, std::string>> result;
+        for (const std::string &item : dealii::Utilities::split_string_list(text, ';'))
+        {
+          if (item.empty())
+            continue;
+          const auto colon = item.find(':');
+          int        id    = -1;
+          try
+          {
+            if (colon != std::string::npos)
+              id = std::stoi(item.substr(0, colon));
+          }
+          catch (const std::exception &)
+          {
+            id = -1;
+          }
+          if (colon == std::string::npos || id < 0 || id >= 2 * dim)
+            throw InputError("Entry '" + entry + "': '" + item +
+                             "' is not 'ID: EXPRESSION' with a "
+                             "boundary id from 0 to " +
+                             std::to_string(2 * dim - 1) + " (0 left, 1 right, 2 bottom, 3 top).");
+          const std::string expression = dealii::Utilities::trim(item.substr(colon + 1));
+          Expression<dim>   check(expression, entry);
+          result.emplace_back(id, expression);
+        }
+        return result;
+      }
+    } // namespace
+
+
+    void
+    ThermalParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Heat transfer");
+      prm.declare_entry(
+          "Enabled",
+          "false",
+          dealii::Patterns::Bool(),
+          "Solve heat conduction with latent heat (Eq. 7). If false, temperatures stay "
+          "as they are and the thermal part costs nothing.");
+      prm.declare_entry("Fixed temperature",
+                        "",
+                        dealii::Patterns::Anything(),
+                        "Temperatures (C) imposed on boundaries (Eq. 10): 'ID: EXPRESSION; ...' "
+                        "with boundary ids 0 left, 1 right, 2 bottom, 3 top and muparser "
+                        "expressions of x, y, t, e.g. '3: 5 - 5*sin(2*pi*t)'.");
+      prm.declare_entry("Heat flux",
+                        "",
+                        dealii::Patterns::Anything(),
+                        "Heat flux into the body (W/m^2) on boundaries (Eq. 13): 'ID: EXPRESSION; "
+                        "...'. Boundaries in neither list are insulated.");
+      prm.declare_entry("Temperature transfer",
+                        "APIC",
+                        dealii::Patterns::Selection("APIC|FLIP"),
+                        "Grid-to-point transfer of temperature: APIC (each point carries a "
+                        "temperature gradient; accurate and free of the noise FLIP leaves within "
+                        "cells) or FLIP blended with PIC by 'FLIP fraction'. Both conserve heat.");
+      prm.declare_entry("FLIP fraction",
+                        "1",
+                        dealii::Patterns::Double(0, 1),
+                        "Blend of the grid-to-point temperature transfer: 1 FLIP (increments; "
+                        "conserves heat exactly), 0 PIC (interpolated values; smoother).");
+      prm.declare_entry("Allow unstable time step",
+                        "false",
+                        dealii::Patterns::Bool(),
+                        "Run even if the time step exceeds the explicit heat-conduction limit.");
+      prm.leave_subsection();
+    }
+
+
+    void
+    ThermalParameters::parse_parameters(dealii::ParameterHandler &prm, const unsigned int dim)
+    {
+      prm.enter_subsection("Heat transfer");
+      enabled       = prm.get_bool("Enabled");
+      flip_fraction = prm.get_double("FLIP fraction");
+      transfer      = prm.get("Temperature transfer") == "APIC" ? Transfer::apic : Transfer::flip;
+      allow_unstable_step          = prm.get_bool("Allow unstable time step");
+      const std::string fixed_text = prm.get("Fixed temperature");
+      const std::string flux_text  = prm.get("Heat flux");
+      prm.leave_subsection();
+      fixed_temperature =
+          dim == 2 ? parse_boundary_list<2>(fixed_text, "Heat transfer/Fixed temperature")
+                   : parse_boundary_list<3>(fixed_text, "Heat transfer/Fixed temperature");
+      heat_flux = dim == 2 ? parse_boundary_list<2>(flux_text, "Heat transfer/Heat flux")
+                           : parse_boundary_list<3>(flux_text, "Heat transfer/Heat flux");
+      for (const auto &f : fixed_temperature)
+        for (const auto &q : heat_flux)
+          if (f.first == q.first)
+            throw InputError("Subsection 'Heat transfer': boundary " + std::to_string(f.first) +
+                             " has both a fixed temperature and a heat flux; give one of them.");
+    }
+
+
+    template <int dim>
+    HeatTransfer<dim>::HeatTransfer(const BackgroundGrid<dim>         &grid,
+                                    const physics::MaterialParameters &material,
+                                    const ThermalParameters           &parameters)
+        : grid(grid)
+        , material(material)
+        , parameters(parameters)
+    {
+      for (const auto &[id, text] : parameters.fixed_temperature)
+        fixed.emplace_back(id, std::make_unique<Expression<dim>>(text, "Fixed temperature"));
+      for (const auto &[id, text] : parameters.heat_flux)
+        flux.emplace_back(id, std::make_unique<Expression<dim>>(text, "Heat flux"));
+    }
+
+
+    template <int dim>
+    double
+    HeatTransfer<dim>::critical_time_step() const
+    {
+      double h_min = 1e300;
+      for (const auto &cell : grid.triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (unsigned int d = 0; d < dim; ++d)
+            h_min = std::min(h_min, cell->extent_in_direction(d));
+      h_min        = dealii::Utilities::MPI::min(h_min, grid.comm);
+      double ratio = 1e300; // least favourable C / kappa: fully frozen or fully liquid
+      for (const double S_l : {0.0, 1.0})
+      {
+        const auto n = physics::VolumeFractions::of(material.porosity, S_l);
+        ratio        = std::min(ratio,
+                         physics::heat_capacity(material.phases, n) /
+                             physics::thermal_conductivity(material.phases, n));
+      }
+      return h_min * h_min * ratio / (2 * dim);
+    }
+
+
+    template <int dim>
+    double
+    HeatTransfer<dim>::heat_content(const MaterialPoints<dim> &points) const
+    {
+      using Layout = PropertyLayout<dim>;
+      double local = 0;
+      for (const auto &p : points.particle_handler)
+      {
+        const auto   props = p.get_properties();
+        const double T     = props[Layout::temperature];
+        const auto   n =
+            physics::VolumeFractions::of(material.porosity, material.liquid_saturation(T));
+        local += props[Layout::volume] * physics::heat_capacity(material.phases, n) * T;
+      }
+      return dealii::Utilities::MPI::sum(local, grid.comm);
+    }
+
+
+    template <int dim>
+    void
+    HeatTransfer<dim>::step(MaterialPoints<dim> &points, const double time, const double dt)
+    {
+      using Layout    = PropertyLayout<dim>;
+      const bool apic = parameters.transfer == ThermalParameters::Transfer::apic;
+      for (NodalVector *v : {&capacity,
+                             &temperature,
+                             &conduction_temperature,
+                             &heat_flow,
+                             &new_temperature,
+                             &fixed_marker})
+        v->reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm);
+
+      const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
+      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+      dealii::Vector<double>                       cell_c(n_dofs), cell_ct(n_dofs), cell_f(n_dofs);
+      std::vector<double>                          N(n_dofs);
+      std::vector<dealii::Tensor<1, dim>>          grad_N(n_dofs);
+
+      // Shape values and real-space gradients at a point of an axis-parallel cell.
+      auto shape = [&](const auto &cell, const dealii::Point<dim> &xi)
+      {
+        for (unsigned int i = 0; i < n_dofs; ++i)
+        {
+          N[i]      = grid.fe.shape_value(i, xi);
+          grad_N[i] = grid.fe.shape_grad(i, xi);
+          for (unsigned int d = 0; d < dim; ++d)
+            grad_N[i][d] /= cell->extent_in_direction(d);
+        }
+      };
+
+      // 1. Heat capacity and temperature to the grid.
+      for (const auto &cell : grid.dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        const auto range = points.particle_handler.particles_in_cell(cell);
+        if (range.begin() == range.end())
+          continue;
+        cell_c  = 0;
+        cell_ct = 0;
+        for (const auto &p : range)
+        {
+          const auto   props = p.get_properties();
+          const double T     = props[Layout::temperature];
+          const double VC    = props[Layout::volume] * material.apparent_heat_capacity(T);
+          shape(cell, p.get_reference_location());
+          // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the node.
+          // sum_I N_I (x_I - x_p) = 0, so the heat content is transferred exactly.
+          dealii::Tensor<1, dim> grad_T;
+          if (apic)
+            for (unsigned int d = 0; d < dim; ++d)
+              grad_T[d] = props[Layout::temperature_gradient + d];
+          for (unsigned int i = 0; i < n_dofs; ++i)
+          {
+            const double T_i = apic ? T + grad_T * (cell->vertex(i) - p.get_location()) : T;
+            cell_c(i) += N[i] * VC;
+            cell_ct(i) += N[i] * VC * T_i;
+          }
+        }
+        cell->get_dof_indices(dofs);
+        grid.constraints.distribute_local_to_global(cell_c, dofs, capacity);
+        grid.constraints.distribute_local_to_global(cell_ct, dofs, temperature);
+      }
+      capacity.compress(dealii::VectorOperation::add);
+      temperature.compress(dealii::VectorOperation::add);
+      for (const auto i : grid.locally_owned_dofs)
+        temperature[i] = capacity[i] > 0 ? temperature[i] / capacity[i] : 0.0;
+      grid.constraints.distribute(temperature);
+      temperature.update_ghost_values();
+      // The conduction sees the fixed temperatures from the start of the step; the increments
+      // handed back to the points are taken from the transferred field, so that the points next
+      // to such a boundary are drawn to its temperature.
+      conduction_temperature = temperature;
+      impose_fixed_temperatures(conduction_temperature, time);
+      grid.constraints.distribute(conduction_temperature);
+      conduction_temperature.update_ghost_values();
+
+      // 2. Conduction through the points, and the boundary heat flux.
+      const dealii::QGauss<dim - 1> face_quadrature(2);
+      dealii::FEFaceValues<dim>     face_values(
+          grid.mapping,
+          grid.fe,
+          face_quadrature,
+          dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
+      for (const auto &cell : grid.dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        const auto range = points.particle_handler.particles_in_cell(cell);
+        if (range.begin() == range.end())
+          continue;
+        cell->get_dof_indices(dofs);
+        cell_f = 0;
+        for (const auto &p : range)
+        {
+          const auto   props = p.get_properties();
+          const double kappa = material.conductivity(props[Layout::temperature]);
+          shape(cell, p.get_reference_location());
+          dealii::Tensor<1, dim> grad_T;
+          for (unsigned int j = 0; j < n_dofs; ++j)
+            grad_T += conduction_temperature[dofs[j]] * grad_N[j];
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            cell_f(i) -= props[Layout::volume] * kappa * (grad_N[i] * grad_T);
+        }
+        for (const auto &[id, q_hat] : flux)
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+            {
+              face_values.reinit(cell, f);
+              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+              {
+                const double value = q_hat->value(face_values.quadrature_point(q), time + 0.5 * dt);
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  cell_f(i) += face_values.shape_value(i, q) * value * face_values.JxW(q);
+              }
+            }
+        grid.constraints.distribute_local_to_global(cell_f, dofs, heat_flow);
+      }
+      heat_flow.compress(dealii::VectorOperation::add);
+
+      // 3. Explicit update; fixed temperatures on their boundary nodes.
+      for (const auto i : grid.locally_owned_dofs)
+        new_temperature[i] = capacity[i] > 0
+                                 ? conduction_temperature[i] + dt * heat_flow[i] / capacity[i]
+                                 : conduction_temperature[i];
+      impose_fixed_temperatures(new_temperature, time + dt, &fixed_marker);
+      fixed_marker.update_ghost_values();
+      grid.constraints.distribute(new_temperature);
+      new_temperature.update_ghost_values();
+
+      // 4. Back to the points: FLIP increments blended with PIC values; liquid saturation.
+      const double flip = parameters.flip_fraction;
+      for (const auto &cell : grid.dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        const auto range = points.particle_handler.particles_in_cell(cell);
+        if (range.begin() == range.end())
+          continue;
+        cell->get_dof_indices(dofs);
+        for (auto &p : range)
+        {
+          auto props = p.get_properties();
+          shape(cell, p.get_reference_location());
+          double T;
+          if (apic)
+          {
+            // The point takes the grid field and its gradient.
+            T = 0;
+            dealii::Tensor<1, dim> grad_T;
+            for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              T += N[i] * new_temperature[dofs[i]];
+              grad_T += new_temperature[dofs[i]] * grad_N[i];
+            }
+            for (unsigned int d = 0; d < dim; ++d)
+              props[Layout::temperature_gradient + d] = grad_T[d];
+          }
+          else
+          {
+            // FLIP increments from free nodes; a node with a fixed temperature hands its value
+            // (PIC), so the points next to it are drawn to the boundary temperature.
+            const double T_p   = props[Layout::temperature];
+            double       T_pic = 0, T_flip = 0;
+            for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              const double T_i = new_temperature[dofs[i]];
+              T_pic += N[i] * T_i;
+              T_flip += N[i] * (fixed_marker[dofs[i]] > 0 ? T_i : T_p + T_i - temperature[dofs[i]]);
+            }
+            T = flip * T_flip + (1 - flip) * T_pic;
+          }
+          props[Layout::temperature]       = T;
+          props[Layout::liquid_saturation] = material.liquid_saturation(T);
+        }
+      }
+      temperature.swap(new_temperature);
+    }
+
+    template <int dim>
+    void
+    HeatTransfer<dim>::impose_fixed_temperatures(NodalVector &T,
+                                                 const double time,
+                                                 NodalVector *marker) const
+    {
+      if (fixed.empty())
+        return;
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+      dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
+      for (const auto &[id, T_hat] : fixed)
+      {
+        const dealii::IndexSet boundary =
+            dealii::DoFTools::extract_boundary_dofs(grid.dof_handler,
+                                                    dealii::ComponentMask(),
+                                                    {static_cast<dealii::types::boundary_id>(id)});
+        for (const auto i : boundary)
+          if (grid.locally_owned_dofs.is_element(i) && capacity[i] > 0)
+          {
+            T[i] = T_hat->value(support[i], time);
+            if (marker != nullptr)
+              (*marker)[i] = 1.0;
+          }
+      }
+    }
+
+    template class HeatTransfer<2>;
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,87 @@
+#include <frost/base/input_error.h>
+#include <frost/physics/material_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace frost
+{
+  namespace physics
+  {
+    void
+    MaterialParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using dealii::Patterns::Bool;
+      using dealii::Patterns::Double;
+      prm.enter_subsection("Material");
+      prm.declare_entry("Porosity", "0.1647", Double(0, 1), "Initial porosity phi.");
+      prm.declare_entry("Phase change",
+                        "true",
+                        Bool(),
+                        "Whether pore water freezes and ice melts by the SFCC (Eq. 3); if false, "
+                        "S_l = 1 at every temperature.");
+      prm.declare_entry("Grain density", "2650", Double(0), "rho_s (kg/m^3).");
+      prm.declare_entry("Water density", "1000", Double(0), "rho_l (kg/m^3).");
+      prm.declare_entry("Ice density", "917", Double(0), "rho_c (kg/m^3).");
+      prm.declare_entry("Grain specific heat",
+                        "4200",
+                        Double(0),
+                        "c_s (J/kg/C); Table 2 as printed (PAPER_NOTES).");
+      prm.declare_entry("Water specific heat",
+                        "800",
+                        Double(0),
+                        "c_l (J/kg/C); Table 2 as printed.");
+      prm.declare_entry("Ice specific heat", "2060", Double(0), "c_c (J/kg/C).");
+      prm.declare_entry("Grain conductivity", "2.4", Double(0), "kappa_s (W/m/C).");
+      prm.declare_entry("Water conductivity", "0.6", Double(0), "kappa_l (W/m/C).");
+      prm.declare_entry("Ice conductivity", "2.2", Double(0), "kappa_c (W/m/C).");
+      prm.declare_entry("Grain expansivity", "1.5e-5", Double(0), "beta_s (1/C).");
+      prm.declare_entry("Water expansivity", "2.1e-4", Double(0), "beta_l (1/C).");
+      prm.declare_entry("Ice expansivity", "1.53e-4", Double(0), "beta_c (1/C).");
+      prm.declare_entry("Water bulk modulus", "2.2e9", Double(0), "K_l (Pa).");
+      prm.declare_entry("Expansivity factor",
+                        "1",
+                        Double(0),
+                        "Factor on beta_m in the mass balance: 1 as printed (Eq. 2), 3 as in the "
+                        "authors' public code (PAPER_NOTES).");
+      prm.declare_entry("SFCC P0", "1e5", Double(0), "P_0 of the SFCC (Pa), Eq. 3.");
+      prm.declare_entry("SFCC lambda",
+                        "0.4",
+                        Double(0, 1),
+                        "lambda of the SFCC and of k_r (Eqs. 3, 6).");
+      prm.declare_entry("Latent heat", "334e3", Double(0), "L_f (J/kg).");
+      prm.leave_subsection();
+    }
+
+
+    void
+    MaterialParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Material");
+      porosity                   = prm.get_double("Porosity");
+      phase_change               = prm.get_bool("Phase change");
+      phases.rho_s               = prm.get_double("Grain density");
+      phases.rho_l               = prm.get_double("Water density");
+      phases.rho_c               = prm.get_double("Ice density");
+      phases.c_s                 = prm.get_double("Grain specific heat");
+      phases.c_l                 = prm.get_double("Water specific heat");
+      phases.c_c                 = prm.get_double("Ice specific heat");
+      phases.kappa_s             = prm.get_double("Grain conductivity");
+      phases.kappa_l             = prm.get_double("Water conductivity");
+      phases.kappa_c             = prm.get_double("Ice conductivity");
+      phases.beta_s              = prm.get_double("Grain expansivity");
+      phases.beta_l              = prm.get_double("Water expansivity");
+      phases.beta_c              = prm.get_double("Ice expansivity");
+      phases.K_l                 = prm.get_double("Water bulk modulus");
+      phases.expansivity_factor  = prm.get_double("Expansivity factor");
+      freezing_curve.P0          = prm.get_double("SFCC P0");
+      freezing_curve.lambda      = prm.get_double("SFCC lambda");
+      freezing_curve.latent_heat = prm.get_double("Latent heat");
+      freezing_curve.ice_density = phases.rho_c;
+      prm.leave_subsection();
+      if (!(phases.rho_s > 0 && phases.rho_l > 0 && phases.rho_c > 0))
+        throw InputError("Subsection 'Material': the densities must be positive.");
+      if (!(freezing_curve.lambda > 0 && freezing_curve.lambda < 1) || !(freezing_curve.P0 > 0))
+        throw InputError("Subsection 'Material': need 0 < 'SFCC lambda' < 1 and 'SFCC P0' > 0.");
+    }
+  } // namespace physics
+} // namespace frost

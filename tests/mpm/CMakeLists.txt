@@ -1,0 +1,4 @@
+# The MPM layer: grid, material points and the steps of the scheme.
+set(TEST_LIBRARIES frost-lib)
+include_directories(${FROST_TEST_INCLUDES})
+deal_ii_pickup_tests()
