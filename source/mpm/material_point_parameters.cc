@@ -24,10 +24,6 @@ namespace frost
                         "0",
                         dealii::Patterns::Anything(),
                         "Initial temperature (C): a muparser expression of x, y (and z).");
-      prm.declare_entry("Density",
-                        "2000",
-                        dealii::Patterns::Double(0.0),
-                        "Mass density of the material (kg/m^3) that gives each point its mass.");
       prm.leave_subsection();
     }
 
@@ -39,7 +35,6 @@ namespace frost
       points_per_direction = prm.get_integer("Points per cell direction");
       region               = prm.get("Region");
       initial_temperature  = prm.get("Initial temperature");
-      density              = prm.get_double("Density");
       prm.leave_subsection();
     }
   } // namespace mpm

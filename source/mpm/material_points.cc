@@ -17,7 +17,8 @@ namespace frost
 
     template <int dim>
     void
-    MaterialPoints<dim>::generate(const MaterialPointParameters &parameters)
+    MaterialPoints<dim>::generate(const MaterialPointParameters     &parameters,
+                                  const physics::MaterialParameters &material)
     {
       const Expression<dim> region(parameters.region, "Material points/Region");
       const Expression<dim> temperature(parameters.initial_temperature,
@@ -48,12 +49,19 @@ namespace frost
               particle_handler.insert_particle(dealii::Particles::Particle<dim>(x, unit, id), cell);
           auto props = it->get_properties();
           std::fill(props.begin(), props.end(), 0.0);
-          props[Layout::material_id]       = 0;
-          props[Layout::volume]            = sub_volume;
-          props[Layout::initial_volume]    = sub_volume;
-          props[Layout::solid_mass]        = parameters.density * sub_volume;
-          props[Layout::temperature]       = temperature.value(x, 0.0);
-          props[Layout::liquid_saturation] = 1.0;
+          props[Layout::material_id]    = 0;
+          props[Layout::volume]         = sub_volume;
+          props[Layout::initial_volume] = sub_volume;
+          // Grains and pore ice make the solid phase, pore water the liquid (Eq. 1).
+          const double T                   = temperature.value(x, 0.0);
+          const double S_l                 = material.liquid_saturation(T);
+          const auto   n                   = physics::VolumeFractions::of(material.porosity, S_l);
+          props[Layout::temperature]       = T;
+          props[Layout::liquid_saturation] = S_l;
+          props[Layout::porosity]          = material.porosity;
+          props[Layout::solid_mass] =
+              (n.n_s * material.phases.rho_s + n.n_c * material.phases.rho_c) * sub_volume;
+          props[Layout::liquid_mass] = n.n_l * material.phases.rho_l * sub_volume;
           for (unsigned int d = 0; d < dim; ++d)
             props[Layout::domain_half_length + d] = 0.5 * cell->extent_in_direction(d) / k;
         }

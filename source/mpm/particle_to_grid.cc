@@ -33,7 +33,7 @@ namespace frost
         for (const auto &p : range)
         {
           const auto   props = p.get_properties();
-          const double m     = props[Layout::solid_mass];
+          const double m     = props[Layout::solid_mass] + props[Layout::liquid_mass];
           const double T     = props[Layout::temperature];
           const auto   xi    = p.get_reference_location();
           for (unsigned int i = 0; i < n_dofs; ++i)

@@ -1,4 +1,5 @@
 #include <frost/base/expression.h>
+#include <frost/base/input_error.h>
 #include <frost/io/progress.h>
 #include <frost/io/vtu_output.h>
 #include <frost/mpm/particle_to_grid.h>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace frost
 {
@@ -21,6 +23,8 @@ namespace frost
     mpm::SimulationControl::declare_parameters(prm);
     mpm::GridParameters<dim>::declare_parameters(prm);
     mpm::MaterialPointParameters::declare_parameters(prm);
+    physics::MaterialParameters::declare_parameters(prm);
+    mpm::ThermalParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
   }
 
@@ -32,6 +36,8 @@ namespace frost
     control.parse_parameters(prm);
     grid_parameters.parse_parameters(prm);
     point_parameters.parse_parameters(prm);
+    material.parse_parameters(prm);
+    thermal.parse_parameters(prm, dim);
     output_parameters.parse_parameters(prm);
     // Expressions are checked now, not when first evaluated, so that no output is written for a
     // file with a bad one.
@@ -44,23 +50,41 @@ namespace frost
   void
   Scene<dim>::run()
   {
-    prepare_output_directory(output_parameters, comm);
-
     dealii::ConditionalOStream pcout(std::cout,
                                      dealii::Utilities::MPI::this_mpi_process(comm) == 0);
-    dealii::TimerOutput        timer(comm,
-                              pcout,
-                              output_parameters.timer_summary ? dealii::TimerOutput::summary
-                                                                     : dealii::TimerOutput::never,
-                              dealii::TimerOutput::wall_times);
 
+    // Everything that can refuse the scene comes before the output directory is made.
     mpm::BackgroundGrid<dim> grid(comm);
     mpm::MaterialPoints<dim> points(grid);
+    grid.create(grid_parameters);
+    points.generate(point_parameters, material);
+    std::unique_ptr<mpm::HeatTransfer<dim>> heat;
+    if (thermal.enabled)
     {
-      dealii::TimerOutput::Scope t(timer, "setup");
-      grid.create(grid_parameters);
-      points.generate(point_parameters);
+      heat                = std::make_unique<mpm::HeatTransfer<dim>>(grid, material, thermal);
+      const double dt_max = heat->critical_time_step();
+      char         line[300];
+      std::snprintf(line,
+                    sizeof(line),
+                    "Explicit heat conduction: critical time step %.4e s (time step %.4e s)\n",
+                    dt_max,
+                    control.time_step);
+      pcout << line;
+      if (control.time_step > dt_max && !thermal.allow_unstable_step)
+        throw InputError(
+            "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
+            " s exceeds the critical time step of explicit heat conduction, " +
+            std::to_string(dt_max) +
+            " s (h_min^2 (C / kappa)_min / (2 dim)). Choose a smaller step, or set "
+            "'Heat transfer/Allow unstable time step = true'.");
     }
+    prepare_output_directory(output_parameters, comm);
+
+    dealii::TimerOutput timer(comm,
+                              pcout,
+                              output_parameters.timer_summary ? dealii::TimerOutput::summary
+                                                              : dealii::TimerOutput::never,
+                              dealii::TimerOutput::wall_times);
     pcout << "Grid: " << grid.triangulation.n_global_active_cells() << " cells, "
           << grid.dof_handler.n_dofs() << " nodes; material points: " << points.n_global_points()
           << "; ranks: " << dealii::Utilities::MPI::n_mpi_processes(comm) << std::endl;
@@ -72,33 +96,39 @@ namespace frost
       dealii::TimerOutput::Scope t(timer, "output");
       output.write(grid, points, {{"mass", &nodal_mass}, {"T", &nodal_temperature}}, time);
     };
+    auto transfer = [&]()
+    {
+      dealii::TimerOutput::Scope t(timer, "particle to grid");
+      mpm::transfer_mass_and_temperature(grid, points, nodal_mass, nodal_temperature);
+    };
+    const double heat_0 = heat ? heat->heat_content(points) : 0.0;
 
     ProgressReporter progress(pcout, control.end_time);
     double           time = 0;
     unsigned int     step = 0;
-    {
-      dealii::TimerOutput::Scope t(timer, "particle to grid");
-      mpm::transfer_mass_and_temperature(grid, points, nodal_mass, nodal_temperature);
-    }
+    transfer();
     write_output(time);
     double next_output = output_parameters.interval;
 
-    // The physics of the MPM step (heat, flow, momentum, effective stress) is switched on scene by
-    // scene; this scene carries the material state from step to step through the grid transfer.
+    // Each part of the MPM step runs only if the scene switches it on.
     while (time < control.end_time * (1 - 1e-12))
     {
       const double dt = std::min(control.time_step, control.end_time - time);
+      if (heat)
       {
-        dealii::TimerOutput::Scope t(timer, "particle to grid");
-        mpm::transfer_mass_and_temperature(grid, points, nodal_mass, nodal_temperature);
+        dealii::TimerOutput::Scope t(timer, "heat transfer");
+        heat->step(points, time, dt);
       }
       time += dt;
       ++step;
       const bool last = !(time < control.end_time * (1 - 1e-12));
+      const bool output_due =
+          (output_parameters.interval > 0 && time >= next_output * (1 - 1e-12)) || last;
       if (output_parameters.progress)
         progress.update(step, time, dt, last);
-      if ((output_parameters.interval > 0 && time >= next_output * (1 - 1e-12)) || last)
+      if (output_due)
       {
+        transfer();
         write_output(time);
         while (next_output <= time * (1 + 1e-12) && output_parameters.interval > 0)
           next_output += output_parameters.interval;
@@ -106,9 +136,11 @@ namespace frost
     }
 
     // Conservation of mass by the transfer: the nodal masses add up to the points' mass.
-    const double point_mass = points.global_sum(mpm::PropertyLayout<dim>::solid_mass);
-    const double grid_mass  = nodal_mass.l1_norm();
-    char         line[200];
+    using Layout = mpm::PropertyLayout<dim>;
+    const double point_mass =
+        points.global_sum(Layout::solid_mass) + points.global_sum(Layout::liquid_mass);
+    const double grid_mass = nodal_mass.l1_norm();
+    char         line[300];
     std::snprintf(line,
                   sizeof(line),
                   "Finished: %u steps to t = %.6g s, %u outputs; mass on points %.9e kg, on grid "
@@ -119,6 +151,16 @@ namespace frost
                   point_mass,
                   grid_mass);
     pcout << line;
+    if (heat)
+    {
+      std::snprintf(line,
+                    sizeof(line),
+                    "Heat content of the points (without latent heat): %.9e J at t = 0, %.9e J "
+                    "now\n",
+                    heat_0,
+                    heat->heat_content(points));
+      pcout << line;
+    }
   }
 
   template class Scene<2>;

@@ -61,6 +61,17 @@ main()
                  frost + " " +
                      write_file("b8.prm", "subsection Grid\n  set Upper corner = 1, -1\nend\n"));
   expect_refused("invalid --print-parameters format", frost + " --print-parameters html");
+  expect_refused("time step above the critical heat-conduction step",
+                 frost + " " +
+                     write_file("b15.prm",
+                                "subsection Grid\n  set Upper corner = 0.02, 1\n  set Cells = 1, "
+                                "50\nend\nsubsection Heat transfer\n  set Enabled = true\nend\n"
+                                "subsection Simulation control\n  set Time step = 1000\nend\n"));
+  expect_refused(
+      "bad boundary in a fixed temperature",
+      frost + " " +
+          write_file("b16.prm",
+                     "subsection Heat transfer\n  set Fixed temperature = 7: 50\nend\n"));
   expect_refused("unknown scene", frost + " " + write_file("b11.prm", "set Scene = lab\n"));
 
   // RVE packing files: missing, corrupted, and a freezing target the packing cannot reach.

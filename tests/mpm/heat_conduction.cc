@@ -21,7 +21,7 @@ namespace
   {
     mpm::BackgroundGrid<2> grid{MPI_COMM_WORLD};
     mpm::MaterialPoints<2> points{grid};
-    Column()
+    explicit Column(const physics::MaterialParameters &material)
     {
       mpm::GridParameters<2> g;
       g.lower = dealii::Point<2>(0, 0);
@@ -31,7 +31,7 @@ namespace
       mpm::MaterialPointParameters p;
       p.points_per_direction = 2;
       p.initial_temperature  = "0";
-      points.generate(p);
+      points.generate(p, material);
     }
   };
 } // namespace
@@ -48,7 +48,7 @@ main(int argc, char **argv)
                    physics::heat_capacity(material.phases, n);
 
   {
-    Column                 column;
+    Column                 column(material);
     mpm::ThermalParameters thermal;
     thermal.enabled           = true;
     thermal.fixed_temperature = {{3, "50"}};
@@ -88,7 +88,7 @@ main(int argc, char **argv)
   for (const auto transfer :
        {mpm::ThermalParameters::Transfer::apic, mpm::ThermalParameters::Transfer::flip})
   {
-    Column                 column;
+    Column                 column(material);
     mpm::ThermalParameters thermal;
     thermal.enabled   = true;
     thermal.transfer  = transfer;

@@ -19,7 +19,6 @@ namespace frost
       unsigned int points_per_direction = 2;
       std::string  region               = "1";
       std::string  initial_temperature  = "0";
-      double       density              = 2000.0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -3,6 +3,7 @@
 #include <frost/mpm/background_grid.h>
 #include <frost/mpm/material_point_parameters.h>
 #include <frost/mpm/material_point_properties.h>
+#include <frost/physics/material_parameters.h>
 
 #include <deal.II/particles/particle_handler.h>
 
@@ -29,7 +30,8 @@ namespace frost
        * of ranks, so that results can be compared across partitions.
        */
       void
-      generate(const MaterialPointParameters &parameters);
+      generate(const MaterialPointParameters     &parameters,
+               const physics::MaterialParameters &material);
 
       /// Number of points on all ranks.
       dealii::types::particle_index

@@ -12,10 +12,10 @@ namespace frost
     using NodalVector = dealii::LinearAlgebra::distributed::Vector<double>;
 
     /**
-     * Particle-to-grid transfer of mass and temperature with the nodal shape functions of the
-     * grid (standard MPM weights): m_I = sum_p N_I(x_p) m_p and
-     * T_I = sum_p N_I(x_p) m_p T_p / m_I. Hanging nodes are condensed through the grid's
-     * constraints, which keeps the total mass exact. Nodes without material get m_I = 0, T_I = 0.
+     * Particle-to-grid transfer of mixture mass (solid + liquid) and temperature with the nodal
+     * shape functions of the grid (standard MPM weights): m_I = sum_p N_I(x_p) m_p and T_I = sum_p
+     * N_I(x_p) m_p T_p / m_I. Hanging nodes are condensed through the grid's constraints, which
+     * keeps the total mass exact. Nodes without material get m_I = 0, T_I = 0.
      */
     template <int dim>
     void

@@ -2,8 +2,10 @@
 
 #include <frost/io/output_parameters.h>
 #include <frost/mpm/grid_parameters.h>
+#include <frost/mpm/heat_transfer.h>
 #include <frost/mpm/material_point_parameters.h>
 #include <frost/mpm/simulation_control.h>
+#include <frost/physics/material_parameters.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -38,6 +40,8 @@ namespace frost
     mpm::SimulationControl       control;
     mpm::GridParameters<dim>     grid_parameters;
     mpm::MaterialPointParameters point_parameters;
+    physics::MaterialParameters  material;
+    mpm::ThermalParameters       thermal;
     OutputParameters             output_parameters;
   };
 } // namespace frost
