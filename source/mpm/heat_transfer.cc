@@ -171,6 +171,19 @@ namespace frost
 
 
     template <int dim>
+    double
+    HeatTransfer<dim>::energy(const MaterialPoints<dim> &points) const
+    {
+      using Layout = PropertyLayout<dim>;
+      double local = 0;
+      for (const auto &p : points.particle_handler)
+        local += p.get_properties()[Layout::volume] *
+                 material.energy_density(p.get_properties()[Layout::temperature]);
+      return dealii::Utilities::MPI::sum(local, grid.comm);
+    }
+
+
+    template <int dim>
     void
     HeatTransfer<dim>::step(MaterialPoints<dim> &points, const double time, const double dt)
     {

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <cmath>
+
 namespace frost
 {
   namespace physics
@@ -82,6 +84,24 @@ namespace frost
         throw InputError("Subsection 'Material': the densities must be positive.");
       if (!(freezing_curve.lambda > 0 && freezing_curve.lambda < 1) || !(freezing_curve.P0 > 0))
         throw InputError("Subsection 'Material': need 0 < 'SFCC lambda' < 1 and 'SFCC P0' > 0.");
+    }
+    double
+    MaterialParameters::energy_density(const double T) const
+    {
+      auto C = [&](const double tau)
+      { return heat_capacity(phases, VolumeFractions::of(porosity, liquid_saturation(tau))); };
+      // The SFCC is steep just below 0 C: the panels are graded towards 0.
+      const unsigned int n        = 400;
+      double             integral = 0;
+      for (unsigned int k = 0; k < n; ++k)
+      {
+        const double a = T * std::pow(double(k) / n, 2), b = T * std::pow(double(k + 1) / n, 2);
+        integral += (b - a) / 6 * (C(a) + 4 * C(0.5 * (a + b)) + C(b));
+      }
+      const double latent = phase_change ? phases.rho_c * freezing_curve.latent_heat * porosity *
+                                               (1 - liquid_saturation(T))
+                                         : 0.0;
+      return integral - latent;
     }
   } // namespace physics
 } // namespace frost

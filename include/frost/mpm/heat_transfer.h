@@ -82,6 +82,10 @@ namespace frost
       double
       heat_content(const MaterialPoints<dim> &points) const;
 
+      /// sum_p V_p e(T_p) (J): the energy with latent heat (MaterialParameters::energy_density).
+      double
+      energy(const MaterialPoints<dim> &points) const;
+
       /// Nodal temperature of the last step (for output).
       const NodalVector &
       nodal_temperature() const

@@ -49,6 +49,12 @@ namespace frost
         return C;
       }
 
+      /// Energy per volume relative to unfrozen soil at 0 C, latent heat included:
+      /// e(T) = int_0^T C_m(S_l(tau)) dtau - rho_c L_f phi (1 - S_l(T)), so that de = C_m dT +
+      /// rho_c L_f phi dS_l (Eq. 7). The integral is evaluated by composite Simpson's rule.
+      double
+      energy_density(double T) const;
+
       double
       conductivity(const double T) const
       {
