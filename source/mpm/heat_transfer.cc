@@ -1,4 +1,5 @@
 #include <frost/base/input_error.h>
+#include <frost/mpm/cell_loop.h>
 #include <frost/mpm/heat_transfer.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -216,38 +217,36 @@ namespace frost
       };
 
       // 1. Heat capacity and temperature to the grid.
-      for (const auto &cell : grid.dof_handler.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        const auto range = points.particle_handler.particles_in_cell(cell);
-        if (range.begin() == range.end())
-          continue;
-        cell_c  = 0;
-        cell_ct = 0;
-        for (const auto &p : range)
-        {
-          const auto   props = p.get_properties();
-          const double T     = props[Layout::temperature];
-          const double VC    = props[Layout::volume] * material.apparent_heat_capacity(T);
-          shape(cell, p.get_reference_location());
-          // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the node.
-          // sum_I N_I (x_I - x_p) = 0, so the heat content is transferred exactly.
-          dealii::Tensor<1, dim> grad_T;
-          if (apic)
-            for (unsigned int d = 0; d < dim; ++d)
-              grad_T[d] = props[Layout::temperature_gradient + d];
-          for (unsigned int i = 0; i < n_dofs; ++i)
+      for_each_cell_with_points(
+          grid,
+          points,
+          [&](const auto &cell, auto &range)
           {
-            const double T_i = apic ? T + grad_T * (cell->vertex(i) - p.get_location()) : T;
-            cell_c(i) += N[i] * VC;
-            cell_ct(i) += N[i] * VC * T_i;
-          }
-        }
-        cell->get_dof_indices(dofs);
-        grid.constraints.distribute_local_to_global(cell_c, dofs, capacity);
-        grid.constraints.distribute_local_to_global(cell_ct, dofs, temperature);
-      }
+            cell_c  = 0;
+            cell_ct = 0;
+            for (const auto &p : range)
+            {
+              const auto   props = p.get_properties();
+              const double T     = props[Layout::temperature];
+              const double VC    = props[Layout::volume] * material.apparent_heat_capacity(T);
+              shape(cell, p.get_reference_location());
+              // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the
+              // node. sum_I N_I (x_I - x_p) = 0, so the heat content is transferred exactly.
+              dealii::Tensor<1, dim> grad_T;
+              if (apic)
+                for (unsigned int d = 0; d < dim; ++d)
+                  grad_T[d] = props[Layout::temperature_gradient + d];
+              for (unsigned int i = 0; i < n_dofs; ++i)
+              {
+                const double T_i = apic ? T + grad_T * (cell->vertex(i) - p.get_location()) : T;
+                cell_c(i) += N[i] * VC;
+                cell_ct(i) += N[i] * VC * T_i;
+              }
+            }
+            cell->get_dof_indices(dofs);
+            grid.constraints.distribute_local_to_global(cell_c, dofs, capacity);
+            grid.constraints.distribute_local_to_global(cell_ct, dofs, temperature);
+          });
       capacity.compress(dealii::VectorOperation::add);
       temperature.compress(dealii::VectorOperation::add);
       for (const auto i : grid.locally_owned_dofs)
@@ -269,40 +268,39 @@ namespace frost
           grid.fe,
           face_quadrature,
           dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
-      for (const auto &cell : grid.dof_handler.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        const auto range = points.particle_handler.particles_in_cell(cell);
-        if (range.begin() == range.end())
-          continue;
-        cell->get_dof_indices(dofs);
-        cell_f = 0;
-        for (const auto &p : range)
-        {
-          const auto   props = p.get_properties();
-          const double kappa = material.conductivity(props[Layout::temperature]);
-          shape(cell, p.get_reference_location());
-          dealii::Tensor<1, dim> grad_T;
-          for (unsigned int j = 0; j < n_dofs; ++j)
-            grad_T += conduction_temperature[dofs[j]] * grad_N[j];
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            cell_f(i) -= props[Layout::volume] * kappa * (grad_N[i] * grad_T);
-        }
-        for (const auto &[id, q_hat] : flux)
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+      for_each_cell_with_points(
+          grid,
+          points,
+          [&](const auto &cell, auto &range)
+          {
+            cell->get_dof_indices(dofs);
+            cell_f = 0;
+            for (const auto &p : range)
             {
-              face_values.reinit(cell, f);
-              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-              {
-                const double value = q_hat->value(face_values.quadrature_point(q), time + 0.5 * dt);
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                  cell_f(i) += face_values.shape_value(i, q) * value * face_values.JxW(q);
-              }
+              const auto   props = p.get_properties();
+              const double kappa = material.conductivity(props[Layout::temperature]);
+              shape(cell, p.get_reference_location());
+              dealii::Tensor<1, dim> grad_T;
+              for (unsigned int j = 0; j < n_dofs; ++j)
+                grad_T += conduction_temperature[dofs[j]] * grad_N[j];
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                cell_f(i) -= props[Layout::volume] * kappa * (grad_N[i] * grad_T);
             }
-        grid.constraints.distribute_local_to_global(cell_f, dofs, heat_flow);
-      }
+            for (const auto &[id, q_hat] : flux)
+              for (const unsigned int f : cell->face_indices())
+                if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+                {
+                  face_values.reinit(cell, f);
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                  {
+                    const double value =
+                        q_hat->value(face_values.quadrature_point(q), time + 0.5 * dt);
+                    for (unsigned int i = 0; i < n_dofs; ++i)
+                      cell_f(i) += face_values.shape_value(i, q) * value * face_values.JxW(q);
+                  }
+                }
+            grid.constraints.distribute_local_to_global(cell_f, dofs, heat_flow);
+          });
       heat_flow.compress(dealii::VectorOperation::add);
 
       // 3. Explicit update; fixed temperatures on their boundary nodes.
@@ -317,50 +315,49 @@ namespace frost
 
       // 4. Back to the points: FLIP increments blended with PIC values; liquid saturation.
       const double flip = parameters.flip_fraction;
-      for (const auto &cell : grid.dof_handler.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        const auto range = points.particle_handler.particles_in_cell(cell);
-        if (range.begin() == range.end())
-          continue;
-        cell->get_dof_indices(dofs);
-        for (auto &p : range)
-        {
-          auto props = p.get_properties();
-          shape(cell, p.get_reference_location());
-          double T;
-          if (apic)
+      for_each_cell_with_points(
+          grid,
+          points,
+          [&](const auto &cell, auto &range)
           {
-            // The point takes the grid field and its gradient.
-            T = 0;
-            dealii::Tensor<1, dim> grad_T;
-            for (unsigned int i = 0; i < n_dofs; ++i)
+            cell->get_dof_indices(dofs);
+            for (auto &p : range)
             {
-              T += N[i] * new_temperature[dofs[i]];
-              grad_T += new_temperature[dofs[i]] * grad_N[i];
+              auto props = p.get_properties();
+              shape(cell, p.get_reference_location());
+              double T;
+              if (apic)
+              {
+                // The point takes the grid field and its gradient.
+                T = 0;
+                dealii::Tensor<1, dim> grad_T;
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                {
+                  T += N[i] * new_temperature[dofs[i]];
+                  grad_T += new_temperature[dofs[i]] * grad_N[i];
+                }
+                for (unsigned int d = 0; d < dim; ++d)
+                  props[Layout::temperature_gradient + d] = grad_T[d];
+              }
+              else
+              {
+                // FLIP increments from free nodes; a node with a fixed temperature hands its value
+                // (PIC), so the points next to it are drawn to the boundary temperature.
+                const double T_p   = props[Layout::temperature];
+                double       T_pic = 0, T_flip = 0;
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                {
+                  const double T_i = new_temperature[dofs[i]];
+                  T_pic += N[i] * T_i;
+                  T_flip +=
+                      N[i] * (fixed_marker[dofs[i]] > 0 ? T_i : T_p + T_i - temperature[dofs[i]]);
+                }
+                T = flip * T_flip + (1 - flip) * T_pic;
+              }
+              props[Layout::temperature]       = T;
+              props[Layout::liquid_saturation] = material.liquid_saturation(T);
             }
-            for (unsigned int d = 0; d < dim; ++d)
-              props[Layout::temperature_gradient + d] = grad_T[d];
-          }
-          else
-          {
-            // FLIP increments from free nodes; a node with a fixed temperature hands its value
-            // (PIC), so the points next to it are drawn to the boundary temperature.
-            const double T_p   = props[Layout::temperature];
-            double       T_pic = 0, T_flip = 0;
-            for (unsigned int i = 0; i < n_dofs; ++i)
-            {
-              const double T_i = new_temperature[dofs[i]];
-              T_pic += N[i] * T_i;
-              T_flip += N[i] * (fixed_marker[dofs[i]] > 0 ? T_i : T_p + T_i - temperature[dofs[i]]);
-            }
-            T = flip * T_flip + (1 - flip) * T_pic;
-          }
-          props[Layout::temperature]       = T;
-          props[Layout::liquid_saturation] = material.liquid_saturation(T);
-        }
-      }
+          });
       temperature.swap(new_temperature);
     }
 

@@ -1,3 +1,4 @@
+#include <frost/mpm/cell_loop.h>
 #include <frost/mpm/particle_to_grid.h>
 
 #include <vector>
@@ -21,32 +22,30 @@ namespace frost
       std::vector<dealii::types::global_dof_index> dofs(n_dofs);
       dealii::Vector<double>                       cell_mass(n_dofs), cell_mt(n_dofs);
 
-      for (const auto &cell : grid.dof_handler.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        const auto range = points.particle_handler.particles_in_cell(cell);
-        if (range.begin() == range.end())
-          continue;
-        cell_mass = 0;
-        cell_mt   = 0;
-        for (const auto &p : range)
-        {
-          const auto   props = p.get_properties();
-          const double m     = props[Layout::solid_mass] + props[Layout::liquid_mass];
-          const double T     = props[Layout::temperature];
-          const auto   xi    = p.get_reference_location();
-          for (unsigned int i = 0; i < n_dofs; ++i)
+      for_each_cell_with_points(
+          grid,
+          points,
+          [&](const auto &cell, auto &range)
           {
-            const double N = grid.fe.shape_value(i, xi);
-            cell_mass(i) += N * m;
-            cell_mt(i) += N * m * T;
-          }
-        }
-        cell->get_dof_indices(dofs);
-        grid.constraints.distribute_local_to_global(cell_mass, dofs, nodal_mass);
-        grid.constraints.distribute_local_to_global(cell_mt, dofs, nodal_temperature);
-      }
+            cell_mass = 0;
+            cell_mt   = 0;
+            for (const auto &p : range)
+            {
+              const auto   props = p.get_properties();
+              const double m     = props[Layout::solid_mass] + props[Layout::liquid_mass];
+              const double T     = props[Layout::temperature];
+              const auto   xi    = p.get_reference_location();
+              for (unsigned int i = 0; i < n_dofs; ++i)
+              {
+                const double N = grid.fe.shape_value(i, xi);
+                cell_mass(i) += N * m;
+                cell_mt(i) += N * m * T;
+              }
+            }
+            cell->get_dof_indices(dofs);
+            grid.constraints.distribute_local_to_global(cell_mass, dofs, nodal_mass);
+            grid.constraints.distribute_local_to_global(cell_mt, dofs, nodal_temperature);
+          });
       nodal_mass.compress(dealii::VectorOperation::add);
       nodal_temperature.compress(dealii::VectorOperation::add);
 
