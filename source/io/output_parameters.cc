@@ -3,7 +3,9 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -31,6 +33,22 @@ namespace frost
                       "true",
                       dealii::Patterns::Bool(),
                       "Print a progress line (step, time, dt, wall time, ETA) during the run.");
+    prm.declare_entry("Probes",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Lagrangian probes written to probes.csv: 'NAME = x, y; ...'. Each follows "
+                      "the material point nearest to its position at t = 0 and records ux, uy, T, "
+                      "p, Sl, eps_v, eps_d, sigma_v, sigma_d.");
+    prm.declare_entry("Probe interval",
+                      "0",
+                      dealii::Patterns::Double(0),
+                      "Time between probe records (s); 0 records every step.");
+    prm.declare_entry(
+        "Snapshot times",
+        "",
+        dealii::Patterns::List(dealii::Patterns::Double(0)),
+        "Times (s) at which particles_t=TIME.csv holds every material point (x, y, "
+        "ux, uy, T, p, Sl, sxx, syy, sxy). The time steps are shortened to hit them.");
     prm.declare_entry("Timer summary",
                       "true",
                       dealii::Patterns::Bool(),
@@ -43,11 +61,16 @@ namespace frost
   OutputParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
-    directory     = prm.get("Directory");
-    overwrite     = prm.get_bool("Overwrite");
-    interval      = prm.get_double("Output interval");
-    progress      = prm.get_bool("Progress");
-    timer_summary = prm.get_bool("Timer summary");
+    directory      = prm.get("Directory");
+    overwrite      = prm.get_bool("Overwrite");
+    interval       = prm.get_double("Output interval");
+    progress       = prm.get_bool("Progress");
+    timer_summary  = prm.get_bool("Timer summary");
+    probes         = prm.get("Probes");
+    probe_interval = prm.get_double("Probe interval");
+    snapshot_times = dealii::Utilities::string_to_double(
+        dealii::Utilities::split_string_list(prm.get("Snapshot times")));
+    std::sort(snapshot_times.begin(), snapshot_times.end());
     prm.leave_subsection();
     if (directory.empty())
       throw InputError("Entry 'Output/Directory' is empty: give the directory for the results.");

@@ -96,6 +96,10 @@ namespace frost
         set_scalar(Layout::effective_stress + i, dim == 2 ? sym2[i] : sym3[i]);
       set_vector(Layout::domain_half_length, "gimp_half_length");
       set_vector(Layout::temperature_gradient, "grad_T");
+      const char *strain2[] = {"exx", "eyy", "exy"};
+      const char *strain3[] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
+      for (unsigned int i = 0; i < Layout::n_sym; ++i)
+        set_scalar(Layout::strain + i, dim == 2 ? strain2[i] : strain3[i]);
 
       dealii::Particles::DataOut<dim> data_out;
       data_out.build_patches(points.particle_handler, names, kinds);

@@ -30,6 +30,8 @@ namespace frost
                                                         parameters.upper,
                                                         /*colorize=*/true);
       triangulation.refine_global(parameters.global_refinements);
+      lower = parameters.lower;
+      upper = parameters.upper;
       setup_dofs();
     }
 

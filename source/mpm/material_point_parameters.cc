@@ -1,6 +1,8 @@
+#include <frost/base/input_error.h>
 #include <frost/mpm/material_point_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 namespace frost
 {
@@ -24,6 +26,22 @@ namespace frost
                         "0",
                         dealii::Patterns::Anything(),
                         "Initial temperature (C): a muparser expression of x, y (and z).");
+      prm.declare_entry("Initial pore pressure",
+                        "0",
+                        dealii::Patterns::Anything(),
+                        "Initial pore pressure p (Pa, compression positive): an expression of x, "
+                        "y.");
+      prm.declare_entry("Initial effective stress",
+                        "0, 0, 0",
+                        dealii::Patterns::Anything(),
+                        "Initial effective stress (Pa, tension positive): the expressions of "
+                        "sigma'_xx, sigma'_yy, sigma'_xy of x, y, separated by commas.");
+      prm.declare_entry("Shape functions",
+                        "GIMP",
+                        dealii::Patterns::Selection("GIMP|standard"),
+                        "Particle-grid weights: GIMP (shape functions averaged over each point's "
+                        "domain, Eq. 21; smooth when points cross cells) or standard MPM (the "
+                        "shape functions at the point).");
       prm.leave_subsection();
     }
 
@@ -32,9 +50,18 @@ namespace frost
     MaterialPointParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Material points");
-      points_per_direction = prm.get_integer("Points per cell direction");
-      region               = prm.get("Region");
-      initial_temperature  = prm.get("Initial temperature");
+      points_per_direction  = prm.get_integer("Points per cell direction");
+      region                = prm.get("Region");
+      initial_temperature   = prm.get("Initial temperature");
+      initial_pore_pressure = prm.get("Initial pore pressure");
+      gimp                  = prm.get("Shape functions") == "GIMP";
+      initial_stress =
+          dealii::Utilities::split_string_list(prm.get("Initial effective stress"), ',');
+      if (initial_stress.size() != 3)
+        throw InputError("Entry 'Material points/Initial effective stress' = '" +
+                         prm.get("Initial effective stress") +
+                         "': give three expressions sigma'_xx, sigma'_yy, sigma'_xy separated by "
+                         "commas.");
       prm.leave_subsection();
     }
   } // namespace mpm

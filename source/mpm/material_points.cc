@@ -3,6 +3,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <memory>
+
 namespace frost
 {
   namespace mpm
@@ -23,8 +25,14 @@ namespace frost
       const Expression<dim> region(parameters.region, "Material points/Region");
       const Expression<dim> temperature(parameters.initial_temperature,
                                         "Material points/Initial temperature");
-      const unsigned int    k     = parameters.points_per_direction;
-      unsigned int          n_sub = 1;
+      const Expression<dim> pressure(parameters.initial_pore_pressure,
+                                     "Material points/Initial pore pressure");
+      std::vector<std::unique_ptr<Expression<dim>>> stress;
+      for (const auto &text : parameters.initial_stress)
+        stress.push_back(
+            std::make_unique<Expression<dim>>(text, "Material points/Initial effective stress"));
+      const unsigned int k     = parameters.points_per_direction;
+      unsigned int       n_sub = 1;
       for (unsigned int d = 0; d < dim; ++d)
         n_sub *= k;
 
@@ -59,6 +67,10 @@ namespace frost
           props[Layout::temperature]       = T;
           props[Layout::liquid_saturation] = S_l;
           props[Layout::porosity]          = material.porosity;
+          props[Layout::pore_pressure]     = pressure.value(x, 0.0);
+          // xx, yy, xy in 2D: the layout's symmetric order.
+          for (unsigned int c = 0; c < stress.size() && c < Layout::n_sym; ++c)
+            props[Layout::effective_stress + c] = stress[c]->value(x, 0.0);
           props[Layout::solid_mass] =
               (n.n_s * material.phases.rho_s + n.n_c * material.phases.rho_c) * sub_volume;
           props[Layout::liquid_mass] = n.n_l * material.phases.rho_l * sub_volume;

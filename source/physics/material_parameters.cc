@@ -45,6 +45,32 @@ namespace frost
                         Double(0),
                         "Factor on beta_m in the mass balance: 1 as printed (Eq. 2), 3 as in the "
                         "authors' public code (PAPER_NOTES).");
+      prm.declare_entry("Hydraulic conductivity",
+                        "1e-3",
+                        Double(0),
+                        "k_a (m/s) of the unfrozen soil; the relative conductivity k_r(S_l) of "
+                        "Eq. 6 scales it in partly frozen soil.");
+      prm.declare_entry(
+          "Conductivity gravity",
+          "9.81",
+          Double(0),
+          "g (m/s^2) in the drag coefficient rho_l g / (k_a k_r) (Eq. 5), which turns "
+          "the hydraulic conductivity into a permeability. It is a constant of the "
+          "conductivity and independent of the body force (Mechanics/Gravity).");
+      prm.declare_entry("Effective stress model",
+                        "linear thermo-elastic",
+                        dealii::Patterns::Selection("linear thermo-elastic"),
+                        "Model that returns the effective stress of the points of this material.");
+      prm.declare_entry("Lame lambda",
+                        "4.41e6",
+                        Double(),
+                        "Lame constant lambda (Pa) of the linear thermo-elastic model (Sec. 6.1: "
+                        "4.41 MPa).");
+      prm.declare_entry("Shear modulus",
+                        "9.56e6",
+                        Double(0),
+                        "Shear modulus G (Pa) of the linear thermo-elastic model (Sec. 6.1: "
+                        "lambda + 2 G = 23.53 MPa).");
       prm.declare_entry("SFCC P0", "1e5", Double(0), "P_0 of the SFCC (Pa), Eq. 3.");
       prm.declare_entry("SFCC lambda",
                         "0.4",
@@ -75,6 +101,10 @@ namespace frost
       phases.beta_c              = prm.get_double("Ice expansivity");
       phases.K_l                 = prm.get_double("Water bulk modulus");
       phases.expansivity_factor  = prm.get_double("Expansivity factor");
+      hydraulic_conductivity     = prm.get_double("Hydraulic conductivity");
+      conductivity_gravity       = prm.get_double("Conductivity gravity");
+      lame_lambda                = prm.get_double("Lame lambda");
+      shear_modulus              = prm.get_double("Shear modulus");
       freezing_curve.P0          = prm.get_double("SFCC P0");
       freezing_curve.lambda      = prm.get_double("SFCC lambda");
       freezing_curve.latent_heat = prm.get_double("Latent heat");
@@ -84,6 +114,9 @@ namespace frost
         throw InputError("Subsection 'Material': the densities must be positive.");
       if (!(freezing_curve.lambda > 0 && freezing_curve.lambda < 1) || !(freezing_curve.P0 > 0))
         throw InputError("Subsection 'Material': need 0 < 'SFCC lambda' < 1 and 'SFCC P0' > 0.");
+      if (!(lame_lambda + 2 * shear_modulus > 0) || !(shear_modulus > 0))
+        throw InputError("Subsection 'Material': the linear thermo-elastic model needs "
+                         "'Shear modulus' > 0 and 'Lame lambda' + 2 'Shear modulus' > 0.");
     }
     double
     MaterialParameters::energy_density(const double T) const

@@ -1,8 +1,12 @@
 #include <frost/base/expression.h>
 #include <frost/base/input_error.h>
+#include <frost/io/particle_snapshot.h>
+#include <frost/io/probes.h>
 #include <frost/io/progress.h>
 #include <frost/io/vtu_output.h>
+#include <frost/mpm/hydro_mechanics.h>
 #include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/shape_functions.h>
 #include <frost/scene/scene.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -25,6 +29,8 @@ namespace frost
     mpm::MaterialPointParameters::declare_parameters(prm);
     physics::MaterialParameters::declare_parameters(prm);
     mpm::ThermalParameters::declare_parameters(prm);
+    mpm::MechanicsParameters<dim>::declare_parameters(prm);
+    mpm::HydraulicParameters<dim>::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
   }
 
@@ -38,32 +44,61 @@ namespace frost
     point_parameters.parse_parameters(prm);
     material.parse_parameters(prm);
     thermal.parse_parameters(prm, dim);
+    mechanics.parse_parameters(prm);
+    hydraulics.parse_parameters(prm);
     output_parameters.parse_parameters(prm);
     // Expressions are checked now, not when first evaluated, so that no output is written for a
     // file with a bad one.
     Expression<dim>(point_parameters.region, "Material points/Region");
     Expression<dim>(point_parameters.initial_temperature, "Material points/Initial temperature");
+    Expression<dim>(point_parameters.initial_pore_pressure,
+                    "Material points/Initial pore pressure");
+    for (const auto &text : point_parameters.initial_stress)
+      Expression<dim>(text, "Material points/Initial effective stress");
+    Probes<dim>(output_parameters.probes, "Output/Probes");
   }
+
+
+  namespace
+  {
+    /// Mass of the grains, n_s rho_s V summed over the points: constant by construction (Eq. 1).
+    template <int dim>
+    double
+    grain_mass(const mpm::MaterialPoints<dim> &points, MPI_Comm comm)
+    {
+      using Layout = mpm::PropertyLayout<dim>;
+      double local = 0;
+      for (const auto &p : points.particle_handler)
+      {
+        const auto props = p.get_properties();
+        local += (1 - props[Layout::porosity]) * props[Layout::volume];
+      }
+      return dealii::Utilities::MPI::sum(local, comm);
+    }
+  } // namespace
 
 
   template <int dim>
   void
   Scene<dim>::run()
   {
+    using Layout = mpm::PropertyLayout<dim>;
     dealii::ConditionalOStream pcout(std::cout,
                                      dealii::Utilities::MPI::this_mpi_process(comm) == 0);
+    char                       line[400];
 
     // Everything that can refuse the scene comes before the output directory is made.
     mpm::BackgroundGrid<dim> grid(comm);
     mpm::MaterialPoints<dim> points(grid);
     grid.create(grid_parameters);
     points.generate(point_parameters, material);
+    Probes<dim> probes(output_parameters.probes, "Output/Probes");
+
     std::unique_ptr<mpm::HeatTransfer<dim>> heat;
     if (thermal.enabled)
     {
       heat                = std::make_unique<mpm::HeatTransfer<dim>>(grid, material, thermal);
       const double dt_max = heat->critical_time_step();
-      char         line[300];
       std::snprintf(line,
                     sizeof(line),
                     "Explicit heat conduction: critical time step %.4e s (time step %.4e s)\n",
@@ -77,6 +112,28 @@ namespace frost
             std::to_string(dt_max) +
             " s (h_min^2 (C / kappa)_min / (2 dim)). Choose a smaller step, or set "
             "'Heat transfer/Allow unstable time step = true'.");
+    }
+    std::unique_ptr<mpm::HydroMechanics<dim>> hydro_mechanics;
+    if (mechanics.enabled || hydraulics.enabled)
+      hydro_mechanics =
+          std::make_unique<mpm::HydroMechanics<dim>>(grid, material, mechanics, hydraulics);
+    if (mechanics.enabled)
+    {
+      const double dt_max = hydro_mechanics->critical_time_step();
+      std::snprintf(line,
+                    sizeof(line),
+                    "Explicit stress (p-wave, Eq. 20): critical time step %.4e s (time step "
+                    "%.4e s)\n",
+                    dt_max,
+                    control.time_step);
+      pcout << line;
+      if (control.time_step > dt_max && !mechanics.allow_unstable_step)
+        throw InputError(
+            "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
+            " s exceeds the p-wave critical time step of the explicit stress update, " +
+            std::to_string(dt_max) +
+            " s (h_min sqrt(rho_sc / M), Eq. 20, least favourable of frozen and unfrozen). "
+            "Choose a smaller step, or set 'Mechanics/Allow unstable time step = true'.");
     }
     prepare_output_directory(output_parameters, comm);
 
@@ -93,54 +150,159 @@ namespace frost
     mpm::NodalVector nodal_mass, nodal_temperature;
     auto             write_output = [&](const double time)
     {
-      dealii::TimerOutput::Scope t(timer, "output");
-      output.write(grid, points, {{"mass", &nodal_mass}, {"T", &nodal_temperature}}, time);
+      dealii::TimerOutput::Scope                                    t(timer, "output");
+      std::vector<std::pair<std::string, const mpm::NodalVector *>> fields = {
+          {"mass", &nodal_mass},
+          {"T", &nodal_temperature}};
+      if (hydraulics.enabled && hydro_mechanics->nodal_pressure().size() > 0)
+        fields.emplace_back("p", &hydro_mechanics->nodal_pressure());
+      output.write(grid, points, fields, time);
     };
     auto transfer = [&]()
     {
-      dealii::TimerOutput::Scope t(timer, "particle to grid");
+      dealii::TimerOutput::Scope t(timer, "output");
       mpm::transfer_mass_and_temperature(grid, points, nodal_mass, nodal_temperature);
     };
-    const double heat_0 = heat ? heat->heat_content(points) : 0.0;
+    const double heat_0       = heat ? heat->heat_content(points) : 0.0;
+    const double grain_mass_0 = grain_mass(points, comm);
+
+    // Probes and snapshots start at t = 0, after a preparation stage if there is one.
+    const std::string probe_file    = output_parameters.directory + "/probes.csv";
+    auto              start_records = [&](const double time)
+    {
+      if (!probes.empty())
+      {
+        probes.attach(points, probe_file, comm);
+        probes.record(points, time, comm);
+      }
+    };
+
+    mpm::ParticleGridWeights<dim> weights(grid);
+    const auto                    shape =
+        point_parameters.gimp ? mpm::ShapeFunctionType::gimp : mpm::ShapeFunctionType::standard;
+    std::vector<double> temperature_increment;
 
     ProgressReporter progress(pcout, control.end_time);
-    double           time = 0;
+    double           time = control.start_time;
     unsigned int     step = 0;
     transfer();
     write_output(time);
-    double next_output = output_parameters.interval;
+    double next_output = time + output_parameters.interval;
+    double next_probe  = 0;
+    if (time >= 0)
+    {
+      start_records(time);
+      next_probe = time + output_parameters.probe_interval;
+    }
+    std::vector<double> snapshots;
+    for (const double t : output_parameters.snapshot_times)
+      if (t >= time)
+        snapshots.push_back(t);
+    unsigned int next_snapshot = 0;
+    auto         snapshot_due  = [&](const double t)
+    {
+      return next_snapshot < snapshots.size() &&
+             std::abs(t - snapshots[next_snapshot]) <= 1e-9 * control.time_step;
+    };
+    if (snapshot_due(time))
+    {
+      write_particle_snapshot(points, output_parameters.directory, time, comm);
+      ++next_snapshot;
+    }
+    const double end = control.end_time;
 
     // Each part of the MPM step runs only if the scene switches it on.
-    while (time < control.end_time * (1 - 1e-12))
+    while (time < end - 1e-12 * control.time_step)
     {
-      const double dt = std::min(control.time_step, control.end_time - time);
+      // The step is shortened to land on t = 0 (end of a preparation stage) and on snapshots.
+      double dt = std::min(control.time_step, end - time);
+      if (time < 0)
+        dt = std::min(dt, -time);
+      if (next_snapshot < snapshots.size())
+        dt = std::min(dt, snapshots[next_snapshot] - time);
+      if (hydro_mechanics)
+      {
+        dealii::TimerOutput::Scope t(timer, "transfers");
+        weights.compute(points, shape);
+      }
+      temperature_increment.clear();
       if (heat)
       {
-        dealii::TimerOutput::Scope t(timer, "heat transfer");
+        dealii::TimerOutput::Scope t(timer, "temperature");
+        if (hydro_mechanics)
+          for (const auto &p : points.particle_handler)
+            temperature_increment.push_back(p.get_properties()[Layout::temperature]);
         heat->step(points, time, dt);
+        unsigned int k = 0;
+        if (hydro_mechanics)
+          for (const auto &p : points.particle_handler)
+          {
+            temperature_increment[k] =
+                p.get_properties()[Layout::temperature] - temperature_increment[k];
+            ++k;
+          }
       }
+      if (hydro_mechanics)
+      {
+        hydro_mechanics->step(points, weights, time, dt, temperature_increment, timer);
+        if (mechanics.enabled)
+        {
+          dealii::TimerOutput::Scope t(timer, "transfers");
+          points.particle_handler.sort_particles_into_subdomains_and_cells();
+        }
+      }
+      const double previous = time;
       time += dt;
+      if (std::abs(time) <= 1e-9 * control.time_step)
+        time = 0;
       ++step;
-      const bool last = !(time < control.end_time * (1 - 1e-12));
+      if (previous < 0 && time >= 0)
+      {
+        // End of the preparation stage: displacements and strains count from here.
+        for (auto &p : points.particle_handler)
+        {
+          auto props = p.get_properties();
+          for (unsigned int d = 0; d < dim; ++d)
+            props[Layout::displacement + d] = 0;
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            props[Layout::strain + c] = 0;
+        }
+        start_records(time);
+        next_probe = time + output_parameters.probe_interval;
+      }
+      else if (time >= 0 && !probes.empty() && time >= next_probe - 1e-9 * control.time_step)
+      {
+        dealii::TimerOutput::Scope t(timer, "output");
+        probes.record(points, time, comm);
+        next_probe += output_parameters.probe_interval;
+        if (next_probe < time)
+          next_probe = time;
+      }
+      if (snapshot_due(time))
+      {
+        dealii::TimerOutput::Scope t(timer, "output");
+        write_particle_snapshot(points, output_parameters.directory, time, comm);
+        ++next_snapshot;
+      }
+      const bool last = !(time < end - 1e-12 * control.time_step);
       const bool output_due =
-          (output_parameters.interval > 0 && time >= next_output * (1 - 1e-12)) || last;
+          (output_parameters.interval > 0 && time >= next_output - 1e-9 * control.time_step) ||
+          last;
       if (output_parameters.progress)
         progress.update(step, time, dt, last);
       if (output_due)
       {
         transfer();
         write_output(time);
-        while (next_output <= time * (1 + 1e-12) && output_parameters.interval > 0)
+        while (next_output <= time + 1e-9 * control.time_step && output_parameters.interval > 0)
           next_output += output_parameters.interval;
       }
     }
 
     // Conservation of mass by the transfer: the nodal masses add up to the points' mass.
-    using Layout = mpm::PropertyLayout<dim>;
     const double point_mass =
         points.global_sum(Layout::solid_mass) + points.global_sum(Layout::liquid_mass);
     const double grid_mass = nodal_mass.l1_norm();
-    char         line[300];
     std::snprintf(line,
                   sizeof(line),
                   "Finished: %u steps to t = %.6g s, %u outputs; mass on points %.9e kg, on grid "
@@ -159,6 +321,27 @@ namespace frost
                     "now\n",
                     heat_0,
                     heat->heat_content(points));
+      pcout << line;
+    }
+    if (hydro_mechanics)
+    {
+      std::snprintf(line,
+                    sizeof(line),
+                    "Grain mass: %.12e kg at the start, %.12e kg now\n",
+                    grain_mass_0,
+                    grain_mass(points, comm));
+      pcout << line;
+    }
+    if (hydraulics.enabled)
+    {
+      const auto &solver = hydro_mechanics->pressure_solver();
+      std::snprintf(line,
+                    sizeof(line),
+                    "Pressure Poisson equation: %u solves, %.1f CG iterations per solve, %u AMG "
+                    "set-ups\n",
+                    solver.n_solves,
+                    solver.n_solves ? double(solver.total_iterations) / solver.n_solves : 0.0,
+                    solver.n_amg_setups);
       pcout << line;
     }
   }

@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <string>
+#include <vector>
 
 namespace dealii
 {
@@ -21,6 +22,10 @@ namespace frost
     double      interval      = 0.0;
     bool        progress      = true;
     bool        timer_summary = true;
+    /// "NAME = x, y; ..." as given (parsed by Probes).
+    std::string         probes;
+    double              probe_interval = 0.0;
+    std::vector<double> snapshot_times;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -39,6 +39,8 @@ namespace frost
       dealii::AffineConstraints<double>                 constraints;
       dealii::IndexSet                                  locally_owned_dofs;
       dealii::IndexSet                                  locally_relevant_dofs;
+      /// Corners of the box the grid covers (boundary ids 0 .. 2 dim - 1 are its faces).
+      dealii::Point<dim> lower, upper;
     };
   } // namespace mpm
 } // namespace frost

@@ -34,7 +34,10 @@ namespace frost
 
       /// Total number of doubles per material point.
       static constexpr unsigned int temperature_gradient = domain_half_length + dim; ///< APIC, dim
-      static constexpr unsigned int n_properties         = temperature_gradient + dim;
+      /// Accumulated small strain sum sym(dt grad v_s), n_sym (reset at t = 0 after a preparation
+      /// stage, like the displacement).
+      static constexpr unsigned int strain       = temperature_gradient + dim;
+      static constexpr unsigned int n_properties = strain + n_sym;
     };
   } // namespace mpm
 } // namespace frost

@@ -14,8 +14,9 @@ namespace frost
      */
     struct SimulationControl
     {
-      double end_time  = 1.0;
-      double time_step = 1e-3;
+      double end_time   = 1.0;
+      double time_step  = 1e-3;
+      double start_time = 0.0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -20,8 +20,12 @@ namespace frost
     {
       PhaseProperties phases;
       FreezingCurve   freezing_curve;
-      double          porosity     = 0.1647;
-      bool            phase_change = true;
+      double          porosity               = 0.1647;
+      bool            phase_change           = true;
+      double          hydraulic_conductivity = 1e-3; ///< k_a (m/s)
+      double          conductivity_gravity   = 9.81; ///< g in rho_l g / (k_a k_r)
+      double          lame_lambda            = 4.41e6;
+      double          shear_modulus          = 9.56e6;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -3,7 +3,9 @@
 #include <frost/io/output_parameters.h>
 #include <frost/mpm/grid_parameters.h>
 #include <frost/mpm/heat_transfer.h>
+#include <frost/mpm/hydraulic_parameters.h>
 #include <frost/mpm/material_point_parameters.h>
+#include <frost/mpm/mechanics_parameters.h>
 #include <frost/mpm/simulation_control.h>
 #include <frost/physics/material_parameters.h>
 
@@ -36,12 +38,14 @@ namespace frost
     run();
 
   private:
-    MPI_Comm                     comm;
-    mpm::SimulationControl       control;
-    mpm::GridParameters<dim>     grid_parameters;
-    mpm::MaterialPointParameters point_parameters;
-    physics::MaterialParameters  material;
-    mpm::ThermalParameters       thermal;
-    OutputParameters             output_parameters;
+    MPI_Comm                      comm;
+    mpm::SimulationControl        control;
+    mpm::GridParameters<dim>      grid_parameters;
+    mpm::MaterialPointParameters  point_parameters;
+    physics::MaterialParameters   material;
+    mpm::ThermalParameters        thermal;
+    mpm::MechanicsParameters<dim> mechanics;
+    mpm::HydraulicParameters<dim> hydraulics;
+    OutputParameters              output_parameters;
   };
 } // namespace frost

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <frost/mpm/material_points.h>
+
+#include <deal.II/base/point.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace frost
+{
+  /**
+   * Lagrangian probes (ARCHITECTURE, Outputs): named points, each following the material point
+   * nearest to it at the start, written to OUTPUT/probes.csv as 'time,NAME:FIELD,...' with the
+   * fields ux, uy, T, p, Sl, eps_v, eps_d, sigma_v, sigma_d (SI units; stresses are effective,
+   * tension positive; p compression positive; the invariants of Eqs. 54-57). The values do not
+   * depend on the number of ranks: each point is found by its global id.
+   */
+  template <int dim>
+  class Probes
+  {
+  public:
+    static constexpr unsigned int n_fields = 9;
+    static const char *const      field_names[n_fields];
+
+    /// Parses 'NAME = x, y; ...' (@p entry names the parameter for messages).
+    Probes(const std::string &text, const std::string &entry);
+
+    bool
+    empty() const
+    {
+      return names.empty();
+    }
+
+    /// Attaches every probe to its nearest point and opens @p file on rank 0 (collective).
+    void
+    attach(const mpm::MaterialPoints<dim> &points, const std::string &file, MPI_Comm comm);
+
+    /// Values of all probes (probe-major, n_fields each), the same on every rank (collective).
+    std::vector<double>
+    values(const mpm::MaterialPoints<dim> &points, MPI_Comm comm) const;
+
+    /// Appends one row at @p time (collective).
+    void
+    record(const mpm::MaterialPoints<dim> &points, double time, MPI_Comm comm);
+
+    const std::vector<std::string> &
+    probe_names() const
+    {
+      return names;
+    }
+
+  private:
+    std::vector<std::string>                   names;
+    std::vector<dealii::Point<dim>>            locations;
+    std::vector<dealii::types::particle_index> ids;
+    std::ofstream                              out;
+  };
+} // namespace frost

@@ -1,0 +1,112 @@
+#pragma once
+
+#include <frost/mpm/hydraulic_parameters.h>
+#include <frost/mpm/mechanics_parameters.h>
+#include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/pressure_poisson.h>
+#include <frost/mpm/shape_functions.h>
+#include <frost/physics/effective_stress_model.h>
+#include <frost/physics/material_parameters.h>
+
+#include <deal.II/base/timer.h>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace frost
+{
+  namespace mpm
+  {
+    /**
+     * The hydro-mechanical part of one semi-implicit MPM step (paper Sec. 3.1, steps 2-4 of its
+     * Fig. 5; ARCHITECTURE steps 1 and 3-8), after the temperature:
+     * 1. masses, momenta, drag and forces of solid (grains + ice) and liquid to the grid
+     *    (lumped Eqs. 27-31);
+     * 2. predictor (Eqs. 15-16, 25-26): per node and direction a 2 x 2 solve with the drag
+     *    implicit, so a low permeability does not limit the step;
+     * 3. the pressure Poisson equation (Eqs. 17, 32-37) for the pressure increment;
+     * 4. corrector (Eqs. 18-19, 38-41) and the velocity boundary conditions;
+     * 5. back to the points: velocities (FLIP/PIC), positions, velocity gradient, pressure;
+     * 6. the effective stress of all points in one batched call with dt grad v_s and dT
+     *    (Eq. 51), then volume, porosity, masses and the GIMP domain from the deformation.
+     * With mechanics off the solid stays in place (v_s = 0); with hydraulics off the liquid moves
+     * with the solid and the pore pressure is kept.
+     */
+    template <int dim>
+    class HydroMechanics
+    {
+    public:
+      HydroMechanics(const BackgroundGrid<dim>         &grid,
+                     const physics::MaterialParameters &material,
+                     const MechanicsParameters<dim>    &mechanics,
+                     const HydraulicParameters<dim>    &hydraulics);
+
+      /**
+       * Advances the points from @p time to @p time + @p dt. @p weights are those of the points'
+       * current positions; @p temperature_increment holds T^{k+1} - T^k per point (in the weights'
+       * order), empty when the thermal part is off.
+       */
+      void
+      step(MaterialPoints<dim>            &points,
+           const ParticleGridWeights<dim> &weights,
+           double                          time,
+           double                          dt,
+           const std::vector<double>      &temperature_increment,
+           dealii::TimerOutput            &timer);
+
+      /// The p-wave part of Eq. 20: h_min sqrt(rho_sc / M) over frozen and unfrozen states.
+      double
+      critical_time_step() const;
+
+      const PressurePoisson<dim> &
+      pressure_solver() const
+      {
+        return pressure;
+      }
+
+      /// Nodal fields of the last step (for output).
+      const NodalVector &
+      nodal_pressure() const
+      {
+        return nodal_p;
+      }
+
+    private:
+      /// Sets the prescribed components of @p v at @p time on the owned nodes with material.
+      void
+      impose_velocities(const std::vector<ComponentCondition<dim>> &conditions,
+                        std::array<NodalVector, dim>               &v,
+                        double                                      time) const;
+
+      /// Adds int S_I t ds over the faces of @p conditions (cells with points) to @p force.
+      void
+      add_tractions(const MaterialPoints<dim>               &points,
+                    const std::vector<VectorCondition<dim>> &conditions,
+                    double                                   time,
+                    std::array<NodalVector, dim>            &force) const;
+
+      const BackgroundGrid<dim>                          &grid;
+      const physics::MaterialParameters                  &material;
+      const MechanicsParameters<dim>                     &mechanics;
+      const HydraulicParameters<dim>                     &hydraulics;
+      std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model;
+      PressurePoisson<dim>                                pressure;
+      double                                              h_min;
+
+      NodalVector                  m_s, m_l, drag, nodal_p, dp;
+      std::array<NodalVector, dim> p_s, p_l, f_1, f_2, v_s_old, v_l_old, v_s, v_l, g_s, g_l;
+      // Per-point scratch, reused between steps.
+      std::vector<PressurePointData<dim>>                             ppe_points;
+      std::vector<unsigned long long>                                 ids;
+      std::vector<physics::StressIncrement<dim>>                      increments;
+      std::vector<dealii::SymmetricTensor<2, dim>>                    stresses;
+      std::vector<dealii::Tensor<2, dim>>                             velocity_gradient;
+      std::vector<std::pair<dealii::types::global_dof_index, double>> prescribed;
+      const ParticleGridWeights<dim>                                 *current_weights = nullptr;
+      /// Pore pressure last imposed on each drained node (locally relevant).
+      std::map<dealii::types::global_dof_index, double> drained_pressure;
+    };
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <frost/mpm/hydraulic_parameters.h>
+#include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/shape_functions.h>
+
+#include <deal.II/base/timer.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace frost
+{
+  namespace mpm
+  {
+    /// What the pressure Poisson equation needs of one material point (Eq. 32).
+    template <int dim>
+    struct PressurePointData
+    {
+      double volume    = 0; ///< V_p
+      double diffusion = 0; ///< dt [n_l / rho_l + (n_s + n_c - zeta n_c)(n_s + n_c) / rho_sc]
+      double storage   = 0; ///< n_l / (K_l dt)
+      double source    = 0; ///< -(1 - zeta n_c) div v_s* - (zeta phi S_l' - beta_m) dT / dt
+      dealii::Tensor<1, dim> flux; ///< n_l (v_l* - v_s*)
+    };
+
+
+    /**
+     * The pressure Poisson equation for the pressure increment dp = p^{k+1} - p^k (Eq. 17 in the
+     * weak form of Eqs. 32-37), assembled on the grid with the material points as quadrature
+     * points:
+     *
+     *   sum_p V_p [D_p grad S_Ip . grad S_Jp + s_p S_Ip S_Jp] dp_J
+     *     = sum_p V_p [S_Ip q_p + grad S_Ip . f_p],
+     *
+     * with D_p the diffusion, s_p the storage, q_p the source and f_p the relative liquid flux of
+     * PressurePointData. Nodes that no point touches carry no equation: their increment is 0.
+     * Prescribed pore pressures give inhomogeneous constraints, eliminated symmetrically, so the
+     * matrix stays symmetric positive definite and CG with Trilinos ML (AMG) applies. The matrix
+     * lives on a pattern fixed for the mesh (ParticleGridWeights::add_couplings), and the AMG
+     * hierarchy is kept while the set of constrained nodes does not change.
+     */
+    template <int dim>
+    class PressurePoisson
+    {
+    public:
+      PressurePoisson(const BackgroundGrid<dim> &grid, const HydraulicParameters<dim> &parameters);
+
+      /// Builds the matrix pattern; call after the mesh changed.
+      void
+      reinit(const ParticleGridWeights<dim> &weights);
+
+      /**
+       * Assembles and solves. @p nodal_mass (ghosted) tells which nodes carry material;
+       * @p prescribed lists (locally relevant node, increment) pairs. @p dp is the ghosted result.
+       */
+      void
+      solve(const ParticleGridWeights<dim>                                        &weights,
+            const std::vector<PressurePointData<dim>>                             &points,
+            const NodalVector                                                     &nodal_mass,
+            const std::vector<std::pair<dealii::types::global_dof_index, double>> &prescribed,
+            NodalVector                                                           &dp,
+            dealii::TimerOutput                                                   &timer);
+
+      unsigned int total_iterations = 0; ///< CG iterations of all solves
+      unsigned int n_solves         = 0;
+      unsigned int n_amg_setups     = 0;
+
+    private:
+      const BackgroundGrid<dim>                                 &grid;
+      const HydraulicParameters<dim>                            &parameters;
+      dealii::TrilinosWrappers::SparseMatrix                     matrix;
+      dealii::TrilinosWrappers::MPI::Vector                      rhs, solution;
+      std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
+      std::uint64_t                                              constraint_signature = 0;
+      bool                                                       pattern_ready        = false;
+    };
+  } // namespace mpm
+} // namespace frost

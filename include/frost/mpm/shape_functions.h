@@ -1,0 +1,127 @@
+#pragma once
+
+#include <frost/mpm/background_grid.h>
+#include <frost/mpm/material_points.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+#include <vector>
+
+namespace frost
+{
+  namespace mpm
+  {
+    /// How a material point sees the grid: standard MPM (the shape functions at the point) or
+    /// GIMP (their average over the point's domain, Eq. 21).
+    enum class ShapeFunctionType
+    {
+      standard,
+      gimp
+    };
+
+
+    /**
+     * The weights S_Ip and gradients grad S_Ip of every local material point for every node it
+     * touches, computed once per step and used by every transfer of that step.
+     *
+     * GIMP (Eq. 21): the point's domain is the axis-parallel box x_p +- l_p (l_p the property
+     * domain_half_length, stretched with the deformation). Its overlap with each cell of the
+     * point's cell and of the cells that share a vertex with it is a box on which the bilinear
+     * shape functions integrate in closed form, so S_Ip and grad S_Ip are exact. The part of the
+     * domain outside the grid is dropped and the weights are divided by the volume that remains, so
+     * that sum_I S_Ip = 1 and sum_I grad S_Ip = 0 hold for every point, at the boundary too.
+     * Standard MPM is the limit l_p -> 0.
+     *
+     * Hanging nodes are folded in: a constrained node's weight goes to its masters with the
+     * constraint's coefficients, so that the stored entries refer to unconstrained nodes only and a
+     * transfer is a plain sum. Entries of one point have distinct nodes.
+     *
+     * Points are numbered in the order of iteration over the particle handler, which the transfers
+     * of a step follow; recompute() after points moved to other cells.
+     */
+    template <int dim>
+    class ParticleGridWeights
+    {
+    public:
+      explicit ParticleGridWeights(const BackgroundGrid<dim> &grid);
+
+      /// Rebuilds the per-cell data after the mesh or its DoFs changed.
+      void
+      reinit();
+
+      /// Computes the weights of all local points.
+      void
+      compute(const MaterialPoints<dim> &points, ShapeFunctionType type);
+
+      /**
+       * Adds to @p pattern (rows: locally relevant nodes) the couplings that point-quadrature
+       * matrices of these weights can have: all pairs of nodes of a cell and the cells that share
+       * a vertex with it (hanging nodes through their masters). A superset, fixed for a mesh, so
+       * that a matrix on it keeps its pattern while points move.
+       */
+      void
+      add_couplings(dealii::DynamicSparsityPattern &pattern) const;
+
+      /// Position of the locally relevant node @p i.
+      const dealii::Point<dim> &
+      position(const dealii::types::global_dof_index i) const
+      {
+        return node_position[relevant.index_within_set(i)];
+      }
+
+      unsigned int
+      n_points() const
+      {
+        return offsets.empty() ? 0 : offsets.size() - 1;
+      }
+
+      /// Entries of point @p p are begin(p) .. end(p) - 1.
+      unsigned int
+      begin(const unsigned int p) const
+      {
+        return offsets[p];
+      }
+      unsigned int
+      end(const unsigned int p) const
+      {
+        return offsets[p + 1];
+      }
+
+      std::vector<unsigned int>                    offsets;
+      std::vector<dealii::types::global_dof_index> node;     ///< global node (DoF) index
+      std::vector<double>                          value;    ///< S_Ip
+      std::vector<dealii::Tensor<1, dim>>          gradient; ///< grad S_Ip
+      std::vector<dealii::Tensor<1, dim>>          offset;   ///< x_I - x_p (APIC)
+
+    private:
+      struct CellData
+      {
+        dealii::Point<dim>                           lower;
+        dealii::Tensor<1, dim>                       extent;
+        std::vector<dealii::types::global_dof_index> dofs;
+        std::vector<unsigned int>                    neighbors; ///< active cell indices
+        bool                                         valid = false;
+      };
+
+      /// Adds the contributions of the box [a, b] clipped to @p cell into the scratch entries.
+      void
+      add_overlap(const CellData           &cell,
+                  const dealii::Point<dim> &x_p,
+                  const dealii::Point<dim> &a,
+                  const dealii::Point<dim> &b,
+                  bool                      point_only);
+
+      const BackgroundGrid<dim>      &grid;
+      std::vector<CellData>           cells;
+      std::vector<dealii::Point<dim>> node_position; ///< by local index of relevant DoFs
+      dealii::IndexSet                relevant;
+      // Scratch entries of the current point.
+      std::vector<dealii::types::global_dof_index> scratch_node;
+      std::vector<double>                          scratch_value;
+      std::vector<dealii::Tensor<1, dim>>          scratch_gradient;
+      double                                       scratch_volume = 0;
+    };
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,164 @@
+#include <frost/base/input_error.h>
+#include <frost/io/probes.h>
+
+#include <deal.II/base/array_view.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+namespace frost
+{
+  template <int dim>
+  const char *const Probes<dim>::field_names[n_fields] =
+      {"ux", "uy", "T", "p", "Sl", "eps_v", "eps_d", "sigma_v", "sigma_d"};
+
+
+  template <int dim>
+  Probes<dim>::Probes(const std::string &text, const std::string &entry)
+  {
+    for (const std::string &item : dealii::Utilities::split_string_list(text, ';'))
+    {
+      if (item.empty())
+        continue;
+      const auto               eq   = item.find('=');
+      const std::string        name = dealii::Utilities::trim(item.substr(0, eq));
+      std::vector<std::string> xyz;
+      if (eq != std::string::npos)
+        xyz = dealii::Utilities::split_string_list(item.substr(eq + 1), ',');
+      bool ok =
+          !name.empty() && xyz.size() == dim && name.find_first_of(",: ") == std::string::npos;
+      dealii::Point<dim> x;
+      for (unsigned int d = 0; ok && d < dim; ++d)
+      {
+        try
+        {
+          std::size_t used = 0;
+          x[d]             = std::stod(xyz[d], &used);
+          ok               = used == xyz[d].size();
+        }
+        catch (const std::exception &)
+        {
+          ok = false;
+        }
+      }
+      if (!ok)
+        throw InputError("Entry '" + entry + "': '" + item +
+                         "' is not 'NAME = x, y' (a name without spaces, commas or colons, and " +
+                         std::to_string(dim) + " coordinates in m).");
+      for (const auto &other : names)
+        if (other == name)
+          throw InputError("Entry '" + entry + "': the probe name '" + name + "' is used twice.");
+      names.push_back(name);
+      locations.push_back(x);
+    }
+  }
+
+
+  template <int dim>
+  void
+  Probes<dim>::attach(const mpm::MaterialPoints<dim> &points,
+                      const std::string              &file,
+                      const MPI_Comm                  comm)
+  {
+    ids.assign(names.size(), 0);
+    for (unsigned int k = 0; k < names.size(); ++k)
+    {
+      double                        best = std::numeric_limits<double>::max();
+      dealii::types::particle_index id = std::numeric_limits<dealii::types::particle_index>::max();
+      for (const auto &p : points.particle_handler)
+      {
+        const double d = p.get_location().distance(locations[k]);
+        // Ties go to the smallest id, whatever the partition.
+        if (d < best || (d == best && p.get_id() < id))
+        {
+          best = d;
+          id   = p.get_id();
+        }
+      }
+      const double global_best = dealii::Utilities::MPI::min(best, comm);
+      if (best != global_best)
+        id = std::numeric_limits<dealii::types::particle_index>::max();
+      ids[k] = dealii::Utilities::MPI::min(id, comm);
+      if (ids[k] == std::numeric_limits<dealii::types::particle_index>::max())
+        throw InputError("Output/Probes: there are no material points for probe '" + names[k] +
+                         "'.");
+    }
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+    {
+      out.open(file);
+      out << "time";
+      for (const auto &name : names)
+        for (const char *field : field_names)
+          out << ',' << name << ':' << field;
+      out << '\n';
+    }
+  }
+
+
+  template <int dim>
+  std::vector<double>
+  Probes<dim>::values(const mpm::MaterialPoints<dim> &points, const MPI_Comm comm) const
+  {
+    using Layout = mpm::PropertyLayout<dim>;
+    std::vector<double>                                        values(names.size() * n_fields, 0.0);
+    std::multimap<dealii::types::particle_index, unsigned int> probe_of;
+    for (unsigned int k = 0; k < ids.size(); ++k)
+      probe_of.emplace(ids[k], k);
+    for (const auto &p : points.particle_handler)
+    {
+      const auto range = probe_of.equal_range(p.get_id());
+      for (auto it = range.first; it != range.second; ++it)
+      {
+        const auto props = p.get_properties();
+        double    *v     = &values[it->second * n_fields];
+        v[0]             = props[Layout::displacement + 0];
+        v[1]             = props[Layout::displacement + 1];
+        v[2]             = props[Layout::temperature];
+        v[3]             = props[Layout::pore_pressure];
+        v[4]             = props[Layout::liquid_saturation];
+        // 2D invariants, Eqs. 54-57 (symmetric order xx, yy, xy).
+        const double exx = props[Layout::strain], eyy = props[Layout::strain + 1],
+                     exy = props[Layout::strain + 2];
+        const double sxx = props[Layout::effective_stress],
+                     syy = props[Layout::effective_stress + 1],
+                     sxy = props[Layout::effective_stress + 2];
+        const double eh = 0.5 * (exx + eyy), sh = 0.5 * (sxx + syy);
+        v[5] = exx + eyy;
+        v[6] = std::sqrt(2 * ((exx - eh) * (exx - eh) + (eyy - eh) * (eyy - eh) + 2 * exy * exy));
+        v[7] = sh;
+        v[8] = std::sqrt(0.5 * ((sxx - sh) * (sxx - sh) + (syy - sh) * (syy - sh) + 2 * sxy * sxy));
+      }
+    }
+    std::vector<double> global(values.size());
+    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(values.data(), values.size()),
+                                comm,
+                                dealii::ArrayView<double>(global.data(), global.size()));
+    return global;
+  }
+
+
+  template <int dim>
+  void
+  Probes<dim>::record(const mpm::MaterialPoints<dim> &points, const double time, MPI_Comm comm)
+  {
+    const auto v = values(points, comm);
+    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.10g", time);
+    out << buffer;
+    for (const double x : v)
+    {
+      std::snprintf(buffer, sizeof(buffer), ",%.12g", x);
+      out << buffer;
+    }
+    out << '\n';
+    out.flush();
+  }
+
+  template class Probes<2>;
+} // namespace frost

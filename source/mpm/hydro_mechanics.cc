@@ -1,0 +1,466 @@
+#include <frost/mpm/cell_loop.h>
+#include <frost/mpm/hydro_mechanics.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/vector.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace frost
+{
+  namespace mpm
+  {
+    template <int dim>
+    HydroMechanics<dim>::HydroMechanics(const BackgroundGrid<dim>         &grid,
+                                        const physics::MaterialParameters &material,
+                                        const MechanicsParameters<dim>    &mechanics,
+                                        const HydraulicParameters<dim>    &hydraulics)
+        : grid(grid)
+        , material(material)
+        , mechanics(mechanics)
+        , hydraulics(hydraulics)
+        , stress_model(std::make_unique<physics::LinearThermoElastic<dim>>(material.lame_lambda,
+                                                                           material.shear_modulus,
+                                                                           material.phases.beta_s))
+        , pressure(grid, hydraulics)
+        , h_min(smallest_cell_size(grid))
+    {
+    }
+
+
+    template <int dim>
+    double
+    HydroMechanics<dim>::critical_time_step() const
+    {
+      double rho = 1e300;
+      for (const double S_l : {0.0, 1.0})
+      {
+        const auto n = physics::VolumeFractions::of(material.porosity, S_l);
+        rho          = std::min(rho, n.n_s * material.phases.rho_s + n.n_c * material.phases.rho_c);
+      }
+      return h_min * std::sqrt(rho / stress_model->p_wave_modulus());
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::impose_velocities(const std::vector<ComponentCondition<dim>> &conditions,
+                                           std::array<NodalVector, dim>               &v,
+                                           const double                                time) const
+    {
+      // The weights know the node positions; the masses which nodes carry material.
+      for (const auto &c : conditions)
+        for (const auto i : grid.locally_owned_dofs)
+          if (m_s[i] + m_l[i] > 0)
+          {
+            const dealii::Point<dim> &x = current_weights->position(i);
+            if (c.region.contains(x, grid, h_min))
+              v[c.component][i] = c.value->value(x, time);
+          }
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::add_tractions(const MaterialPoints<dim>               &points,
+                                       const std::vector<VectorCondition<dim>> &conditions,
+                                       const double                             time,
+                                       std::array<NodalVector, dim>            &force) const
+    {
+      if (conditions.empty())
+        return;
+      const dealii::QGauss<dim - 1> quadrature(2);
+      dealii::FEFaceValues<dim>     face_values(
+          grid.mapping,
+          grid.fe,
+          quadrature,
+          dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
+      const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
+      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+      std::array<dealii::Vector<double>, dim>      local;
+      for (auto &l : local)
+        l.reinit(n_dofs);
+      for_each_cell_with_points(
+          grid,
+          points,
+          [&](const auto &cell, auto &)
+          {
+            bool any = false;
+            for (auto &l : local)
+              l = 0;
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                for (const auto &c : conditions)
+                  if (cell->face(f)->boundary_id() == c.region.boundary_id)
+                  {
+                    any = true;
+                    face_values.reinit(cell, f);
+                    for (unsigned int q = 0; q < quadrature.size(); ++q)
+                      for (unsigned int d = 0; d < dim; ++d)
+                      {
+                        const double t = c.value[d]->value(face_values.quadrature_point(q), time);
+                        for (unsigned int i = 0; i < n_dofs; ++i)
+                          local[d](i) += face_values.shape_value(i, q) * t * face_values.JxW(q);
+                      }
+                  }
+            if (!any)
+              return;
+            cell->get_dof_indices(dofs);
+            for (unsigned int d = 0; d < dim; ++d)
+              grid.constraints.distribute_local_to_global(local[d], dofs, force[d]);
+          });
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::step(MaterialPoints<dim>            &points,
+                              const ParticleGridWeights<dim> &weights,
+                              const double                    time,
+                              const double                    dt,
+                              const std::vector<double>      &temperature_increment,
+                              dealii::TimerOutput            &timer)
+    {
+      using Layout                = PropertyLayout<dim>;
+      const bool         mech     = mechanics.enabled;
+      const bool         hyd      = hydraulics.enabled;
+      const auto        &phases   = material.phases;
+      const double       zeta     = phases.zeta();
+      const double       k_a      = material.hydraulic_conductivity;
+      const unsigned int n_points = weights.n_points();
+      const bool         thermal  = !temperature_increment.empty();
+      current_weights             = &weights;
+      auto reinit                 = [&](NodalVector &v)
+      { v.reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm); };
+
+      // 1. Masses, momenta, drag and forces to the grid (Eqs. 27-31, lumped).
+      {
+        dealii::TimerOutput::Scope t(timer, "transfers");
+        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p})
+          reinit(*v);
+        for (auto *a : {&p_s, &p_l, &f_1, &f_2, &v_s_old, &v_l_old, &v_s, &v_l, &g_s, &g_l})
+          for (auto &v : *a)
+            reinit(v);
+        unsigned int p = 0;
+        for (const auto &particle : points.particle_handler)
+        {
+          const auto   props = particle.get_properties();
+          const double V     = props[Layout::volume];
+          const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                      props[Layout::liquid_saturation]);
+          const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
+          const double pressure_p = props[Layout::pore_pressure];
+          dealii::SymmetricTensor<2, dim> sigma;
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
+          for (unsigned int d = 0; d < dim; ++d)
+            sigma[d][d] -= pressure_p; // total stress (Eq. 4)
+          const double k_r = std::max(
+              material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
+              1e-30);
+          const double drag_p =
+              hyd ? V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r)
+                  : 0.0;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto                    i = weights.node[e];
+            const double                  S = weights.value[e];
+            const dealii::Tensor<1, dim> &G = weights.gradient[e];
+            m_s(i) += S * m_sp;
+            m_l(i) += S * m_lp;
+            nodal_p(i) += S * (m_sp + m_lp) * pressure_p;
+            const dealii::Tensor<1, dim> sigma_G = sigma * G;
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              p_s[d](i) += S * m_sp * props[Layout::solid_velocity + d];
+              p_l[d](i) += S * m_lp * props[Layout::liquid_velocity + d];
+              if (mech)
+                f_1[d](i) += -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d];
+              if (hyd)
+                f_2[d](i) += V * n.n_l * pressure_p * G[d] + S * m_lp * mechanics.gravity[d];
+            }
+            if (hyd)
+              drag(i) += S * drag_p;
+          }
+          ++p;
+        }
+        if (mech)
+          add_tractions(points, mechanics.traction, time, f_1);
+        if (hyd)
+          add_tractions(points, hydraulics.liquid_traction, time, f_2);
+        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p})
+          v->compress(dealii::VectorOperation::add);
+        for (auto *a : {&p_s, &p_l, &f_1, &f_2})
+          for (auto &v : *a)
+            v.compress(dealii::VectorOperation::add);
+
+        // 2. Predictor (Eqs. 15-16): per node and direction
+        //    m_s a + m_l b = P_s + P_l + dt f_1,  -dt D a + (m_l + dt D) b = P_l + dt f_2.
+        for (const auto i : grid.locally_owned_dofs)
+        {
+          const double M_s = m_s[i], M_l = m_l[i], M = M_s + M_l;
+          if (!(M > 0))
+            continue;
+          nodal_p[i] /= M;
+          const double c = dt * drag[i];
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            const double vs0 = M_s > 0 ? p_s[d][i] / M_s : 0.0;
+            const double vl0 = M_l > 0 ? p_l[d][i] / M_l : vs0;
+            v_s_old[d][i]    = vs0;
+            v_l_old[d][i]    = vl0;
+            const double R1  = p_s[d][i] + p_l[d][i] + dt * f_1[d][i];
+            const double R2  = p_l[d][i] + dt * f_2[d][i];
+            double       a = 0, b = 0;
+            if (mech && !hyd)
+              a = b = R1 / M;
+            else if (!mech && hyd)
+              b = M_l > 0 ? R2 / (M_l + c) : 0.0;
+            else if (mech && hyd)
+            {
+              if (M_l <= 1e-14 * M)
+                a = b = R1 / M;
+              else if (M_s <= 1e-14 * M)
+                a = b = R1 / M;
+              else
+              {
+                const double det = M_s * (M_l + c) + M_l * c;
+                a                = (R1 * (M_l + c) - M_l * R2) / det;
+                b                = (M_s * R2 + c * R1) / det;
+              }
+            }
+            else
+              a = vs0, b = vl0;
+            v_s[d][i] = a;
+            v_l[d][i] = b;
+          }
+        }
+        for (NodalVector *v : {&m_s, &m_l, &nodal_p})
+          v->update_ghost_values();
+        if (mech)
+          impose_velocities(mechanics.solid_velocity, v_s, time + dt);
+        if (hyd)
+          impose_velocities(hydraulics.liquid_velocity, v_l, time + dt);
+        for (auto *a : {&v_s, &v_l, &v_s_old, &v_l_old})
+          for (auto &v : *a)
+            v.update_ghost_values();
+      }
+
+      // 3. Pressure Poisson equation (Eq. 17) for the pressure increment.
+      if (hyd)
+      {
+        {
+          dealii::TimerOutput::Scope t(timer, "PPE assembly");
+          ppe_points.resize(n_points);
+          unsigned int p = 0;
+          for (const auto &particle : points.particle_handler)
+          {
+            const auto   props            = particle.get_properties();
+            const double T                = props[Layout::temperature];
+            const auto   n                = physics::VolumeFractions::of(props[Layout::porosity],
+                                                        props[Layout::liquid_saturation]);
+            const double rho_sc           = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
+            auto        &data             = ppe_points[p];
+            data.volume                   = props[Layout::volume];
+            data.diffusion                = dt * (n.n_l / phases.rho_l +
+                                   (n.n_s + n.n_c - zeta * n.n_c) * (n.n_s + n.n_c) / rho_sc);
+            data.storage                  = n.n_l / (phases.K_l * dt);
+            double                 div_vs = 0;
+            dealii::Tensor<1, dim> relative;
+            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            {
+              const auto i = weights.node[e];
+              for (unsigned int d = 0; d < dim; ++d)
+              {
+                div_vs += weights.gradient[e][d] * v_s[d](i);
+                relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
+              }
+            }
+            data.source = -(1 - zeta * n.n_c) * div_vs;
+            if (thermal)
+            {
+              const double dS  = material.phase_change
+                                     ? material.freezing_curve.liquid_saturation_derivative(T)
+                                     : 0.0;
+              const double phi = props[Layout::porosity];
+              data.source -= (zeta * phi * dS - physics::mixture_expansivity(phases, n)) *
+                             temperature_increment[p] / dt;
+            }
+            data.flux = n.n_l * relative;
+            ++p;
+          }
+          // A drained node takes the increment of its prescribed value. Only when it becomes
+          // drained is the increment taken from the points' pressure projected to it: the lumped
+          // projection of a field that varies within a cell is not its nodal value, and imposing
+          // p-hat on it every step would bend the pressure of the points next to the boundary.
+          prescribed.clear();
+          std::map<dealii::types::global_dof_index, double> imposed;
+          for (const auto &c : hydraulics.pore_pressure)
+            for (const auto i : grid.locally_relevant_dofs)
+              if (m_s[i] > 0 && c.region.contains(weights.position(i), grid, h_min))
+              {
+                const double value    = c.value->value(weights.position(i), time + dt);
+                const auto   previous = drained_pressure.find(i);
+                prescribed.emplace_back(
+                    i,
+                    value - (previous != drained_pressure.end() ? previous->second : nodal_p[i]));
+                imposed[i] = value;
+              }
+          drained_pressure.swap(imposed);
+        }
+        pressure.solve(weights, ppe_points, m_s, prescribed, dp, timer);
+
+        // 4. Corrector (Eqs. 18-19): m_s dv_s = -dt K_13 dp, m_l dv_l = -dt K_23 dp.
+        dealii::TimerOutput::Scope t(timer, "transfers");
+        unsigned int               p = 0;
+        for (const auto &particle : points.particle_handler)
+        {
+          const auto             props = particle.get_properties();
+          const auto             n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                      props[Layout::liquid_saturation]);
+          const double           V     = props[Layout::volume];
+          dealii::Tensor<1, dim> grad_dp;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            grad_dp += dp(weights.node[e]) * weights.gradient[e];
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto   i = weights.node[e];
+            const double S = weights.value[e];
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              g_s[d](i) += V * (n.n_s + n.n_c) * S * grad_dp[d];
+              g_l[d](i) += V * n.n_l * S * grad_dp[d];
+            }
+          }
+          ++p;
+        }
+        for (auto *a : {&g_s, &g_l})
+          for (auto &v : *a)
+            v.compress(dealii::VectorOperation::add);
+        for (const auto i : grid.locally_owned_dofs)
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            if (mech && m_s[i] > 0)
+              v_s[d][i] -= dt * g_s[d][i] / m_s[i];
+            if (m_l[i] > 0)
+              v_l[d][i] -= dt * g_l[d][i] / m_l[i];
+          }
+        if (mech)
+          impose_velocities(mechanics.solid_velocity, v_s, time + dt);
+        impose_velocities(hydraulics.liquid_velocity, v_l, time + dt);
+        for (auto *a : {&v_s, &v_l})
+          for (auto &v : *a)
+            v.update_ghost_values();
+      }
+
+      // 5. Back to the points: velocities (FLIP blended with PIC), velocity gradient, position,
+      //    pore pressure.
+      {
+        dealii::TimerOutput::Scope t(timer, "transfers");
+        const double               flip = mechanics.flip_fraction;
+        velocity_gradient.resize(n_points);
+        unsigned int p = 0;
+        for (auto &particle : points.particle_handler)
+        {
+          auto                   props = particle.get_properties();
+          dealii::Tensor<1, dim> vs, vl, dvs, dvl;
+          dealii::Tensor<2, dim> L;
+          double                 dp_p = 0;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto   i = weights.node[e];
+            const double S = weights.value[e];
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              vs[d] += S * v_s[d](i);
+              vl[d] += S * v_l[d](i);
+              dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
+              dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
+              for (unsigned int k = 0; k < dim; ++k)
+                L[d][k] += v_s[d](i) * weights.gradient[e][k];
+            }
+            if (hyd)
+              dp_p += S * dp(i);
+          }
+          velocity_gradient[p] = L;
+          if (hyd)
+            props[Layout::pore_pressure] += dp_p;
+          dealii::Point<dim> x = particle.get_location();
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            const double new_vs =
+                flip * (props[Layout::solid_velocity + d] + dvs[d]) + (1 - flip) * vs[d];
+            const double new_vl =
+                hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) + (1 - flip) * vl[d]
+                    : new_vs;
+            props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
+            props[Layout::liquid_velocity + d] = new_vl;
+            if (mech)
+            {
+              x[d] += dt * vs[d];
+              props[Layout::displacement + d] += dt * vs[d];
+            }
+          }
+          if (mech)
+            particle.set_location(x);
+          ++p;
+        }
+      }
+
+      // 6. Effective stress of all points in one call (Eq. 51), then the kinematics of the points.
+      dealii::TimerOutput::Scope t(timer, "stress update");
+      if (mech)
+      {
+        ids.resize(n_points);
+        increments.resize(n_points);
+        stresses.resize(n_points);
+        unsigned int p = 0;
+        for (const auto &particle : points.particle_handler)
+        {
+          const auto props                          = particle.get_properties();
+          ids[p]                                    = particle.get_id();
+          increments[p].velocity_gradient_increment = dt * velocity_gradient[p];
+          increments[p].temperature_increment       = thermal ? temperature_increment[p] : 0.0;
+          increments[p].temperature                 = props[Layout::temperature];
+          increments[p].ice_saturation              = 1 - props[Layout::liquid_saturation];
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
+          ++p;
+        }
+        stress_model->update_stresses(ids, increments, stresses);
+      }
+      unsigned int p = 0;
+      for (auto &particle : points.particle_handler)
+      {
+        auto props = particle.get_properties();
+        if (mech)
+        {
+          const dealii::Tensor<2, dim> dF =
+              dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
+          const double J = dealii::determinant(dF);
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            props[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
+          const auto de = dealii::symmetrize(dt * velocity_gradient[p]);
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            props[Layout::strain + c] += de.access_raw_entry(c);
+          props[Layout::volume] *= J;
+          // Grains are incompressible: n_s V stays, the pores take the volume change.
+          props[Layout::porosity] = 1 - (1 - props[Layout::porosity]) / J;
+          for (unsigned int d = 0; d < dim; ++d)
+            props[Layout::domain_half_length + d] *= dF[d][d];
+        }
+        const auto n =
+            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
+        props[Layout::solid_mass] =
+            (n.n_s * phases.rho_s + n.n_c * phases.rho_c) * props[Layout::volume];
+        props[Layout::liquid_mass] = n.n_l * phases.rho_l * props[Layout::volume];
+        ++p;
+      }
+    }
+
+    template class HydroMechanics<2>;
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,216 @@
+#include <frost/mpm/shape_functions.h>
+
+#include <deal.II/grid/grid_tools.h>
+
+#include <algorithm>
+#include <set>
+
+namespace frost
+{
+  namespace mpm
+  {
+    template <int dim>
+    ParticleGridWeights<dim>::ParticleGridWeights(const BackgroundGrid<dim> &grid)
+        : grid(grid)
+    {
+    }
+
+
+    template <int dim>
+    void
+    ParticleGridWeights<dim>::reinit()
+    {
+      const auto &tria = grid.triangulation;
+      cells.assign(tria.n_active_cells(), CellData());
+      relevant = grid.locally_relevant_dofs;
+      node_position.assign(relevant.n_elements(), dealii::Point<dim>());
+      const auto vertex_cells = dealii::GridTools::vertex_to_cell_map(tria);
+      for (const auto &cell : grid.dof_handler.active_cell_iterators())
+      {
+        if (cell->is_artificial())
+          continue;
+        CellData &data = cells[cell->active_cell_index()];
+        data.valid     = true;
+        data.lower     = cell->vertex(0);
+        for (unsigned int d = 0; d < dim; ++d)
+          data.extent[d] = cell->extent_in_direction(d);
+        data.dofs.resize(grid.fe.n_dofs_per_cell());
+        cell->get_dof_indices(data.dofs);
+        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+          node_position[relevant.index_within_set(data.dofs[v])] = cell->vertex(v);
+        std::set<unsigned int> neighbors;
+        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+          for (const auto &other : vertex_cells[cell->vertex_index(v)])
+            if (!other->is_artificial() && other->active_cell_index() != cell->active_cell_index())
+              neighbors.insert(other->active_cell_index());
+        data.neighbors.assign(neighbors.begin(), neighbors.end());
+      }
+    }
+
+
+    template <int dim>
+    void
+    ParticleGridWeights<dim>::add_overlap(const CellData           &cell,
+                                          const dealii::Point<dim> &x_p,
+                                          const dealii::Point<dim> &a,
+                                          const dealii::Point<dim> &b,
+                                          const bool                point_only)
+    {
+      // Per direction: the integrals I0, I1 of the two 1D hat functions over the overlap and the
+      // integrals D0, D1 of their derivatives (for a point: values and derivatives).
+      double I[dim][2], D[dim][2];
+      double piece = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        const double H = cell.extent[d], x0 = cell.lower[d];
+        if (point_only)
+        {
+          const double xi = (x_p[d] - x0) / H;
+          I[d][0]         = 1 - xi;
+          I[d][1]         = xi;
+          D[d][0]         = -1 / H;
+          D[d][1]         = 1 / H;
+        }
+        else
+        {
+          const double lo = std::max(a[d], x0), hi = std::min(b[d], x0 + H);
+          if (!(hi > lo))
+            return;
+          const double xa = (lo - x0) / H, xb = (hi - x0) / H;
+          I[d][1] = 0.5 * H * (xb * xb - xa * xa);
+          I[d][0] = (hi - lo) - I[d][1];
+          D[d][1] = xb - xa;
+          D[d][0] = -D[d][1];
+          piece *= hi - lo;
+        }
+      }
+      scratch_volume += point_only ? 1.0 : piece;
+
+      auto add = [&](const dealii::types::global_dof_index node,
+                     const double                          s,
+                     const dealii::Tensor<1, dim>         &g)
+      {
+        for (unsigned int k = 0; k < scratch_node.size(); ++k)
+          if (scratch_node[k] == node)
+          {
+            scratch_value[k] += s;
+            scratch_gradient[k] += g;
+            return;
+          }
+        scratch_node.push_back(node);
+        scratch_value.push_back(s);
+        scratch_gradient.push_back(g);
+      };
+
+      for (unsigned int v = 0; v < cell.dofs.size(); ++v)
+      {
+        // FE_Q(1) numbers the vertices of a box lexicographically: bit d of v selects the hat.
+        double                 s = 1;
+        dealii::Tensor<1, dim> g;
+        for (unsigned int d = 0; d < dim; ++d)
+          s *= I[d][(v >> d) & 1];
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          g[d] = D[d][(v >> d) & 1];
+          for (unsigned int e = 0; e < dim; ++e)
+            if (e != d)
+              g[d] *= I[e][(v >> e) & 1];
+        }
+        const auto dof = cell.dofs[v];
+        if (grid.constraints.is_constrained(dof))
+        {
+          for (const auto &[master, w] : *grid.constraints.get_constraint_entries(dof))
+            add(master, w * s, w * g);
+        }
+        else
+          add(dof, s, g);
+      }
+    }
+
+
+    template <int dim>
+    void
+    ParticleGridWeights<dim>::compute(const MaterialPoints<dim> &points,
+                                      const ShapeFunctionType    type)
+    {
+      using Layout = PropertyLayout<dim>;
+      if (cells.size() != grid.triangulation.n_active_cells())
+        reinit();
+      const unsigned int n = points.particle_handler.n_locally_owned_particles();
+      offsets.resize(n + 1);
+      node.clear();
+      value.clear();
+      gradient.clear();
+      offset.clear();
+      node.reserve(n * (type == ShapeFunctionType::gimp ? 9 : 4));
+      unsigned int p = 0;
+      offsets[0]     = 0;
+      for (const auto &particle : points.particle_handler)
+      {
+        scratch_node.clear();
+        scratch_value.clear();
+        scratch_gradient.clear();
+        scratch_volume           = 0;
+        const auto         props = particle.get_properties();
+        const auto         x_p   = particle.get_location();
+        const unsigned int c     = particle.get_surrounding_cell()->active_cell_index();
+        const CellData    &home  = cells[c];
+        if (type == ShapeFunctionType::standard)
+          add_overlap(home, x_p, x_p, x_p, true);
+        else
+        {
+          dealii::Point<dim> a = x_p, b = x_p;
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            a[d] -= props[Layout::domain_half_length + d];
+            b[d] += props[Layout::domain_half_length + d];
+          }
+          add_overlap(home, x_p, a, b, false);
+          for (const unsigned int other : home.neighbors)
+            add_overlap(cells[other], x_p, a, b, false);
+        }
+        const double inverse_volume = 1.0 / scratch_volume;
+        for (unsigned int k = 0; k < scratch_node.size(); ++k)
+        {
+          node.push_back(scratch_node[k]);
+          value.push_back(scratch_value[k] * inverse_volume);
+          gradient.push_back(scratch_gradient[k] * inverse_volume);
+          offset.push_back(node_position[relevant.index_within_set(scratch_node[k])] - x_p);
+        }
+        offsets[++p] = node.size();
+      }
+    }
+
+    template <int dim>
+    void
+    ParticleGridWeights<dim>::add_couplings(dealii::DynamicSparsityPattern &pattern) const
+    {
+      std::vector<dealii::types::global_dof_index> patch;
+      for (unsigned int c = 0; c < cells.size(); ++c)
+      {
+        if (!cells[c].valid)
+          continue;
+        patch.clear();
+        auto add = [&](const dealii::types::global_dof_index dof)
+        {
+          patch.push_back(dof);
+          if (grid.constraints.is_constrained(dof))
+            for (const auto &entry : *grid.constraints.get_constraint_entries(dof))
+              patch.push_back(entry.first);
+        };
+        for (const auto dof : cells[c].dofs)
+          add(dof);
+        for (const unsigned int other : cells[c].neighbors)
+          for (const auto dof : cells[other].dofs)
+            add(dof);
+        std::sort(patch.begin(), patch.end());
+        patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
+        for (const auto i : patch)
+          if (pattern.row_index_set().is_element(i))
+            pattern.add_entries(i, patch.begin(), patch.end(), true);
+      }
+    }
+
+    template class ParticleGridWeights<2>;
+  } // namespace mpm
+} // namespace frost
