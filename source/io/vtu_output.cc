@@ -96,6 +96,7 @@ namespace frost
         set_scalar(Layout::effective_stress + i, dim == 2 ? sym2[i] : sym3[i]);
       set_vector(Layout::domain_half_length, "gimp_half_length");
       set_vector(Layout::temperature_gradient, "grad_T");
+      set_vector(Layout::pressure_gradient, "grad_p");
       const char *strain2[] = {"exx", "eyy", "exy"};
       const char *strain3[] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
       for (unsigned int i = 0; i < Layout::n_sym; ++i)

@@ -15,41 +15,6 @@ namespace frost
 {
   namespace mpm
   {
-    namespace
-    {
-      /// Parses "id: expression; id: expression" into pairs; checks ids and expressions.
-      template <int dim>
-      std::vector<std::pair<unsigned int, std::string>>
-      parse_boundary_list(const std::string &text, const std::string &entry)
-      {
-        std::vector<std::pair<unsigned int, std::string>> result;
-        for (const std::string &item : dealii::Utilities::split_string_list(text, ';'))
-        {
-          if (item.empty())
-            continue;
-          const auto colon = item.find(':');
-          int        id    = -1;
-          try
-          {
-            if (colon != std::string::npos)
-              id = std::stoi(item.substr(0, colon));
-          }
-          catch (const std::exception &)
-          {
-            id = -1;
-          }
-          if (colon == std::string::npos || id < 0 || id >= 2 * dim)
-            throw InputError("Entry '" + entry + "': '" + item +
-                             "' is not 'ID: EXPRESSION' with a "
-                             "boundary id from 0 to " +
-                             std::to_string(2 * dim - 1) + " (0 left, 1 right, 2 bottom, 3 top).");
-          const std::string expression = dealii::Utilities::trim(item.substr(colon + 1));
-          Expression<dim>   check(expression, entry);
-          result.emplace_back(id, expression);
-        }
-        return result;
-      }
-    } // namespace
 
 
     void
@@ -65,14 +30,17 @@ namespace frost
       prm.declare_entry("Fixed temperature",
                         "",
                         dealii::Patterns::Anything(),
-                        "Temperatures (C) imposed on boundaries (Eq. 10): 'ID: EXPRESSION; ...' "
-                        "with boundary ids 0 left, 1 right, 2 bottom, 3 top and muparser "
-                        "expressions of x, y, t, e.g. '3: 5 - 5*sin(2*pi*t)'.");
+                        "Temperatures (C) imposed on boundaries or lines (Eq. 10): 'REGION: "
+                        "EXPRESSION; ...' with REGION left, right, bottom, top (or the boundary "
+                        "ids 0-3) or segment(x0, y0, x1, y1) (a line heat source: the nodes "
+                        "within half a cell of it), and muparser expressions of x, y, t, e.g. "
+                        "'top: 5 - 5*sin(2*pi*t)'.");
       prm.declare_entry("Heat flux",
                         "",
                         dealii::Patterns::Anything(),
-                        "Heat flux into the body (W/m^2) on boundaries (Eq. 13): 'ID: EXPRESSION; "
-                        "...'. Boundaries in neither list are insulated.");
+                        "Heat flux into the body (W/m^2) on boundaries (Eq. 13): 'REGION: "
+                        "EXPRESSION; ...' with REGION left, right, bottom, top or 0-3. Boundaries "
+                        "in neither list are insulated.");
       prm.declare_entry("Temperature transfer",
                         "APIC",
                         dealii::Patterns::Selection("APIC|FLIP"),
@@ -99,20 +67,19 @@ namespace frost
       enabled       = prm.get_bool("Enabled");
       flip_fraction = prm.get_double("FLIP fraction");
       transfer      = prm.get("Temperature transfer") == "APIC" ? Transfer::apic : Transfer::flip;
-      allow_unstable_step          = prm.get_bool("Allow unstable time step");
-      const std::string fixed_text = prm.get("Fixed temperature");
-      const std::string flux_text  = prm.get("Heat flux");
+      allow_unstable_step = prm.get_bool("Allow unstable time step");
+      fixed_temperature   = prm.get("Fixed temperature");
+      heat_flux           = prm.get("Heat flux");
       prm.leave_subsection();
-      fixed_temperature =
-          dim == 2 ? parse_boundary_list<2>(fixed_text, "Heat transfer/Fixed temperature")
-                   : parse_boundary_list<3>(fixed_text, "Heat transfer/Fixed temperature");
-      heat_flux = dim == 2 ? parse_boundary_list<2>(flux_text, "Heat transfer/Heat flux")
-                           : parse_boundary_list<3>(flux_text, "Heat transfer/Heat flux");
-      for (const auto &f : fixed_temperature)
-        for (const auto &q : heat_flux)
-          if (f.first == q.first)
-            throw InputError("Subsection 'Heat transfer': boundary " + std::to_string(f.first) +
-                             " has both a fixed temperature and a heat flux; give one of them.");
+      AssertThrow(dim == 2, dealii::ExcNotImplemented());
+      const auto fixed =
+          parse_scalar_conditions<2>(fixed_temperature, "Heat transfer/Fixed temperature", true);
+      const auto flux = parse_scalar_conditions<2>(heat_flux, "Heat transfer/Heat flux", false);
+      for (const auto &f : fixed)
+        for (const auto &q : flux)
+          if (!f.region.is_segment && f.region.boundary_id == q.region.boundary_id)
+            throw InputError("Subsection 'Heat transfer': boundary '" + f.region.text +
+                             "' has both a fixed temperature and a heat flux; give one of them.");
     }
 
 
@@ -123,11 +90,20 @@ namespace frost
         : grid(grid)
         , material(material)
         , parameters(parameters)
+        , h_min(smallest_cell_size(grid))
     {
-      for (const auto &[id, text] : parameters.fixed_temperature)
-        fixed.emplace_back(id, std::make_unique<Expression<dim>>(text, "Fixed temperature"));
-      for (const auto &[id, text] : parameters.heat_flux)
-        flux.emplace_back(id, std::make_unique<Expression<dim>>(text, "Heat flux"));
+      fixed = parse_scalar_conditions<dim>(parameters.fixed_temperature,
+                                           "Heat transfer/Fixed temperature",
+                                           true);
+      flux  = parse_scalar_conditions<dim>(parameters.heat_flux, "Heat transfer/Heat flux", false);
+      // The owned nodes of each fixed-temperature region, found once: the grid does not move.
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+      dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
+      fixed_nodes.resize(fixed.size());
+      for (unsigned int c = 0; c < fixed.size(); ++c)
+        for (const auto &[i, x] : support)
+          if (grid.locally_owned_dofs.is_element(i) && fixed[c].region.contains(x, grid, h_min))
+            fixed_nodes[c].emplace_back(i, x);
     }
 
 
@@ -164,7 +140,7 @@ namespace frost
         const auto   props = p.get_properties();
         const double T     = props[Layout::temperature];
         const auto   n =
-            physics::VolumeFractions::of(material.porosity, material.liquid_saturation(T));
+            physics::VolumeFractions::of(props[Layout::porosity], material.liquid_saturation(T));
         local += props[Layout::volume] * physics::heat_capacity(material.phases, n) * T;
       }
       return dealii::Utilities::MPI::sum(local, grid.comm);
@@ -228,7 +204,8 @@ namespace frost
             {
               const auto   props = p.get_properties();
               const double T     = props[Layout::temperature];
-              const double VC    = props[Layout::volume] * material.apparent_heat_capacity(T);
+              const double VC    = props[Layout::volume] *
+                                material.apparent_heat_capacity(T, props[Layout::porosity]);
               shape(cell, p.get_reference_location());
               // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the
               // node. sum_I N_I (x_I - x_p) = 0, so the heat content is transferred exactly.
@@ -278,7 +255,8 @@ namespace frost
             for (const auto &p : range)
             {
               const auto   props = p.get_properties();
-              const double kappa = material.conductivity(props[Layout::temperature]);
+              const double kappa =
+                  material.conductivity(props[Layout::temperature], props[Layout::porosity]);
               shape(cell, p.get_reference_location());
               dealii::Tensor<1, dim> grad_T;
               for (unsigned int j = 0; j < n_dofs; ++j)
@@ -286,9 +264,10 @@ namespace frost
               for (unsigned int i = 0; i < n_dofs; ++i)
                 cell_f(i) -= props[Layout::volume] * kappa * (grad_N[i] * grad_T);
             }
-            for (const auto &[id, q_hat] : flux)
+            for (const auto &[region, q_hat] : flux)
               for (const unsigned int f : cell->face_indices())
-                if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+                if (cell->face(f)->at_boundary() &&
+                    cell->face(f)->boundary_id() == region.boundary_id)
                 {
                   face_values.reinit(cell, f);
                   for (unsigned int q = 0; q < face_quadrature.size(); ++q)
@@ -369,22 +348,14 @@ namespace frost
     {
       if (fixed.empty())
         return;
-      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
-      dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
-      for (const auto &[id, T_hat] : fixed)
-      {
-        const dealii::IndexSet boundary =
-            dealii::DoFTools::extract_boundary_dofs(grid.dof_handler,
-                                                    dealii::ComponentMask(),
-                                                    {static_cast<dealii::types::boundary_id>(id)});
-        for (const auto i : boundary)
-          if (grid.locally_owned_dofs.is_element(i) && capacity[i] > 0)
+      for (unsigned int c = 0; c < fixed.size(); ++c)
+        for (const auto &[i, x] : fixed_nodes[c])
+          if (capacity[i] > 0)
           {
-            T[i] = T_hat->value(support[i], time);
+            T[i] = fixed[c].value->value(x, time);
             if (marker != nullptr)
               (*marker)[i] = 1.0;
           }
-      }
     }
 
     template class HeatTransfer<2>;

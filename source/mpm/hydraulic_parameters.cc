@@ -23,7 +23,8 @@ namespace frost
                         dealii::Patterns::Anything(),
                         "Prescribed pore pressure (Pa, Eq. 9), i.e. drained boundaries: 'REGION: "
                         "EXPR; ...', e.g. 'top: 0'. Elsewhere the boundary is impermeable to the "
-                        "pressure increment (zero normal gradient).");
+                        "pressure increment (zero normal gradient) and impermeable: the liquid's "
+                        "normal velocity is the solid's.");
       prm.declare_entry("Liquid velocity",
                         "",
                         dealii::Patterns::Anything(),
@@ -42,6 +43,15 @@ namespace frost
                         "1000",
                         dealii::Patterns::Integer(1),
                         "CG iterations after which the pressure solve is an error.");
+      prm.declare_entry("Pressure transfer",
+                        "APIC",
+                        dealii::Patterns::Selection("APIC|FLIP"),
+                        "Grid-to-point transfer of the pore pressure. APIC: each point carries a "
+                        "pressure gradient, the grid takes p + grad p . (x_I - x_p) and the points "
+                        "take the new grid field and its gradient (exact for linear fields, no "
+                        "noise within cells). FLIP: the points add the interpolated increments; "
+                        "modes the grid cannot see then stay on the points, and they grow when "
+                        "points cross cells (doc/mpm.md).");
       prm.declare_entry("Reuse AMG",
                         "true",
                         dealii::Patterns::Bool(),

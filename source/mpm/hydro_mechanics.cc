@@ -41,7 +41,10 @@ namespace frost
         const auto n = physics::VolumeFractions::of(material.porosity, S_l);
         rho          = std::min(rho, n.n_s * material.phases.rho_s + n.n_c * material.phases.rho_c);
       }
-      return h_min * std::sqrt(rho / stress_model->p_wave_modulus());
+      // Eq. 20 is a scale (PAPER_NOTES). The scheme's measured onset of instability lies between
+      // 0.7 and 0.8 of it for a drained column and about 0.9 for a dry one (doc/mpm.md), so the
+      // limit carries a Courant factor below both.
+      return courant_factor * h_min * std::sqrt(rho / stress_model->p_wave_modulus());
     }
 
 
@@ -60,6 +63,100 @@ namespace frost
             if (c.region.contains(x, grid, h_min))
               v[c.component][i] = c.value->value(x, time);
           }
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::add_liquid_tractions(const MaterialPoints<dim> &points, const double time)
+    {
+      if (hydraulics.liquid_traction.empty())
+        return;
+      // With the force in gradient form a prescribed liquid traction t_l enters as
+      // int S (t_l + n_l p n) ds: the boundary term of the integration by parts of Eq. 31.
+      const dealii::QGauss<dim - 1> quadrature(2);
+      dealii::FEFaceValues<dim>     face_values(
+          grid.mapping,
+          grid.fe,
+          quadrature,
+          dealii::update_values | dealii::update_quadrature_points | dealii::update_normal_vectors |
+              dealii::update_JxW_values);
+      const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
+      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+      std::array<dealii::Vector<double>, dim>      local;
+      for (auto &l : local)
+        l.reinit(n_dofs);
+      for_each_cell_with_points(
+          grid,
+          points,
+          [&](const auto &cell, auto &)
+          {
+            bool any = false;
+            for (auto &l : local)
+              l = 0;
+            cell->get_dof_indices(dofs);
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                for (const auto &c : hydraulics.liquid_traction)
+                  if (cell->face(f)->boundary_id() == c.region.boundary_id)
+                  {
+                    any = true;
+                    face_values.reinit(cell, f);
+                    for (unsigned int q = 0; q < quadrature.size(); ++q)
+                    {
+                      double p_q = 0, n_l_q = 0;
+                      for (unsigned int j = 0; j < n_dofs; ++j)
+                      {
+                        p_q += face_values.shape_value(j, q) * nodal_p(dofs[j]);
+                        n_l_q += face_values.shape_value(j, q) * nodal_nl(dofs[j]);
+                      }
+                      for (unsigned int d = 0; d < dim; ++d)
+                      {
+                        const double t = c.value[d]->value(face_values.quadrature_point(q), time) +
+                                         n_l_q * p_q * face_values.normal_vector(q)[d];
+                        for (unsigned int i = 0; i < n_dofs; ++i)
+                          local[d](i) += face_values.shape_value(i, q) * t * face_values.JxW(q);
+                      }
+                    }
+                  }
+            if (!any)
+              return;
+            for (unsigned int d = 0; d < dim; ++d)
+              grid.constraints.distribute_local_to_global(local[d], dofs, f_2[d]);
+          });
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::impose_impermeability()
+    {
+      if (impermeable_nodes.empty())
+      {
+        // Faces without a pore pressure or a liquid traction are impermeable (Eq. 2 with no
+        // flux through them, the natural condition of the PPE): the liquid's normal velocity
+        // there is the solid's. Without it an unloaded liquid would leave a sealed face.
+        impermeable_nodes.resize(2 * dim);
+        for (unsigned int f = 0; f < 2 * dim; ++f)
+        {
+          bool open = false;
+          for (const auto &c : hydraulics.pore_pressure)
+            open |= !c.region.is_segment && c.region.boundary_id == f;
+          for (const auto &c : hydraulics.liquid_traction)
+            open |= c.region.boundary_id == f;
+          if (open)
+            continue;
+          BoundaryRegion<dim> face;
+          face.boundary_id = f;
+          for (const auto i : grid.locally_owned_dofs)
+            if (face.contains(current_weights->position(i), grid, h_min))
+              impermeable_nodes[f].push_back(i);
+        }
+      }
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+        for (const auto i : impermeable_nodes[f])
+          if (m_s[i] > 0)
+            v_l[f / 2][i] = v_s[f / 2][i];
     }
 
 
@@ -139,7 +236,7 @@ namespace frost
       // 1. Masses, momenta, drag and forces to the grid (Eqs. 27-31, lumped).
       {
         dealii::TimerOutput::Scope t(timer, "transfers");
-        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p})
+        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
           reinit(*v);
         for (auto *a : {&p_s, &p_l, &f_1, &f_2, &v_s_old, &v_l_old, &v_s, &v_l, &g_s, &g_l})
           for (auto &v : *a)
@@ -153,6 +250,9 @@ namespace frost
                                                       props[Layout::liquid_saturation]);
           const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
           const double pressure_p = props[Layout::pore_pressure];
+          dealii::Tensor<1, dim> grad_p;
+          for (unsigned int d = 0; d < dim; ++d)
+            grad_p[d] = props[Layout::pressure_gradient + d];
           dealii::SymmetricTensor<2, dim> sigma;
           for (unsigned int c = 0; c < Layout::n_sym; ++c)
             sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
@@ -171,7 +271,11 @@ namespace frost
             const dealii::Tensor<1, dim> &G = weights.gradient[e];
             m_s(i) += S * m_sp;
             m_l(i) += S * m_lp;
-            nodal_p(i) += S * (m_sp + m_lp) * pressure_p;
+            // APIC: the point's pressure field sampled at the node.
+            const double p_at_node =
+                hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
+            nodal_p(i) += S * (m_sp + m_lp) * p_at_node;
+            nodal_nl(i) += S * (m_sp + m_lp) * n.n_l;
             const dealii::Tensor<1, dim> sigma_G = sigma * G;
             for (unsigned int d = 0; d < dim; ++d)
             {
@@ -179,8 +283,6 @@ namespace frost
               p_l[d](i) += S * m_lp * props[Layout::liquid_velocity + d];
               if (mech)
                 f_1[d](i) += -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d];
-              if (hyd)
-                f_2[d](i) += V * n.n_l * pressure_p * G[d] + S * m_lp * mechanics.gravity[d];
             }
             if (hyd)
               drag(i) += S * drag_p;
@@ -189,13 +291,49 @@ namespace frost
         }
         if (mech)
           add_tractions(points, mechanics.traction, time, f_1);
-        if (hyd)
-          add_tractions(points, hydraulics.liquid_traction, time, f_2);
-        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p})
+        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
           v->compress(dealii::VectorOperation::add);
-        for (auto *a : {&p_s, &p_l, &f_1, &f_2})
+        for (auto *a : {&p_s, &p_l, &f_1})
           for (auto &v : *a)
             v.compress(dealii::VectorOperation::add);
+        for (const auto i : grid.locally_owned_dofs)
+          if (m_s[i] + m_l[i] > 0)
+          {
+            nodal_p[i] /= m_s[i] + m_l[i];
+            nodal_nl[i] /= m_s[i] + m_l[i];
+          }
+        nodal_p.update_ghost_values();
+        nodal_nl.update_ghost_values();
+
+        // The liquid's force in gradient form, -int S n_l grad p^k + int S n_l rho_l b (Eq. 31
+        // before integration by parts, as K_23 of the corrector): it needs no boundary term, so
+        // a sealed face holds the liquid whatever its pressure, and a drained one (p = 0) draws
+        // it out.
+        if (hyd)
+        {
+          unsigned int q = 0;
+          for (const auto &particle : points.particle_handler)
+          {
+            const auto             props = particle.get_properties();
+            const double           V     = props[Layout::volume];
+            const double           n_l = props[Layout::porosity] * props[Layout::liquid_saturation];
+            dealii::Tensor<1, dim> grad_p;
+            for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+              grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
+            for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+            {
+              const auto   i = weights.node[e];
+              const double S = weights.value[e];
+              for (unsigned int d = 0; d < dim; ++d)
+                f_2[d](i) +=
+                    S * (-V * n_l * grad_p[d] + props[Layout::liquid_mass] * mechanics.gravity[d]);
+            }
+            ++q;
+          }
+          add_liquid_tractions(points, time);
+          for (auto &v : f_2)
+            v.compress(dealii::VectorOperation::add);
+        }
 
         // 2. Predictor (Eqs. 15-16): per node and direction
         //    m_s a + m_l b = P_s + P_l + dt f_1,  -dt D a + (m_l + dt D) b = P_l + dt f_2.
@@ -204,7 +342,6 @@ namespace frost
           const double M_s = m_s[i], M_l = m_l[i], M = M_s + M_l;
           if (!(M > 0))
             continue;
-          nodal_p[i] /= M;
           const double c = dt * drag[i];
           for (unsigned int d = 0; d < dim; ++d)
           {
@@ -238,12 +375,16 @@ namespace frost
             v_l[d][i] = b;
           }
         }
-        for (NodalVector *v : {&m_s, &m_l, &nodal_p})
+        for (NodalVector *v : {&m_s, &m_l})
           v->update_ghost_values();
         if (mech)
           impose_velocities(mechanics.solid_velocity, v_s, time + dt);
         if (hyd)
+        {
+          impose_impermeability();
+          impose_impermeability();
           impose_velocities(hydraulics.liquid_velocity, v_l, time + dt);
+        }
         for (auto *a : {&v_s, &v_l, &v_s_old, &v_l_old})
           for (auto &v : *a)
             v.update_ghost_values();
@@ -292,10 +433,10 @@ namespace frost
             data.flux = n.n_l * relative;
             ++p;
           }
-          // A drained node takes the increment of its prescribed value. Only when it becomes
-          // drained is the increment taken from the points' pressure projected to it: the lumped
-          // projection of a field that varies within a cell is not its nodal value, and imposing
-          // p-hat on it every step would bend the pressure of the points next to the boundary.
+          // A drained node gets p-hat minus the points' pressure projected to it. With FLIP the
+          // lumped projection of a field that varies within a cell is not its nodal value, and
+          // imposing p-hat on it every step would bend the pressure of the points next to the
+          // boundary: then a drained node takes the increment of p-hat once it is drained.
           prescribed.clear();
           std::map<dealii::types::global_dof_index, double> imposed;
           for (const auto &c : hydraulics.pore_pressure)
@@ -304,9 +445,8 @@ namespace frost
               {
                 const double value    = c.value->value(weights.position(i), time + dt);
                 const auto   previous = drained_pressure.find(i);
-                prescribed.emplace_back(
-                    i,
-                    value - (previous != drained_pressure.end() ? previous->second : nodal_p[i]));
+                const bool   memory   = !hydraulics.apic && previous != drained_pressure.end();
+                prescribed.emplace_back(i, value - (memory ? previous->second : nodal_p[i]));
                 imposed[i] = value;
               }
           drained_pressure.swap(imposed);
@@ -368,7 +508,8 @@ namespace frost
           auto                   props = particle.get_properties();
           dealii::Tensor<1, dim> vs, vl, dvs, dvl;
           dealii::Tensor<2, dim> L;
-          double                 dp_p = 0;
+          double                 dp_p = 0, p_new = 0;
+          dealii::Tensor<1, dim> grad_p_new;
           for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
           {
             const auto   i = weights.node[e];
@@ -383,10 +524,20 @@ namespace frost
                 L[d][k] += v_s[d](i) * weights.gradient[e][k];
             }
             if (hyd)
+            {
               dp_p += S * dp(i);
+              p_new += S * (nodal_p(i) + dp(i));
+              grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
+            }
           }
           velocity_gradient[p] = L;
-          if (hyd)
+          if (hyd && hydraulics.apic)
+          {
+            props[Layout::pore_pressure] = p_new;
+            for (unsigned int d = 0; d < dim; ++d)
+              props[Layout::pressure_gradient + d] = grad_p_new[d];
+          }
+          else if (hyd)
             props[Layout::pore_pressure] += dp_p;
           dealii::Point<dim> x = particle.get_location();
           for (unsigned int d = 0; d < dim; ++d)

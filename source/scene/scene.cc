@@ -132,8 +132,43 @@ namespace frost
             "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
             " s exceeds the p-wave critical time step of the explicit stress update, " +
             std::to_string(dt_max) +
-            " s (h_min sqrt(rho_sc / M), Eq. 20, least favourable of frozen and unfrozen). "
+            " s (0.6 h_min sqrt(rho_sc / M): Eq. 20 with a Courant factor, least favourable of "
+            "frozen "
+            "and unfrozen). "
+
             "Choose a smaller step, or set 'Mechanics/Allow unstable time step = true'.");
+    }
+    if (mechanics.enabled && hydraulics.enabled)
+    {
+      // The PPE (Eqs. 32-37) has a zero normal gradient of the pressure increment wherever the
+      // pressure is not prescribed, which is consistent only where the corrector does not change
+      // the normal velocity: every face the material touches must be drained or have its normal
+      // solid velocity prescribed (doc/mpm.md).
+      std::vector<unsigned int> touched(2 * dim, 0);
+      for (const auto &cell : grid.triangulation.active_cell_iterators())
+        if (cell->is_locally_owned() && points.particle_handler.n_particles_in_cell(cell) > 0)
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              touched[cell->face(f)->boundary_id()] = 1;
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+      {
+        touched[f]   = dealii::Utilities::MPI::max(touched[f], comm);
+        bool drained = false, constrained = false;
+        for (const auto &c : hydraulics.pore_pressure)
+          drained |= !c.region.is_segment && c.region.boundary_id == f;
+        for (const auto &c : mechanics.solid_velocity)
+          constrained |= !c.region.is_segment && c.region.boundary_id == f && c.component == f / 2;
+        const char *names[] = {"left", "right", "bottom", "top", "front", "back"};
+        if (touched[f] && !drained && !constrained)
+          throw InputError(
+              std::string("Boundary '") + names[f] +
+              "' carries material but is neither drained ('Hydraulics/Pore pressure') nor held "
+              "in its normal direction ('Mechanics/Solid velocity', component " +
+              "xyz"[f / 2] +
+              "). The pressure Poisson equation of the semi-implicit scheme needs one of the two "
+              "on every face the material touches; a sealed face that moves freely is not "
+              "supported.");
+      }
     }
     prepare_output_directory(output_parameters, comm);
 
@@ -200,10 +235,7 @@ namespace frost
         snapshots.push_back(t);
     unsigned int next_snapshot = 0;
     auto         snapshot_due  = [&](const double t)
-    {
-      return next_snapshot < snapshots.size() &&
-             std::abs(t - snapshots[next_snapshot]) <= 1e-9 * control.time_step;
-    };
+    { return next_snapshot < snapshots.size() && t == snapshots[next_snapshot]; };
     if (snapshot_due(time))
     {
       write_particle_snapshot(points, output_parameters.directory, time, comm);
@@ -212,7 +244,7 @@ namespace frost
     const double end = control.end_time;
 
     // Each part of the MPM step runs only if the scene switches it on.
-    while (time < end - 1e-12 * control.time_step)
+    while (time < end - 1e-6 * control.time_step)
     {
       // The step is shortened to land on t = 0 (end of a preparation stage) and on snapshots.
       double dt = std::min(control.time_step, end - time);
@@ -253,8 +285,15 @@ namespace frost
       }
       const double previous = time;
       time += dt;
-      if (std::abs(time) <= 1e-9 * control.time_step)
+      // Round-off of many steps must not leave a sliver of a step before t = 0, a snapshot or
+      // the end.
+      if (std::abs(time) <= 1e-6 * control.time_step)
         time = 0;
+      if (next_snapshot < snapshots.size() &&
+          std::abs(time - snapshots[next_snapshot]) <= 1e-6 * control.time_step)
+        time = snapshots[next_snapshot];
+      if (std::abs(time - end) <= 1e-6 * control.time_step)
+        time = end;
       ++step;
       if (previous < 0 && time >= 0)
       {
@@ -284,7 +323,7 @@ namespace frost
         write_particle_snapshot(points, output_parameters.directory, time, comm);
         ++next_snapshot;
       }
-      const bool last = !(time < end - 1e-12 * control.time_step);
+      const bool last = !(time < end - 1e-6 * control.time_step);
       const bool output_due =
           (output_parameters.interval > 0 && time >= next_output - 1e-9 * control.time_step) ||
           last;

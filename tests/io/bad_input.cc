@@ -72,6 +72,34 @@ main()
       frost + " " +
           write_file("b16.prm",
                      "subsection Heat transfer\n  set Fixed temperature = 7: 50\nend\n"));
+  expect_refused(
+      "malformed traction expression",
+      frost + " " +
+          write_file("b17.prm",
+                     "subsection Mechanics\n  set Traction = top: 0, -1e5*sin(t\nend\n"));
+  expect_refused(
+      "unknown boundary region",
+      frost + " " +
+          write_file("b18.prm", "subsection Hydraulics\n  set Pore pressure = roof: 0\nend\n"));
+  expect_refused("traction on a segment",
+                 frost + " " +
+                     write_file("b19.prm",
+                                "subsection Mechanics\n  set Traction = segment(0, 0, 1, 1): 0, "
+                                "1\nend\n"));
+  expect_refused(
+      "velocity component that does not exist",
+      frost + " " +
+          write_file("b20.prm",
+                     "subsection Mechanics\n  set Solid velocity = bottom: z = 0\nend\n"));
+  expect_refused("malformed probe",
+                 frost + " " +
+                     write_file("b21.prm", "subsection Output\n  set Probes = M0 = 0\nend\n"));
+  expect_refused("a sealed face that moves freely",
+                 frost + " " +
+                     write_file("b22.prm",
+                                "subsection Mechanics\n  set Enabled = true\n  set Solid velocity "
+                                "= bottom: y = 0; left: x = 0; right: x = 0\nend\nsubsection "
+                                "Hydraulics\n  set Enabled = true\nend\n"));
   expect_refused("unknown scene", frost + " " + write_file("b11.prm", "set Scene = lab\n"));
 
   // RVE packing files: missing, corrupted, and a freezing target the packing cannot reach.

@@ -29,7 +29,7 @@ main(int argc, char **argv)
 
   mpm::ThermalParameters thermal;
   thermal.enabled   = true;
-  thermal.heat_flux = {{3, "-200"}};
+  thermal.heat_flux = "top: -200";
   mpm::HeatTransfer<2> heat(grid, material, thermal);
   const double         dt = 0.25 * heat.critical_time_step(), E0 = heat.energy(points);
   double               t = 0;

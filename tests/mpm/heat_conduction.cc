@@ -51,7 +51,7 @@ main(int argc, char **argv)
     Column                 column(material);
     mpm::ThermalParameters thermal;
     thermal.enabled           = true;
-    thermal.fixed_temperature = {{3, "50"}};
+    thermal.fixed_temperature = "top: 50";
     mpm::HeatTransfer<2> heat(column.grid, material, thermal);
     const double         dt = 0.5 * heat.critical_time_step();
     std::cout << "critical time step " << frost_tests::sig(heat.critical_time_step(), 4) << " s"
@@ -92,7 +92,7 @@ main(int argc, char **argv)
     mpm::ThermalParameters thermal;
     thermal.enabled   = true;
     thermal.transfer  = transfer;
-    thermal.heat_flux = {{3, "100"}};
+    thermal.heat_flux = "top: 100";
     mpm::HeatTransfer<2> heat(column.grid, material, thermal);
     const double dt = 0.5 * heat.critical_time_step(), H0 = heat.heat_content(column.points);
     double       t = 0;

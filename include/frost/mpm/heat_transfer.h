@@ -2,6 +2,7 @@
 
 #include <frost/base/expression.h>
 #include <frost/mpm/background_grid.h>
+#include <frost/mpm/boundary_conditions.h>
 #include <frost/mpm/material_points.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/physics/material_parameters.h>
@@ -37,8 +38,8 @@ namespace frost
       Transfer transfer            = Transfer::apic;
       double   flip_fraction       = 1.0;
       bool     allow_unstable_step = false;
-      /// (boundary id, expression of x, y, t) pairs.
-      std::vector<std::pair<unsigned int, std::string>> fixed_temperature, heat_flux;
+      /// 'REGION: EXPRESSION; ...' as given; checked by parse_parameters.
+      std::string fixed_temperature, heat_flux;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -98,10 +99,13 @@ namespace frost
       void
       impose_fixed_temperatures(NodalVector &T, double time, NodalVector *marker = nullptr) const;
 
-      const BackgroundGrid<dim>                                             &grid;
-      const physics::MaterialParameters                                     &material;
-      const ThermalParameters                                               &parameters;
-      std::vector<std::pair<unsigned int, std::unique_ptr<Expression<dim>>>> fixed, flux;
+      const BackgroundGrid<dim>         &grid;
+      const physics::MaterialParameters &material;
+      const ThermalParameters           &parameters;
+      std::vector<ScalarCondition<dim>>  fixed, flux;
+      double                             h_min;
+      std::vector<std::vector<std::pair<dealii::types::global_dof_index, dealii::Point<dim>>>>
+                  fixed_nodes;
       NodalVector capacity, temperature, conduction_temperature, heat_flow, new_temperature,
           fixed_marker;
     };

@@ -27,6 +27,9 @@ namespace frost
       double                               tolerance      = 1e-10;
       unsigned int                         max_iterations = 1000;
       bool                                 reuse_amg      = true;
+      /// Grid-to-point transfer of the pore pressure: APIC (the points carry grad p and take the
+      /// grid field) or FLIP (the points add the increments).
+      bool apic = true;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

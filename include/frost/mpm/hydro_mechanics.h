@@ -56,7 +56,11 @@ namespace frost
            const std::vector<double>      &temperature_increment,
            dealii::TimerOutput            &timer);
 
-      /// The p-wave part of Eq. 20: h_min sqrt(rho_sc / M) over frozen and unfrozen states.
+      /// Courant factor on the p-wave scale of Eq. 20 (measured, doc/mpm.md).
+      static constexpr double courant_factor = 0.6;
+
+      /// The p-wave part of Eq. 20: 0.6 h_min sqrt(rho_sc / M), the least favourable of the
+      /// frozen and unfrozen states.
       double
       critical_time_step() const;
 
@@ -80,6 +84,14 @@ namespace frost
                         std::array<NodalVector, dim>               &v,
                         double                                      time) const;
 
+      /// The prescribed liquid tractions (Eq. 12) with the boundary term of the gradient form.
+      void
+      add_liquid_tractions(const MaterialPoints<dim> &points, double time);
+
+      /// On the faces with neither a pore pressure nor a liquid traction: v_l . n = v_s . n.
+      void
+      impose_impermeability();
+
       /// Adds int S_I t ds over the faces of @p conditions (cells with points) to @p force.
       void
       add_tractions(const MaterialPoints<dim>               &points,
@@ -95,7 +107,7 @@ namespace frost
       PressurePoisson<dim>                                pressure;
       double                                              h_min;
 
-      NodalVector                  m_s, m_l, drag, nodal_p, dp;
+      NodalVector                  m_s, m_l, drag, nodal_p, nodal_nl, dp;
       std::array<NodalVector, dim> p_s, p_l, f_1, f_2, v_s_old, v_l_old, v_s, v_l, g_s, g_l;
       // Per-point scratch, reused between steps.
       std::vector<PressurePointData<dim>>                             ppe_points;
@@ -106,7 +118,8 @@ namespace frost
       std::vector<std::pair<dealii::types::global_dof_index, double>> prescribed;
       const ParticleGridWeights<dim>                                 *current_weights = nullptr;
       /// Pore pressure last imposed on each drained node (locally relevant).
-      std::map<dealii::types::global_dof_index, double> drained_pressure;
+      std::map<dealii::types::global_dof_index, double>         drained_pressure;
+      std::vector<std::vector<dealii::types::global_dof_index>> impermeable_nodes; ///< by face
     };
   } // namespace mpm
 } // namespace frost

@@ -36,8 +36,10 @@ namespace frost
       static constexpr unsigned int temperature_gradient = domain_half_length + dim; ///< APIC, dim
       /// Accumulated small strain sum sym(dt grad v_s), n_sym (reset at t = 0 after a preparation
       /// stage, like the displacement).
-      static constexpr unsigned int strain       = temperature_gradient + dim;
-      static constexpr unsigned int n_properties = strain + n_sym;
+      static constexpr unsigned int strain = temperature_gradient + dim;
+      /// grad p of the point (APIC transfer of the pore pressure), dim.
+      static constexpr unsigned int pressure_gradient = strain + n_sym;
+      static constexpr unsigned int n_properties      = pressure_gradient + dim;
     };
   } // namespace mpm
 } // namespace frost

@@ -41,16 +41,23 @@ namespace frost
       }
 
       /// Heat capacity per volume including the latent heat of the ice that melts or forms with T:
-      /// C_m + rho_c L_f phi dS_l/dT (Eq. 7 with D S_l / Dt = S_l'(T) D T / Dt).
+      /// C_m + rho_c L_f phi dS_l/dT (Eq. 7 with D S_l / Dt = S_l'(T) D T / Dt), at porosity phi.
+      double
+      apparent_heat_capacity(const double T, const double phi) const
+      {
+        const double S_l = liquid_saturation(T);
+        double       C   = heat_capacity(phases, VolumeFractions::of(phi, S_l));
+        if (phase_change)
+          C += phases.rho_c * freezing_curve.latent_heat * phi *
+               freezing_curve.liquid_saturation_derivative(T);
+        return C;
+      }
+
+      /// The same at the initial porosity.
       double
       apparent_heat_capacity(const double T) const
       {
-        const double S_l = liquid_saturation(T);
-        double       C   = heat_capacity(phases, VolumeFractions::of(porosity, S_l));
-        if (phase_change)
-          C += phases.rho_c * freezing_curve.latent_heat * porosity *
-               freezing_curve.liquid_saturation_derivative(T);
-        return C;
+        return apparent_heat_capacity(T, porosity);
       }
 
       /// Energy per volume relative to unfrozen soil at 0 C, latent heat included:
@@ -59,10 +66,17 @@ namespace frost
       double
       energy_density(double T) const;
 
+      /// kappa_m at T and porosity phi.
+      double
+      conductivity(const double T, const double phi) const
+      {
+        return thermal_conductivity(phases, VolumeFractions::of(phi, liquid_saturation(T)));
+      }
+
       double
       conductivity(const double T) const
       {
-        return thermal_conductivity(phases, VolumeFractions::of(porosity, liquid_saturation(T)));
+        return conductivity(T, porosity);
       }
     };
   } // namespace physics
