@@ -164,6 +164,21 @@ namespace frost
     void
     HeatTransfer<dim>::step(MaterialPoints<dim> &points, const double time, const double dt)
     {
+      if (!own_weights)
+        own_weights = std::make_unique<ParticleGridWeights<dim>>(grid);
+      own_weights->compute(points, ShapeFunctionType::standard);
+      step(points, *own_weights, time, dt);
+    }
+
+
+    template <int dim>
+    void
+    HeatTransfer<dim>::step(MaterialPoints<dim>                       &points,
+                            const ParticleGridWeights<dim>            &weights,
+                            const double                               time,
+                            const double                               dt,
+                            const std::vector<dealii::Tensor<1, dim>> *relative_velocity)
+    {
       using Layout    = PropertyLayout<dim>;
       const bool apic = parameters.transfer == ThermalParameters::Transfer::apic;
       for (NodalVector *v : {&capacity,
@@ -174,112 +189,101 @@ namespace frost
                              &fixed_marker})
         v->reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm);
 
-      const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
-      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
-      dealii::Vector<double>                       cell_c(n_dofs), cell_ct(n_dofs), cell_f(n_dofs);
-      std::vector<double>                          N(n_dofs);
-      std::vector<dealii::Tensor<1, dim>>          grad_N(n_dofs);
-
-      // Shape values and real-space gradients at a point of an axis-parallel cell.
-      auto shape = [&](const auto &cell, const dealii::Point<dim> &xi)
-      {
-        for (unsigned int i = 0; i < n_dofs; ++i)
-        {
-          N[i]      = grid.fe.shape_value(i, xi);
-          grad_N[i] = grid.fe.shape_grad(i, xi);
-          for (unsigned int d = 0; d < dim; ++d)
-            grad_N[i][d] /= cell->extent_in_direction(d);
-        }
-      };
-
       // 1. Heat capacity and temperature to the grid.
-      for_each_cell_with_points(
-          grid,
-          points,
-          [&](const auto &cell, auto &range)
-          {
-            cell_c  = 0;
-            cell_ct = 0;
-            for (const auto &p : range)
-            {
-              const auto   props = p.get_properties();
-              const double T     = props[Layout::temperature];
-              const double VC    = props[Layout::volume] *
-                                material.apparent_heat_capacity(T, props[Layout::porosity]);
-              shape(cell, p.get_reference_location());
-              // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the
-              // node. sum_I N_I (x_I - x_p) = 0, so the heat content is transferred exactly.
-              dealii::Tensor<1, dim> grad_T;
-              if (apic)
-                for (unsigned int d = 0; d < dim; ++d)
-                  grad_T[d] = props[Layout::temperature_gradient + d];
-              for (unsigned int i = 0; i < n_dofs; ++i)
-              {
-                const double T_i = apic ? T + grad_T * (cell->vertex(i) - p.get_location()) : T;
-                cell_c(i) += N[i] * VC;
-                cell_ct(i) += N[i] * VC * T_i;
-              }
-            }
-            cell->get_dof_indices(dofs);
-            grid.constraints.distribute_local_to_global(cell_c, dofs, capacity);
-            grid.constraints.distribute_local_to_global(cell_ct, dofs, temperature);
-          });
+      unsigned int p = 0;
+      for (const auto &particle : points.particle_handler)
+      {
+        const auto   props = particle.get_properties();
+        const double T     = props[Layout::temperature];
+        const double VC =
+            props[Layout::volume] * material.apparent_heat_capacity(T, props[Layout::porosity]);
+        // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the node.
+        // sum_I S_I (x_I - x_p) = 0, so the heat content is transferred exactly.
+        dealii::Tensor<1, dim> grad_T;
+        if (apic)
+          for (unsigned int d = 0; d < dim; ++d)
+            grad_T[d] = props[Layout::temperature_gradient + d];
+        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+        {
+          const auto   i   = weights.node[e];
+          const double T_i = apic ? T + grad_T * weights.offset[e] : T;
+          capacity(i) += weights.value[e] * VC;
+          temperature(i) += weights.value[e] * VC * T_i;
+        }
+        ++p;
+      }
       capacity.compress(dealii::VectorOperation::add);
       temperature.compress(dealii::VectorOperation::add);
       for (const auto i : grid.locally_owned_dofs)
         temperature[i] = capacity[i] > 0 ? temperature[i] / capacity[i] : 0.0;
-      grid.constraints.distribute(temperature);
       temperature.update_ghost_values();
       // The conduction sees the fixed temperatures from the start of the step; the increments
       // handed back to the points are taken from the transferred field, so that the points next
       // to such a boundary are drawn to its temperature.
       conduction_temperature = temperature;
       impose_fixed_temperatures(conduction_temperature, time);
-      grid.constraints.distribute(conduction_temperature);
       conduction_temperature.update_ghost_values();
 
-      // 2. Conduction through the points, and the boundary heat flux.
-      const dealii::QGauss<dim - 1> face_quadrature(2);
-      dealii::FEFaceValues<dim>     face_values(
-          grid.mapping,
-          grid.fe,
-          face_quadrature,
-          dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
-      for_each_cell_with_points(
-          grid,
-          points,
-          [&](const auto &cell, auto &range)
-          {
-            cell->get_dof_indices(dofs);
-            cell_f = 0;
-            for (const auto &p : range)
+      // 2. Conduction through the points (Eq. 24), convection by the relative liquid flow when
+      //    the hydraulics give it, and the boundary heat flux.
+      p = 0;
+      for (const auto &particle : points.particle_handler)
+      {
+        const auto             props = particle.get_properties();
+        const double           phi   = props[Layout::porosity];
+        const double           V     = props[Layout::volume];
+        const double           kappa = material.conductivity(props[Layout::temperature], phi);
+        dealii::Tensor<1, dim> grad_T;
+        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          grad_T += conduction_temperature(weights.node[e]) * weights.gradient[e];
+        double convection = 0;
+        if (relative_velocity != nullptr)
+          convection = phi * props[Layout::liquid_saturation] * material.phases.rho_l *
+                       material.phases.c_l * ((*relative_velocity)[p] * grad_T);
+        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          heat_flow(weights.node[e]) -=
+              V * (kappa * (weights.gradient[e] * grad_T) + weights.value[e] * convection);
+        ++p;
+      }
+      if (!flux.empty())
+      {
+        const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
+        std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+        dealii::Vector<double>                       cell_f(n_dofs);
+        const dealii::QGauss<dim - 1>                face_quadrature(2);
+        dealii::FEFaceValues<dim>                    face_values(
+            grid.mapping,
+            grid.fe,
+            face_quadrature,
+            dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
+        for_each_cell_with_points(
+            grid,
+            points,
+            [&](const auto &cell, auto &)
             {
-              const auto   props = p.get_properties();
-              const double kappa =
-                  material.conductivity(props[Layout::temperature], props[Layout::porosity]);
-              shape(cell, p.get_reference_location());
-              dealii::Tensor<1, dim> grad_T;
-              for (unsigned int j = 0; j < n_dofs; ++j)
-                grad_T += conduction_temperature[dofs[j]] * grad_N[j];
-              for (unsigned int i = 0; i < n_dofs; ++i)
-                cell_f(i) -= props[Layout::volume] * kappa * (grad_N[i] * grad_T);
-            }
-            for (const auto &[region, q_hat] : flux)
-              for (const unsigned int f : cell->face_indices())
-                if (cell->face(f)->at_boundary() &&
-                    cell->face(f)->boundary_id() == region.boundary_id)
-                {
-                  face_values.reinit(cell, f);
-                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+              cell_f   = 0;
+              bool any = false;
+              for (const auto &[region, q_hat] : flux)
+                for (const unsigned int f : cell->face_indices())
+                  if (cell->face(f)->at_boundary() &&
+                      cell->face(f)->boundary_id() == region.boundary_id)
                   {
-                    const double value =
-                        q_hat->value(face_values.quadrature_point(q), time + 0.5 * dt);
-                    for (unsigned int i = 0; i < n_dofs; ++i)
-                      cell_f(i) += face_values.shape_value(i, q) * value * face_values.JxW(q);
+                    any = true;
+                    face_values.reinit(cell, f);
+                    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    {
+                      const double value =
+                          q_hat->value(face_values.quadrature_point(q), time + 0.5 * dt);
+                      for (unsigned int i = 0; i < n_dofs; ++i)
+                        cell_f(i) += face_values.shape_value(i, q) * value * face_values.JxW(q);
+                    }
                   }
-                }
-            grid.constraints.distribute_local_to_global(cell_f, dofs, heat_flow);
-          });
+              if (!any)
+                return;
+              cell->get_dof_indices(dofs);
+              grid.constraints.distribute_local_to_global(cell_f, dofs, heat_flow);
+            });
+      }
       heat_flow.compress(dealii::VectorOperation::add);
 
       // 3. Explicit update; fixed temperatures on their boundary nodes.
@@ -289,54 +293,46 @@ namespace frost
                                  : conduction_temperature[i];
       impose_fixed_temperatures(new_temperature, time + dt, &fixed_marker);
       fixed_marker.update_ghost_values();
-      grid.constraints.distribute(new_temperature);
       new_temperature.update_ghost_values();
 
-      // 4. Back to the points: FLIP increments blended with PIC values; liquid saturation.
+      // 4. Back to the points: APIC (field and gradient) or FLIP increments blended with PIC
+      //    values; liquid saturation.
       const double flip = parameters.flip_fraction;
-      for_each_cell_with_points(
-          grid,
-          points,
-          [&](const auto &cell, auto &range)
+      p                 = 0;
+      for (auto &particle : points.particle_handler)
+      {
+        auto   props = particle.get_properties();
+        double T     = 0;
+        if (apic)
+        {
+          dealii::Tensor<1, dim> grad_T;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
           {
-            cell->get_dof_indices(dofs);
-            for (auto &p : range)
-            {
-              auto props = p.get_properties();
-              shape(cell, p.get_reference_location());
-              double T;
-              if (apic)
-              {
-                // The point takes the grid field and its gradient.
-                T = 0;
-                dealii::Tensor<1, dim> grad_T;
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                {
-                  T += N[i] * new_temperature[dofs[i]];
-                  grad_T += new_temperature[dofs[i]] * grad_N[i];
-                }
-                for (unsigned int d = 0; d < dim; ++d)
-                  props[Layout::temperature_gradient + d] = grad_T[d];
-              }
-              else
-              {
-                // FLIP increments from free nodes; a node with a fixed temperature hands its value
-                // (PIC), so the points next to it are drawn to the boundary temperature.
-                const double T_p   = props[Layout::temperature];
-                double       T_pic = 0, T_flip = 0;
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                {
-                  const double T_i = new_temperature[dofs[i]];
-                  T_pic += N[i] * T_i;
-                  T_flip +=
-                      N[i] * (fixed_marker[dofs[i]] > 0 ? T_i : T_p + T_i - temperature[dofs[i]]);
-                }
-                T = flip * T_flip + (1 - flip) * T_pic;
-              }
-              props[Layout::temperature]       = T;
-              props[Layout::liquid_saturation] = material.liquid_saturation(T);
-            }
-          });
+            T += weights.value[e] * new_temperature(weights.node[e]);
+            grad_T += new_temperature(weights.node[e]) * weights.gradient[e];
+          }
+          for (unsigned int d = 0; d < dim; ++d)
+            props[Layout::temperature_gradient + d] = grad_T[d];
+        }
+        else
+        {
+          // FLIP increments from free nodes; a node with a fixed temperature hands its value
+          // (PIC), so the points next to it are drawn to the boundary temperature.
+          const double T_p   = props[Layout::temperature];
+          double       T_pic = 0, T_flip = 0;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto   i   = weights.node[e];
+            const double T_i = new_temperature(i);
+            T_pic += weights.value[e] * T_i;
+            T_flip += weights.value[e] * (fixed_marker(i) > 0 ? T_i : T_p + T_i - temperature(i));
+          }
+          T = flip * T_flip + (1 - flip) * T_pic;
+        }
+        props[Layout::temperature]       = T;
+        props[Layout::liquid_saturation] = material.liquid_saturation(T);
+        ++p;
+      }
       temperature.swap(new_temperature);
     }
 

@@ -215,7 +215,8 @@ namespace frost
     mpm::ParticleGridWeights<dim> weights(grid);
     const auto                    shape =
         point_parameters.gimp ? mpm::ShapeFunctionType::gimp : mpm::ShapeFunctionType::standard;
-    std::vector<double> temperature_increment;
+    std::vector<double>                 temperature_increment;
+    std::vector<dealii::Tensor<1, dim>> relative_velocity;
 
     ProgressReporter progress(pcout, control.end_time);
     double           time = control.start_time;
@@ -252,7 +253,6 @@ namespace frost
         dt = std::min(dt, -time);
       if (next_snapshot < snapshots.size())
         dt = std::min(dt, snapshots[next_snapshot] - time);
-      if (hydro_mechanics)
       {
         dealii::TimerOutput::Scope t(timer, "transfers");
         weights.compute(points, shape);
@@ -261,10 +261,21 @@ namespace frost
       if (heat)
       {
         dealii::TimerOutput::Scope t(timer, "temperature");
-        if (hydro_mechanics)
-          for (const auto &p : points.particle_handler)
-            temperature_increment.push_back(p.get_properties()[Layout::temperature]);
-        heat->step(points, time, dt);
+        relative_velocity.clear();
+        for (const auto &p : points.particle_handler)
+        {
+          const auto props = p.get_properties();
+          if (hydro_mechanics)
+            temperature_increment.push_back(props[Layout::temperature]);
+          if (hydraulics.enabled)
+          {
+            dealii::Tensor<1, dim> w;
+            for (unsigned int d = 0; d < dim; ++d)
+              w[d] = props[Layout::liquid_velocity + d] - props[Layout::solid_velocity + d];
+            relative_velocity.push_back(w);
+          }
+        }
+        heat->step(points, weights, time, dt, hydraulics.enabled ? &relative_velocity : nullptr);
         unsigned int k = 0;
         if (hydro_mechanics)
           for (const auto &p : points.particle_handler)

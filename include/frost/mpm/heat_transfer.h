@@ -5,6 +5,7 @@
 #include <frost/mpm/boundary_conditions.h>
 #include <frost/mpm/material_points.h>
 #include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/shape_functions.h>
 #include <frost/physics/material_parameters.h>
 
 #include <memory>
@@ -70,7 +71,19 @@ namespace frost
                    const physics::MaterialParameters &material,
                    const ThermalParameters           &parameters);
 
-      /// Advances the points' temperature from @p time to @p time + @p dt.
+      /**
+       * Advances the points' temperature from @p time to @p time + @p dt with the weights of
+       * the step (GIMP or standard). @p relative_velocity, v_l - v_s per point in the weights'
+       * order, adds the convection of Eq. 14 when the hydraulics give it.
+       */
+      void
+      step(MaterialPoints<dim>                       &points,
+           const ParticleGridWeights<dim>            &weights,
+           double                                     time,
+           double                                     dt,
+           const std::vector<dealii::Tensor<1, dim>> *relative_velocity = nullptr);
+
+      /// The same with standard MPM weights computed here.
       void
       step(MaterialPoints<dim> &points, double time, double dt);
 
@@ -105,7 +118,8 @@ namespace frost
       std::vector<ScalarCondition<dim>>  fixed, flux;
       double                             h_min;
       std::vector<std::vector<std::pair<dealii::types::global_dof_index, dealii::Point<dim>>>>
-                  fixed_nodes;
+                                                fixed_nodes;
+      std::unique_ptr<ParticleGridWeights<dim>> own_weights;
       NodalVector capacity, temperature, conduction_temperature, heat_flow, new_temperature,
           fixed_marker;
     };
