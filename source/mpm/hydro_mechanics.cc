@@ -68,6 +68,62 @@ namespace frost
 
     template <int dim>
     void
+    HydroMechanics<dim>::add_point_tractions(const MaterialPoints<dim>      &points,
+                                             const ParticleGridWeights<dim> &weights,
+                                             const double                    time)
+    {
+      if (mechanics.traction.empty())
+        return;
+      using Layout = PropertyLayout<dim>;
+      // The mixture traction (Eq. 11) acts where the material is: on the outer faces of the
+      // domains of the points that formed a face of the grid at generation, integrated with the
+      // shape functions there (2-point Gauss per tangential direction, exact for Q1). A load on
+      // the grid's face instead would be carried by a thinner layer once the material has moved
+      // off the face, and overstress it.
+      std::vector<std::pair<dealii::types::global_dof_index, double>> values;
+      unsigned int                                                    p = 0;
+      for (const auto &particle : points.particle_handler)
+      {
+        const auto         props = particle.get_properties();
+        const unsigned int faces = static_cast<unsigned int>(props[Layout::boundary_faces]);
+        if (faces != 0)
+          for (const auto &c : mechanics.traction)
+          {
+            const unsigned int f = c.region.boundary_id;
+            if (!((faces >> f) & 1))
+              continue;
+            const unsigned int d      = f / 2;
+            dealii::Point<dim> centre = particle.get_location();
+            centre[d] += (f % 2 == 0 ? -1.0 : 1.0) * props[Layout::domain_half_length + d];
+            for (unsigned int q = 0; q < (1u << (dim - 1)); ++q)
+            {
+              dealii::Point<dim> x      = centre;
+              double             weight = 1;
+              for (unsigned int e = 0, bit = 0; e < dim; ++e)
+                if (e != d)
+                {
+                  const double l = props[Layout::domain_half_length + e];
+                  x[e] += ((q >> bit) & 1 ? 1.0 : -1.0) * l / std::sqrt(3.0);
+                  weight *= l;
+                  ++bit;
+                }
+              values.clear();
+              weights.shape_values_at(p, x, values);
+              for (unsigned int k = 0; k < dim; ++k)
+              {
+                const double t = c.value[k]->value(x, time);
+                for (const auto &[i, N] : values)
+                  f_1[k](i) += N * t * weight;
+              }
+            }
+          }
+        ++p;
+      }
+    }
+
+
+    template <int dim>
+    void
     HydroMechanics<dim>::add_liquid_tractions(const MaterialPoints<dim> &points, const double time)
     {
       if (hydraulics.liquid_traction.empty())
@@ -290,7 +346,7 @@ namespace frost
           ++p;
         }
         if (mech)
-          add_tractions(points, mechanics.traction, time, f_1);
+          add_point_tractions(points, weights, time);
         for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
           v->compress(dealii::VectorOperation::add);
         for (auto *a : {&p_s, &p_l, &f_1})

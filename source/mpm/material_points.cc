@@ -3,6 +3,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cmath>
 #include <memory>
 
 namespace frost
@@ -76,6 +77,17 @@ namespace frost
           props[Layout::liquid_mass] = n.n_l * material.phases.rho_l * sub_volume;
           for (unsigned int d = 0; d < dim; ++d)
             props[Layout::domain_half_length + d] = 0.5 * cell->extent_in_direction(d) / k;
+          // The points whose domain lies on a face of the grid form the material's surface there.
+          unsigned int faces = 0;
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            const double l = 0.5 * cell->extent_in_direction(d) / k, tol = 1e-9 * l;
+            if (std::abs(x[d] - l - grid.lower[d]) <= tol)
+              faces |= 1u << (2 * d);
+            if (std::abs(x[d] + l - grid.upper[d]) <= tol)
+              faces |= 1u << (2 * d + 1);
+          }
+          props[Layout::boundary_faces] = faces;
         }
       }
       particle_handler.update_cached_numbers();

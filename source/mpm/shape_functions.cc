@@ -142,6 +142,7 @@ namespace frost
       value.clear();
       gradient.clear();
       offset.clear();
+      home_cell.clear();
       node.reserve(n * (type == ShapeFunctionType::gimp ? 9 : 4));
       unsigned int p = 0;
       offsets[0]     = 0;
@@ -155,6 +156,7 @@ namespace frost
         const auto         x_p   = particle.get_location();
         const unsigned int c     = particle.get_surrounding_cell()->active_cell_index();
         const CellData    &home  = cells[c];
+        home_cell.push_back(c);
         if (type == ShapeFunctionType::standard)
           add_overlap(home, x_p, x_p, x_p, true);
         else
@@ -208,6 +210,49 @@ namespace frost
         for (const auto i : patch)
           if (pattern.row_index_set().is_element(i))
             pattern.add_entries(i, patch.begin(), patch.end(), true);
+      }
+    }
+
+    template <int dim>
+    void
+    ParticleGridWeights<dim>::shape_values_at(
+        const unsigned int                                               p,
+        const dealii::Point<dim>                                        &x_in,
+        std::vector<std::pair<dealii::types::global_dof_index, double>> &out) const
+    {
+      dealii::Point<dim> x = x_in;
+      for (unsigned int d = 0; d < dim; ++d)
+        x[d] = std::clamp(x[d], grid.lower[d], grid.upper[d]);
+      const CellData *cell   = &cells[home_cell[p]];
+      auto            inside = [&](const CellData &c)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          if (x[d] < c.lower[d] - 1e-12 * c.extent[d] ||
+              x[d] > c.lower[d] + c.extent[d] * (1 + 1e-12))
+            return false;
+        return true;
+      };
+      if (!inside(*cell))
+        for (const unsigned int other : cell->neighbors)
+          if (inside(cells[other]))
+          {
+            cell = &cells[other];
+            break;
+          }
+      for (unsigned int v = 0; v < cell->dofs.size(); ++v)
+      {
+        double N = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double xi = std::clamp((x[d] - cell->lower[d]) / cell->extent[d], 0.0, 1.0);
+          N *= ((v >> d) & 1) ? xi : 1 - xi;
+        }
+        const auto dof = cell->dofs[v];
+        if (grid.constraints.is_constrained(dof))
+          for (const auto &[master, w] : *grid.constraints.get_constraint_entries(dof))
+            out.emplace_back(master, w * N);
+        else
+          out.emplace_back(dof, N);
       }
     }
 

@@ -84,6 +84,12 @@ namespace frost
                         std::array<NodalVector, dim>               &v,
                         double                                      time) const;
 
+      /// The mixture tractions (Eq. 11) on the surface points' domain faces.
+      void
+      add_point_tractions(const MaterialPoints<dim>      &points,
+                          const ParticleGridWeights<dim> &weights,
+                          double                          time);
+
       /// The prescribed liquid tractions (Eq. 12) with the boundary term of the gradient form.
       void
       add_liquid_tractions(const MaterialPoints<dim> &points, double time);

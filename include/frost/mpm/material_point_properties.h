@@ -39,7 +39,10 @@ namespace frost
       static constexpr unsigned int strain = temperature_gradient + dim;
       /// grad p of the point (APIC transfer of the pore pressure), dim.
       static constexpr unsigned int pressure_gradient = strain + n_sym;
-      static constexpr unsigned int n_properties      = pressure_gradient + dim;
+      /// Bit f set if the point's domain lay on boundary face f of the grid at generation: the
+      /// point carries that face's traction (sum of 2^f, stored as a double).
+      static constexpr unsigned int boundary_faces = pressure_gradient + dim;
+      static constexpr unsigned int n_properties   = boundary_faces + 1;
     };
   } // namespace mpm
 } // namespace frost

@@ -64,6 +64,17 @@ namespace frost
       void
       add_couplings(dealii::DynamicSparsityPattern &pattern) const;
 
+      /**
+       * Adds to @p out the (node, N_I(x)) pairs of the standard shape functions at @p x, which
+       * must lie in the cell of point @p p or a cell that shares a vertex with it (a point
+       * slightly outside the grid is moved onto it). Used for the tractions on the faces of the
+       * points' domains.
+       */
+      void
+      shape_values_at(unsigned int                                                     p,
+                      const dealii::Point<dim>                                        &x,
+                      std::vector<std::pair<dealii::types::global_dof_index, double>> &out) const;
+
       /// Position of the locally relevant node @p i.
       const dealii::Point<dim> &
       position(const dealii::types::global_dof_index i) const
@@ -90,10 +101,11 @@ namespace frost
       }
 
       std::vector<unsigned int>                    offsets;
-      std::vector<dealii::types::global_dof_index> node;     ///< global node (DoF) index
-      std::vector<double>                          value;    ///< S_Ip
-      std::vector<dealii::Tensor<1, dim>>          gradient; ///< grad S_Ip
-      std::vector<dealii::Tensor<1, dim>>          offset;   ///< x_I - x_p (APIC)
+      std::vector<dealii::types::global_dof_index> node;      ///< global node (DoF) index
+      std::vector<double>                          value;     ///< S_Ip
+      std::vector<dealii::Tensor<1, dim>>          gradient;  ///< grad S_Ip
+      std::vector<dealii::Tensor<1, dim>>          offset;    ///< x_I - x_p (APIC)
+      std::vector<unsigned int>                    home_cell; ///< active cell index of each point
 
     private:
       struct CellData
