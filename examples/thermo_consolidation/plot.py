@@ -39,7 +39,7 @@ def probes(case):
 
 
 depths = np.linspace(0, analytical.H, 201)
-times = np.geomspace(1e-3, 1, 200)
+times = np.geomspace(1e-4, 1, 300)
 colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
 # Fig. 7: temperature of case 2 against depth and time; displacement of the top of all cases.
@@ -62,7 +62,7 @@ ax[1].legend(fontsize=8)
 for case in (1, 2, 3):
     data = probes(case)
     ax[2].plot(data["time"], 1e3 * data["top:uy"], "-", lw=3, alpha=0.4, color=colors[case - 1])
-    d_top = analytical.H - 0.005
+    d_top = 0.005  # the top row of points, half a point spacing below the surface
     ax[2].plot(times, [1e3 * analytical.displacement(case, t, [d_top])[0] for t in times], "--",
                color=colors[case - 1], label="case %d" % case)
 ax[2].set(xscale="log", xlabel="t (s)", ylabel="u (mm, up +)",
