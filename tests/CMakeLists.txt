@@ -3,6 +3,6 @@
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/frost_test_paths.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/frost_test_paths.h @ONLY)
 set(FROST_TEST_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-foreach(_layer dem physics mpm io scene)
+foreach(_layer dem physics mpm coupling io scene)
   add_subdirectory(${_layer})
 endforeach()

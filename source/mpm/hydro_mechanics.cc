@@ -14,20 +14,46 @@ namespace frost
   namespace mpm
   {
     template <int dim>
-    HydroMechanics<dim>::HydroMechanics(const BackgroundGrid<dim>         &grid,
-                                        const physics::MaterialParameters &material,
-                                        const MechanicsParameters<dim>    &mechanics,
-                                        const HydraulicParameters<dim>    &hydraulics)
+    HydroMechanics<dim>::HydroMechanics(
+        const BackgroundGrid<dim>                          &grid,
+        const physics::MaterialParameters                  &material,
+        const MechanicsParameters<dim>                     &mechanics,
+        const HydraulicParameters<dim>                     &hydraulics,
+        std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model)
         : grid(grid)
         , material(material)
         , mechanics(mechanics)
         , hydraulics(hydraulics)
-        , stress_model(std::make_unique<physics::LinearThermoElastic<dim>>(material.lame_lambda,
-                                                                           material.shear_modulus,
-                                                                           material.phases.beta_s))
+        , stress_model(std::move(stress_model))
         , pressure(grid, hydraulics)
         , h_min(smallest_cell_size(grid))
     {
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::initialize_stresses(MaterialPoints<dim> &points)
+    {
+      using Layout = PropertyLayout<dim>;
+      ids.clear();
+      stresses.clear();
+      for (const auto &particle : points.particle_handler)
+      {
+        ids.push_back(particle.get_id());
+        dealii::SymmetricTensor<2, dim> s;
+        for (unsigned int c = 0; c < Layout::n_sym; ++c)
+          s.access_raw_entry(c) = particle.get_properties()[Layout::effective_stress + c];
+        stresses.push_back(s);
+      }
+      stress_model->initial_stresses(ids, stresses);
+      unsigned int p = 0;
+      for (auto &particle : points.particle_handler)
+      {
+        for (unsigned int c = 0; c < Layout::n_sym; ++c)
+          particle.get_properties()[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
+        ++p;
+      }
     }
 
 

@@ -59,8 +59,16 @@ namespace frost
           "conductivity and independent of the body force (Mechanics/Gravity).");
       prm.declare_entry("Effective stress model",
                         "linear thermo-elastic",
-                        dealii::Patterns::Selection("linear thermo-elastic"),
-                        "Model that returns the effective stress of the points of this material.");
+                        dealii::Patterns::Selection("linear thermo-elastic|DEM RVE"),
+                        "Model that returns the effective stress of the points of this material: "
+                        "linear thermo-elastic (Lame lambda, Shear modulus), or a DEM RVE at every "
+                        "point (subsection 'DEM RVE'; the points start from the RVE's stress).");
+      prm.declare_entry("RVE p-wave modulus",
+                        "23.53e6",
+                        Double(0),
+                        "Constrained modulus (Pa) of the stiffest state the RVEs reach, for the "
+                        "p-wave time-step limit of DEM RVE materials. The calibrated unfrozen RVE "
+                        "has 23.5 MPa (doc/dem.md); frozen RVEs are stiffer.");
       prm.declare_entry("Lame lambda",
                         "4.41e6",
                         Double(),
@@ -105,6 +113,10 @@ namespace frost
       conductivity_gravity       = prm.get_double("Conductivity gravity");
       lame_lambda                = prm.get_double("Lame lambda");
       shear_modulus              = prm.get_double("Shear modulus");
+      stress_model               = prm.get("Effective stress model") == "DEM RVE"
+                                       ? StressModel::dem_rve
+                                       : StressModel::linear_thermo_elastic;
+      rve_p_wave_modulus         = prm.get_double("RVE p-wave modulus");
       freezing_curve.P0          = prm.get_double("SFCC P0");
       freezing_curve.lambda      = prm.get_double("SFCC lambda");
       freezing_curve.latent_heat = prm.get_double("Latent heat");

@@ -1,5 +1,8 @@
 #include <frost/base/expression.h>
 #include <frost/base/input_error.h>
+#include <frost/coupling/rve_pool.h>
+#include <frost/dem/packing.h>
+#include <frost/dem/state_file.h>
 #include <frost/io/particle_snapshot.h>
 #include <frost/io/probes.h>
 #include <frost/io/progress.h>
@@ -31,6 +34,7 @@ namespace frost
     mpm::ThermalParameters::declare_parameters(prm);
     mpm::MechanicsParameters<dim>::declare_parameters(prm);
     mpm::HydraulicParameters<dim>::declare_parameters(prm);
+    physics::DemRveParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
   }
 
@@ -46,6 +50,7 @@ namespace frost
     thermal.parse_parameters(prm, dim);
     mechanics.parse_parameters(prm);
     hydraulics.parse_parameters(prm);
+    rve_parameters.parse_parameters(prm);
     output_parameters.parse_parameters(prm);
     // Expressions are checked now, not when first evaluated, so that no output is written for a
     // file with a bad one.
@@ -76,6 +81,58 @@ namespace frost
       return dealii::Utilities::MPI::sum(local, comm);
     }
   } // namespace
+
+
+  template <int dim>
+  std::unique_ptr<physics::EffectiveStressModel<dim>>
+  Scene<dim>::make_stress_model(dealii::ConditionalOStream &pcout) const
+  {
+    if (material.stress_model == physics::MaterialParameters::StressModel::linear_thermo_elastic)
+      return std::make_unique<physics::LinearThermoElastic<dim>>(material.lame_lambda,
+                                                                 material.shear_modulus,
+                                                                 material.phases.beta_s);
+    AssertThrow(dim == 2, dealii::ExcNotImplemented());
+    // One packing for all points: loaded, or prepared here (as the RVE laboratory does).
+    dem::RveState packing;
+    if (!rve_parameters.packing_file.empty())
+    {
+      try
+      {
+        packing = dem::load_state(rve_parameters.packing_file);
+      }
+      catch (const dem::StateFileError &e)
+      {
+        throw InputError(std::string(e.what()) + " (entry 'DEM RVE/Packing/Packing file')");
+      }
+      const auto &wanted = rve_parameters.contact;
+      if (packing.parameters.thickness != wanted.thickness ||
+          packing.parameters.grain_density != wanted.grain_density)
+        throw InputError("The packing '" + rve_parameters.packing_file +
+                         "' was prepared with another 'Thickness' or 'Grain density' than "
+                         "subsection 'DEM RVE/Contact' gives. Use the same values, or prepare a "
+                         "new packing.");
+    }
+    else
+    {
+      pcout << "Preparing the RVE packing (" << rve_parameters.packing.n_grains << " grains)"
+            << std::endl;
+      packing = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
+      dem::compact_isotropically(packing, rve_parameters.packing, nullptr);
+    }
+    {
+      // The run's contact law (the packing may have been compacted with another friction).
+      dem::Rve rve(packing);
+      rve.set_parameters(rve_parameters.contact);
+      packing = rve.state();
+    }
+    if constexpr (dim == 2)
+      return std::make_unique<coupling::RvePool>(packing,
+                                                 rve_parameters.increment,
+                                                 material.phases.beta_s,
+                                                 material.rve_p_wave_modulus);
+    else
+      return nullptr;
+  }
 
 
   template <int dim>
@@ -115,8 +172,13 @@ namespace frost
     }
     std::unique_ptr<mpm::HydroMechanics<dim>> hydro_mechanics;
     if (mechanics.enabled || hydraulics.enabled)
-      hydro_mechanics =
-          std::make_unique<mpm::HydroMechanics<dim>>(grid, material, mechanics, hydraulics);
+      hydro_mechanics = std::make_unique<mpm::HydroMechanics<dim>>(grid,
+                                                                   material,
+                                                                   mechanics,
+                                                                   hydraulics,
+                                                                   make_stress_model(pcout));
+    if (hydro_mechanics)
+      hydro_mechanics->initialize_stresses(points);
     if (mechanics.enabled)
     {
       const double dt_max = hydro_mechanics->critical_time_step();
@@ -382,6 +444,20 @@ namespace frost
                     grain_mass(points, comm));
       pcout << line;
     }
+    if (hydro_mechanics && mechanics.enabled)
+      if (const auto *pool = dynamic_cast<const coupling::RvePool *>(&hydro_mechanics->model()))
+      {
+        const double seconds =
+            timer.get_summary_data(dealii::TimerOutput::total_wall_time)["stress update"];
+        std::snprintf(line,
+                      sizeof(line),
+                      "RVEs: %zu on rank 0, %llu DEM steps, %.3e grain steps per second of the "
+                      "stress update\n",
+                      pool->size(),
+                      static_cast<unsigned long long>(pool->dem_steps()),
+                      seconds > 0 ? pool->grain_steps() / seconds : 0.0);
+        pcout << line;
+      }
     if (hydraulics.enabled)
     {
       const auto &solver = hydro_mechanics->pressure_solver();

@@ -38,10 +38,22 @@ namespace frost
     class HydroMechanics
     {
     public:
-      HydroMechanics(const BackgroundGrid<dim>         &grid,
-                     const physics::MaterialParameters &material,
-                     const MechanicsParameters<dim>    &mechanics,
-                     const HydraulicParameters<dim>    &hydraulics);
+      /// @p stress_model is the effective-stress model of the material (owned from then on).
+      HydroMechanics(const BackgroundGrid<dim>                          &grid,
+                     const physics::MaterialParameters                  &material,
+                     const MechanicsParameters<dim>                     &mechanics,
+                     const HydraulicParameters<dim>                     &hydraulics,
+                     std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model);
+
+      /// Sets the points' effective stress to what the model starts from (initial_stresses).
+      void
+      initialize_stresses(MaterialPoints<dim> &points);
+
+      physics::EffectiveStressModel<dim> &
+      model()
+      {
+        return *stress_model;
+      }
 
       /**
        * Advances the points from @p time to @p time + @p dt. @p weights are those of the points'

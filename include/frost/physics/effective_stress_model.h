@@ -40,6 +40,19 @@ namespace frost
                       const std::vector<StressIncrement<dim>>      &increments,
                       std::vector<dealii::SymmetricTensor<2, dim>> &stresses) = 0;
 
+      /**
+       * The effective stress the model starts the points @p ids from. The default keeps what
+       * @p stresses holds (the points' initial stress); a model with its own state (the DEM RVE)
+       * returns that state's stress, so that points and model start consistent.
+       */
+      virtual void
+      initial_stresses(const std::vector<unsigned long long>        &ids,
+                       std::vector<dealii::SymmetricTensor<2, dim>> &stresses)
+      {
+        (void)ids;
+        (void)stresses;
+      }
+
       /// Largest constrained (p-wave) modulus the model can show, for the critical time step.
       virtual double
       p_wave_modulus() const = 0;

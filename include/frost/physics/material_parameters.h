@@ -26,6 +26,13 @@ namespace frost
       double          conductivity_gravity   = 9.81; ///< g in rho_l g / (k_a k_r)
       double          lame_lambda            = 4.41e6;
       double          shear_modulus          = 9.56e6;
+      enum class StressModel
+      {
+        linear_thermo_elastic,
+        dem_rve
+      };
+      StressModel stress_model       = StressModel::linear_thermo_elastic;
+      double      rve_p_wave_modulus = 23.53e6;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -7,9 +7,14 @@
 #include <frost/mpm/material_point_parameters.h>
 #include <frost/mpm/mechanics_parameters.h>
 #include <frost/mpm/simulation_control.h>
+#include <frost/physics/dem_rve_parameters.h>
+#include <frost/physics/effective_stress_model.h>
 #include <frost/physics/material_parameters.h>
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
+
+#include <memory>
 
 namespace dealii
 {
@@ -38,6 +43,10 @@ namespace frost
     run();
 
   private:
+    /// The effective-stress model of the material (Material/Effective stress model).
+    std::unique_ptr<physics::EffectiveStressModel<dim>>
+    make_stress_model(dealii::ConditionalOStream &pcout) const;
+
     MPI_Comm                      comm;
     mpm::SimulationControl        control;
     mpm::GridParameters<dim>      grid_parameters;
@@ -46,6 +55,7 @@ namespace frost
     mpm::ThermalParameters        thermal;
     mpm::MechanicsParameters<dim> mechanics;
     mpm::HydraulicParameters<dim> hydraulics;
+    physics::DemRveParameters     rve_parameters;
     OutputParameters              output_parameters;
   };
 } // namespace frost
