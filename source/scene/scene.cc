@@ -125,6 +125,10 @@ namespace frost
       rve.set_parameters(rve_parameters.contact);
       packing = rve.state();
     }
+    pcout << "Warning: the DEM RVE effective-stress model is being built (issue 5). Its time-step "
+             "limit does not yet account for an RVE's unrelaxed stiffness, and with few DEM steps "
+             "per increment the coupled update can be unstable; see doc/coupling.md."
+          << std::endl;
     if constexpr (dim == 2)
       return std::make_unique<coupling::RvePool>(packing,
                                                  rve_parameters.increment,
