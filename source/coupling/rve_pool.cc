@@ -16,9 +16,26 @@ namespace frost
         : packing(packing)
         , control(control)
         , beta_s(beta_s)
-        , modulus(p_wave_modulus)
+        , given_modulus(p_wave_modulus)
     {
       AssertThrow(control.steps > 0, dealii::ExcMessage("An RVE needs at least one DEM step."));
+      increment_modulus = measure_increment_modulus(1e-6);
+    }
+
+
+    double
+    RvePool::measure_increment_modulus(const double strain) const
+    {
+      // The stiffness an RVE shows within one increment of this control: the response to a
+      // uniaxial compression increment minus its drift under a zero increment (a prepared packing
+      // is in equilibrium only to a tolerance). With few DEM steps the grains have no time to
+      // rearrange and the answer approaches the affine stiffness.
+      dem::Rve     loaded(packing), idle(packing);
+      const double before = loaded.stress().yy;
+      const auto   a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, packing.ice_saturation, control);
+      const auto   b = idle.apply(dem::Mat2{}, packing.ice_saturation, control);
+      (void)before;
+      return std::abs(a.stress.yy - b.stress.yy) / strain;
     }
 
 

@@ -125,15 +125,26 @@ namespace frost
       rve.set_parameters(rve_parameters.contact);
       packing = rve.state();
     }
-    pcout << "Warning: the DEM RVE effective-stress model is being built (issue 5). Its time-step "
-             "limit does not yet account for an RVE's unrelaxed stiffness, and with few DEM steps "
-             "per increment the coupled update can be unstable; see doc/coupling.md."
+    pcout << "Warning: the DEM RVE effective-stress model is being built (issue 5); see "
+             "doc/coupling.md."
           << std::endl;
     if constexpr (dim == 2)
-      return std::make_unique<coupling::RvePool>(packing,
-                                                 rve_parameters.increment,
-                                                 material.phases.beta_s,
-                                                 material.rve_p_wave_modulus);
+    {
+      auto pool = std::make_unique<coupling::RvePool>(packing,
+                                                      rve_parameters.increment,
+                                                      material.phases.beta_s,
+                                                      material.rve_p_wave_modulus);
+      char line[200];
+      std::snprintf(
+          line,
+          sizeof(line),
+          "RVE stiffness within one increment of %u DEM steps: %.4e Pa (given: %.4e Pa)\n",
+          rve_parameters.increment.steps,
+          pool->measured_increment_modulus(),
+          material.rve_p_wave_modulus);
+      pcout << line;
+      return pool;
+    }
     else
       return nullptr;
   }

@@ -3,6 +3,7 @@
 #include <frost/dem/rve.h>
 #include <frost/physics/effective_stress_model.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -45,10 +46,19 @@ namespace frost
       initial_stresses(const std::vector<unsigned long long>      &ids,
                        std::vector<dealii::SymmetricTensor<2, 2>> &stresses) override;
 
+      /// The larger of the given modulus and the one measured for one increment of this control
+      /// (the RVE's unrelaxed stiffness with few DEM steps per increment).
       double
       p_wave_modulus() const override
       {
-        return modulus;
+        return std::max(given_modulus, increment_modulus);
+      }
+
+      /// Constrained modulus of one increment, measured on a copy of the packing.
+      double
+      measured_increment_modulus() const
+      {
+        return increment_modulus;
       }
 
       std::string
@@ -76,9 +86,13 @@ namespace frost
       grain_steps() const;
 
     private:
-      dem::RveState                                           packing;
-      dem::IncrementControl                                   control;
-      double                                                  beta_s, modulus;
+      dem::RveState         packing;
+      dem::IncrementControl control;
+      /// Stiffness within one increment: d sigma_yy / d eps_yy of a uniaxial increment @p strain.
+      double
+      measure_increment_modulus(double strain) const;
+
+      double beta_s, given_modulus, increment_modulus = 0;
       std::map<unsigned long long, std::unique_ptr<dem::Rve>> rves;
       std::vector<dem::Rve *>                                 batch;
     };
