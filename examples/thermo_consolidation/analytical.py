@@ -32,17 +32,22 @@ def constants():
                 b=beta - beta_m * M)
 
 
-def solution(case, t, depth, terms=2000):
-    """T (C), excess pore pressure p (Pa) at the depths, and the surface displacement (m, up +)."""
+def _series(case, t, terms):
+    """Constants and the terms of the series of Eqs. 58-60 at time t."""
     q_s, T_s = CASES[case]
     k = constants()
-    kappa, c, M, beta, b = k["kappa"], k["c"], k["M"], k["beta"], k["b"]
-    depth = np.asarray(depth, dtype=float)
     n = np.arange(terms)
     xi = (2 * n + 1) * math.pi / (2 * H)
-    A = b * T_s / (1 - c / kappa)
-    e_k = np.exp(-xi**2 * kappa * t)
-    e_c = np.exp(-xi**2 * c * t)
+    A = k["b"] * T_s / (1 - k["c"] / k["kappa"])
+    e_k = np.exp(-xi**2 * k["kappa"] * t)
+    e_c = np.exp(-xi**2 * k["c"] * t)
+    return q_s, T_s, k["M"], k["beta"], xi, A, e_k, e_c
+
+
+def solution(case, t, depth, terms=2000):
+    """T (C), excess pore pressure p (Pa) at the depths, and the surface displacement (m, up +)."""
+    q_s, T_s, M, beta, xi, A, e_k, e_c = _series(case, t, terms)
+    depth = np.asarray(depth, dtype=float)
     s = np.sin(np.outer(depth, xi))
     T = T_s * (1 - s @ (2 / (xi * H) * e_k))
     p = s @ (2 / (xi * H) * (A * e_k + (q_s - A) * e_c))
@@ -54,15 +59,8 @@ def solution(case, t, depth, terms=2000):
 def displacement(case, t, depth, terms=2000):
     """Vertical displacement (m, up +) at a depth: u_s minus the strain integrated from the top,
     with eps = (p + beta T - q_s) / M; u(h) = 0 at the fixed base."""
-    q_s, T_s = CASES[case]
-    k = constants()
-    kappa, c, M, beta, b = k["kappa"], k["c"], k["M"], k["beta"], k["b"]
+    q_s, T_s, M, beta, xi, A, e_k, e_c = _series(case, t, terms)
     depth = np.asarray(depth, dtype=float)
-    n = np.arange(terms)
-    xi = (2 * n + 1) * math.pi / (2 * H)
-    A = b * T_s / (1 - c / kappa)
-    e_k = np.exp(-xi**2 * kappa * t)
-    e_c = np.exp(-xi**2 * c * t)
     integral_sin = (1 - np.cos(np.outer(depth, xi))) / xi
     int_p = integral_sin @ (2 / (xi * H) * (A * e_k + (q_s - A) * e_c))
     int_T = T_s * (depth - integral_sin @ (2 / (xi * H) * e_k))

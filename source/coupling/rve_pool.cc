@@ -30,11 +30,9 @@ namespace frost
       // uniaxial compression increment minus its drift under a zero increment (a prepared packing
       // is in equilibrium only to a tolerance). With few DEM steps the grains have no time to
       // rearrange and the answer approaches the affine stiffness.
-      dem::Rve     loaded(packing), idle(packing);
-      const double before = loaded.stress().yy;
-      const auto   a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, packing.ice_saturation, control);
-      const auto   b = idle.apply(dem::Mat2{}, packing.ice_saturation, control);
-      (void)before;
+      dem::Rve   loaded(packing), idle(packing);
+      const auto a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, packing.ice_saturation, control);
+      const auto b = idle.apply(dem::Mat2{}, packing.ice_saturation, control);
       return std::abs(a.stress.yy - b.stress.yy) / strain;
     }
 

@@ -1,4 +1,5 @@
 #include <frost/base/input_error.h>
+#include <frost/dem/tensor2.h>
 #include <frost/io/probes.h>
 
 #include <deal.II/base/array_view.h>
@@ -120,17 +121,19 @@ namespace frost
         v[2]             = props[Layout::temperature];
         v[3]             = props[Layout::pore_pressure];
         v[4]             = props[Layout::liquid_saturation];
-        // 2D invariants, Eqs. 54-57 (symmetric order xx, yy, xy).
-        const double exx = props[Layout::strain], eyy = props[Layout::strain + 1],
-                     exy = props[Layout::strain + 2];
-        const double sxx = props[Layout::effective_stress],
-                     syy = props[Layout::effective_stress + 1],
-                     sxy = props[Layout::effective_stress + 2];
-        const double eh = 0.5 * (exx + eyy), sh = 0.5 * (sxx + syy);
-        v[5] = exx + eyy;
-        v[6] = std::sqrt(2 * ((exx - eh) * (exx - eh) + (eyy - eh) * (eyy - eh) + 2 * exy * exy));
-        v[7] = sh;
-        v[8] = std::sqrt(0.5 * ((sxx - sh) * (sxx - sh) + (syy - sh) * (syy - sh) + 2 * sxy * sxy));
+        // The invariants of Eqs. 54-57, as the RVEs report them (symmetric order xx, yy, xy).
+        const dem::Mat2 strain{props[Layout::strain],
+                               props[Layout::strain + 2],
+                               props[Layout::strain + 2],
+                               props[Layout::strain + 1]};
+        const dem::Mat2 stress{props[Layout::effective_stress],
+                               props[Layout::effective_stress + 2],
+                               props[Layout::effective_stress + 2],
+                               props[Layout::effective_stress + 1]};
+        v[5] = dem::volumetric_strain(strain);
+        v[6] = dem::deviatoric_strain(strain);
+        v[7] = dem::mean_stress(stress);
+        v[8] = dem::deviatoric_stress(stress);
       }
     }
     std::vector<double> global(values.size());

@@ -111,12 +111,6 @@ namespace frost
     double
     HeatTransfer<dim>::critical_time_step() const
     {
-      double h_min = 1e300;
-      for (const auto &cell : grid.triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (unsigned int d = 0; d < dim; ++d)
-            h_min = std::min(h_min, cell->extent_in_direction(d));
-      h_min        = dealii::Utilities::MPI::min(h_min, grid.comm);
       double ratio = 1e300; // least favourable C / kappa: fully frozen or fully liquid
       for (const double S_l : {0.0, 1.0})
       {

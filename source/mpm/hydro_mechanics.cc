@@ -75,20 +75,62 @@ namespace frost
 
 
     template <int dim>
-    void
-    HydroMechanics<dim>::impose_velocities(const std::vector<ComponentCondition<dim>> &conditions,
-                                           std::array<NodalVector, dim>               &v,
-                                           const double                                time) const
+    std::vector<dealii::types::global_dof_index>
+    HydroMechanics<dim>::nodes_in(const BoundaryRegion<dim> &region,
+                                  const dealii::IndexSet    &set) const
     {
-      // The weights know the node positions; the masses which nodes carry material.
-      for (const auto &c : conditions)
-        for (const auto i : grid.locally_owned_dofs)
+      std::vector<dealii::types::global_dof_index> nodes;
+      for (const auto i : set)
+        if (region.contains(current_weights->position(i), grid, h_min))
+          nodes.push_back(i);
+      return nodes;
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::find_boundary_nodes()
+    {
+      // The grid does not move: the nodes of every region are found once.
+      for (const auto &c : mechanics.solid_velocity)
+        solid_velocity_nodes.push_back(nodes_in(c.region, grid.locally_owned_dofs));
+      for (const auto &c : hydraulics.liquid_velocity)
+        liquid_velocity_nodes.push_back(nodes_in(c.region, grid.locally_owned_dofs));
+      for (const auto &c : hydraulics.pore_pressure)
+        drained_nodes.push_back(nodes_in(c.region, grid.locally_relevant_dofs));
+      // Faces without a pore pressure or a liquid traction are impermeable (Eq. 2 with no flux
+      // through them, the natural condition of the PPE): the liquid's normal velocity there is
+      // the solid's. Without it an unloaded liquid would leave a sealed face.
+      impermeable_nodes.resize(2 * dim);
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+      {
+        bool open = false;
+        for (const auto &c : hydraulics.pore_pressure)
+          open |= !c.region.is_segment && c.region.boundary_id == f;
+        for (const auto &c : hydraulics.liquid_traction)
+          open |= c.region.boundary_id == f;
+        BoundaryRegion<dim> face;
+        face.boundary_id = f;
+        if (!open)
+          impermeable_nodes[f] = nodes_in(face, grid.locally_owned_dofs);
+      }
+      boundary_nodes_found = true;
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::impose_velocities(
+        const std::vector<ComponentCondition<dim>>                      &conditions,
+        const std::vector<std::vector<dealii::types::global_dof_index>> &nodes,
+        std::array<NodalVector, dim>                                    &v,
+        const double                                                     time) const
+    {
+      for (unsigned int k = 0; k < conditions.size(); ++k)
+        for (const auto i : nodes[k])
           if (m_s[i] + m_l[i] > 0)
-          {
-            const dealii::Point<dim> &x = current_weights->position(i);
-            if (c.region.contains(x, grid, h_min))
-              v[c.component][i] = c.value->value(x, time);
-          }
+            v[conditions[k].component][i] =
+                conditions[k].value->value(current_weights->position(i), time);
     }
 
 
@@ -213,84 +255,10 @@ namespace frost
     void
     HydroMechanics<dim>::impose_impermeability()
     {
-      if (impermeable_nodes.empty())
-      {
-        // Faces without a pore pressure or a liquid traction are impermeable (Eq. 2 with no
-        // flux through them, the natural condition of the PPE): the liquid's normal velocity
-        // there is the solid's. Without it an unloaded liquid would leave a sealed face.
-        impermeable_nodes.resize(2 * dim);
-        for (unsigned int f = 0; f < 2 * dim; ++f)
-        {
-          bool open = false;
-          for (const auto &c : hydraulics.pore_pressure)
-            open |= !c.region.is_segment && c.region.boundary_id == f;
-          for (const auto &c : hydraulics.liquid_traction)
-            open |= c.region.boundary_id == f;
-          if (open)
-            continue;
-          BoundaryRegion<dim> face;
-          face.boundary_id = f;
-          for (const auto i : grid.locally_owned_dofs)
-            if (face.contains(current_weights->position(i), grid, h_min))
-              impermeable_nodes[f].push_back(i);
-        }
-      }
       for (unsigned int f = 0; f < 2 * dim; ++f)
         for (const auto i : impermeable_nodes[f])
           if (m_s[i] > 0)
             v_l[f / 2][i] = v_s[f / 2][i];
-    }
-
-
-    template <int dim>
-    void
-    HydroMechanics<dim>::add_tractions(const MaterialPoints<dim>               &points,
-                                       const std::vector<VectorCondition<dim>> &conditions,
-                                       const double                             time,
-                                       std::array<NodalVector, dim>            &force) const
-    {
-      if (conditions.empty())
-        return;
-      const dealii::QGauss<dim - 1> quadrature(2);
-      dealii::FEFaceValues<dim>     face_values(
-          grid.mapping,
-          grid.fe,
-          quadrature,
-          dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
-      const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
-      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
-      std::array<dealii::Vector<double>, dim>      local;
-      for (auto &l : local)
-        l.reinit(n_dofs);
-      for_each_cell_with_points(
-          grid,
-          points,
-          [&](const auto &cell, auto &)
-          {
-            bool any = false;
-            for (auto &l : local)
-              l = 0;
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary())
-                for (const auto &c : conditions)
-                  if (cell->face(f)->boundary_id() == c.region.boundary_id)
-                  {
-                    any = true;
-                    face_values.reinit(cell, f);
-                    for (unsigned int q = 0; q < quadrature.size(); ++q)
-                      for (unsigned int d = 0; d < dim; ++d)
-                      {
-                        const double t = c.value[d]->value(face_values.quadrature_point(q), time);
-                        for (unsigned int i = 0; i < n_dofs; ++i)
-                          local[d](i) += face_values.shape_value(i, q) * t * face_values.JxW(q);
-                      }
-                  }
-            if (!any)
-              return;
-            cell->get_dof_indices(dofs);
-            for (unsigned int d = 0; d < dim; ++d)
-              grid.constraints.distribute_local_to_global(local[d], dofs, force[d]);
-          });
     }
 
 
@@ -312,7 +280,9 @@ namespace frost
       const unsigned int n_points = weights.n_points();
       const bool         thermal  = !temperature_increment.empty();
       current_weights             = &weights;
-      auto reinit                 = [&](NodalVector &v)
+      if (!boundary_nodes_found)
+        find_boundary_nodes();
+      auto reinit = [&](NodalVector &v)
       { v.reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm); };
 
       // 1. Masses, momenta, drag and forces to the grid (Eqs. 27-31, lumped).
@@ -460,12 +430,12 @@ namespace frost
         for (NodalVector *v : {&m_s, &m_l})
           v->update_ghost_values();
         if (mech)
-          impose_velocities(mechanics.solid_velocity, v_s, time + dt);
+          impose_velocities(mechanics.solid_velocity, solid_velocity_nodes, v_s, time + dt);
         if (hyd)
         {
           impose_impermeability();
           impose_impermeability();
-          impose_velocities(hydraulics.liquid_velocity, v_l, time + dt);
+          impose_velocities(hydraulics.liquid_velocity, liquid_velocity_nodes, v_l, time + dt);
         }
         for (auto *a : {&v_s, &v_l, &v_s_old, &v_l_old})
           for (auto &v : *a)
@@ -521,10 +491,11 @@ namespace frost
           // boundary: then a drained node takes the increment of p-hat once it is drained.
           prescribed.clear();
           std::map<dealii::types::global_dof_index, double> imposed;
-          for (const auto &c : hydraulics.pore_pressure)
-            for (const auto i : grid.locally_relevant_dofs)
-              if (m_s[i] > 0 && c.region.contains(weights.position(i), grid, h_min))
+          for (unsigned int k = 0; k < hydraulics.pore_pressure.size(); ++k)
+            for (const auto i : drained_nodes[k])
+              if (m_s[i] > 0)
               {
+                const auto  &c        = hydraulics.pore_pressure[k];
                 const double value    = c.value->value(weights.position(i), time + dt);
                 const auto   previous = drained_pressure.find(i);
                 const bool   memory   = !hydraulics.apic && previous != drained_pressure.end();
@@ -571,8 +542,8 @@ namespace frost
               v_l[d][i] -= dt * g_l[d][i] / m_l[i];
           }
         if (mech)
-          impose_velocities(mechanics.solid_velocity, v_s, time + dt);
-        impose_velocities(hydraulics.liquid_velocity, v_l, time + dt);
+          impose_velocities(mechanics.solid_velocity, solid_velocity_nodes, v_s, time + dt);
+        impose_velocities(hydraulics.liquid_velocity, liquid_velocity_nodes, v_l, time + dt);
         for (auto *a : {&v_s, &v_l})
           for (auto &v : *a)
             v.update_ghost_values();

@@ -100,14 +100,11 @@ namespace frost
         matrix.compress(dealii::VectorOperation::add);
         rhs.compress(dealii::VectorOperation::add);
         // Rows that no point reached: identity, so that the system stays regular.
-        bool set_any = false;
         for (const auto i : grid.locally_owned_dofs)
           if (constraints.is_constrained(i) && matrix.diag_element(i) == 0)
           {
             matrix.set(i, i, 1.0);
-            set_any = true;
           }
-        (void)set_any;
         matrix.compress(dealii::VectorOperation::insert);
       }
 

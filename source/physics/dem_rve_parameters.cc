@@ -1,4 +1,5 @@
 #include <frost/base/input_error.h>
+#include <frost/dem/state_file.h>
 #include <frost/physics/dem_rve_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -204,6 +205,32 @@ namespace frost
       if (contact.melting_saturation >= contact.formation_saturation)
         throw InputError("Subsection 'DEM RVE/Contact': 'Bond melting saturation' must be below "
                          "'Bond formation saturation'.");
+    }
+
+    dem::RveState
+    load_packing(const DemRveParameters &parameters)
+    {
+      dem::RveState packing;
+      try
+      {
+        packing = dem::load_state(parameters.packing_file);
+      }
+      catch (const dem::StateFileError &e)
+      {
+        throw InputError(std::string(e.what()) + " (entry 'DEM RVE/Packing/Packing file')");
+      }
+      // Stresses of a prepared packing hold for its own thickness and grain density only.
+      const auto &saved = packing.parameters;
+      if (saved.thickness != parameters.contact.thickness ||
+          saved.grain_density != parameters.contact.grain_density)
+        throw InputError("The packing '" + parameters.packing_file +
+                         "' was prepared with 'Thickness' = " + std::to_string(saved.thickness) +
+                         " and 'Grain density' = " + std::to_string(saved.grain_density) +
+                         "; subsection 'DEM RVE/Contact' asks for " +
+                         std::to_string(parameters.contact.thickness) + " and " +
+                         std::to_string(parameters.contact.grain_density) +
+                         ". Use the same values, or prepare a new packing.");
+      return packing;
     }
   } // namespace physics
 } // namespace frost

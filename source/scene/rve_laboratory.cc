@@ -139,29 +139,9 @@ namespace frost
     output_parameters.parse_parameters(prm);
     if (!rve_parameters.packing_file.empty())
     {
-      try
-      {
-        loaded_packing = dem::load_state(rve_parameters.packing_file);
-        have_packing   = true;
-      }
-      catch (const dem::StateFileError &e)
-      {
-        throw InputError(std::string(e.what()) + " (entry 'DEM RVE/Packing/Packing file')");
-      }
+      loaded_packing = physics::load_packing(rve_parameters);
+      have_packing   = true;
       check_freezing_target(lab, loaded_packing.initial_porosity);
-      // Stresses of a prepared packing hold for its own thickness and grain density only.
-      const auto &saved = loaded_packing.parameters;
-      if (saved.thickness != rve_parameters.contact.thickness ||
-          saved.grain_density != rve_parameters.contact.grain_density)
-        throw InputError("The packing '" + rve_parameters.packing_file +
-                         "' was prepared with "
-                         "'Thickness' = " +
-                         std::to_string(saved.thickness) +
-                         " and 'Grain density' = " + std::to_string(saved.grain_density) +
-                         "; subsection 'DEM RVE/Contact' asks for " +
-                         std::to_string(rve_parameters.contact.thickness) + " and " +
-                         std::to_string(rve_parameters.contact.grain_density) +
-                         ". Use the same values, or prepare a new packing.");
     }
   }
 

@@ -2,7 +2,6 @@
 #include <frost/base/input_error.h>
 #include <frost/coupling/rve_pool.h>
 #include <frost/dem/packing.h>
-#include <frost/dem/state_file.h>
 #include <frost/io/particle_snapshot.h>
 #include <frost/io/probes.h>
 #include <frost/io/progress.h>
@@ -96,21 +95,7 @@ namespace frost
     dem::RveState packing;
     if (!rve_parameters.packing_file.empty())
     {
-      try
-      {
-        packing = dem::load_state(rve_parameters.packing_file);
-      }
-      catch (const dem::StateFileError &e)
-      {
-        throw InputError(std::string(e.what()) + " (entry 'DEM RVE/Packing/Packing file')");
-      }
-      const auto &wanted = rve_parameters.contact;
-      if (packing.parameters.thickness != wanted.thickness ||
-          packing.parameters.grain_density != wanted.grain_density)
-        throw InputError("The packing '" + rve_parameters.packing_file +
-                         "' was prepared with another 'Thickness' or 'Grain density' than "
-                         "subsection 'DEM RVE/Contact' gives. Use the same values, or prepare a "
-                         "new packing.");
+      packing = physics::load_packing(rve_parameters);
     }
     else
     {

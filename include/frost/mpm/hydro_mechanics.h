@@ -90,11 +90,21 @@ namespace frost
       }
 
     private:
-      /// Sets the prescribed components of @p v at @p time on the owned nodes with material.
+      /// The locally owned or relevant (@p set) nodes of @p region.
+      std::vector<dealii::types::global_dof_index>
+      nodes_in(const BoundaryRegion<dim> &region, const dealii::IndexSet &set) const;
+
+      /// Finds the nodes of every boundary condition and of the impermeable faces.
       void
-      impose_velocities(const std::vector<ComponentCondition<dim>> &conditions,
-                        std::array<NodalVector, dim>               &v,
-                        double                                      time) const;
+      find_boundary_nodes();
+
+      /// Sets the prescribed components of @p v at @p time on the nodes of each condition that
+      /// carry material.
+      void
+      impose_velocities(const std::vector<ComponentCondition<dim>>                      &conditions,
+                        const std::vector<std::vector<dealii::types::global_dof_index>> &nodes,
+                        std::array<NodalVector, dim>                                    &v,
+                        double time) const;
 
       /// The mixture tractions (Eq. 11) on the surface points' domain faces.
       void
@@ -109,13 +119,6 @@ namespace frost
       /// On the faces with neither a pore pressure nor a liquid traction: v_l . n = v_s . n.
       void
       impose_impermeability();
-
-      /// Adds int S_I t ds over the faces of @p conditions (cells with points) to @p force.
-      void
-      add_tractions(const MaterialPoints<dim>               &points,
-                    const std::vector<VectorCondition<dim>> &conditions,
-                    double                                   time,
-                    std::array<NodalVector, dim>            &force) const;
 
       const BackgroundGrid<dim>                          &grid;
       const physics::MaterialParameters                  &material;
@@ -136,8 +139,11 @@ namespace frost
       std::vector<std::pair<dealii::types::global_dof_index, double>> prescribed;
       const ParticleGridWeights<dim>                                 *current_weights = nullptr;
       /// Pore pressure last imposed on each drained node (locally relevant).
-      std::map<dealii::types::global_dof_index, double>         drained_pressure;
-      std::vector<std::vector<dealii::types::global_dof_index>> impermeable_nodes; ///< by face
+      std::map<dealii::types::global_dof_index, double> drained_pressure;
+      /// Nodes of each velocity and pore-pressure condition, and of each impermeable face.
+      std::vector<std::vector<dealii::types::global_dof_index>> solid_velocity_nodes,
+          liquid_velocity_nodes, drained_nodes, impermeable_nodes;
+      bool boundary_nodes_found = false;
     };
   } // namespace mpm
 } // namespace frost

@@ -37,5 +37,13 @@ namespace frost
       void
       parse_parameters(dealii::ParameterHandler &prm);
     };
+
+    /**
+     * Loads the packing file of @p parameters. A missing or corrupted file, or a packing prepared
+     * with another out-of-plane thickness or grain density than @p parameters give (its stresses
+     * would not hold), is refused with a frost::InputError naming the entry.
+     */
+    dem::RveState
+    load_packing(const DemRveParameters &parameters);
   } // namespace physics
 } // namespace frost
