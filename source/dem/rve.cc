@@ -42,6 +42,9 @@ namespace frost
       // bitwise as the RVE it was saved from.
       if (s.list_sx.size() != s.grains.size())
         search.rebuild(s);
+      // A generated packing has no forces yet: evaluate them, so that stress() is that of now.
+      if (!s.forces_current)
+        refresh_forces();
     }
 
 
@@ -93,25 +96,44 @@ namespace frost
       }
       update_time_step();
       law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
+      refresh_forces();
     }
 
 
     void
-    Rve::step(const Mat2 &L)
+    Rve::evaluate_forces(const double tangential_dt)
+    {
+      Grains &g = s.grains;
+      if (NeighborSearch::needs_rebuild(s))
+        search.rebuild(s);
+      std::fill(g.fx.begin(), g.fx.end(), 0.0);
+      std::fill(g.fy.begin(), g.fy.end(), 0.0);
+      std::fill(g.torque.begin(), g.torque.end(), 0.0);
+      // The relative motion of these forces is the one that brought the grains here: their
+      // fluctuating velocities and the last step's homogeneous flow.
+      compute_contact_forces(s, law, s.previous_velocity_gradient, tangential_dt, s.bonds);
+      s.forces_current = 1;
+    }
+
+
+    void
+    Rve::refresh_forces()
+    {
+      // The grains have not moved since the last evaluation (or never were evaluated): the
+      // tangential springs keep their value, only the normal forces and the caps follow the
+      // current radii and law.
+      evaluate_forces(0.0);
+    }
+
+
+    void
+    Rve::advance(const Mat2 &L)
     {
       Grains      &g  = s.grains;
       const auto   n  = g.size();
       const double dt = s.time_step;
-
-      if (NeighborSearch::needs_rebuild(s))
-        search.rebuild(s);
-
-      std::fill(g.fx.begin(), g.fx.end(), 0.0);
-      std::fill(g.fy.begin(), g.fy.end(), 0.0);
-      std::fill(g.torque.begin(), g.torque.end(), 0.0);
-      // The relative motion of this step's forces is the one that brought the grains here: their
-      // fluctuating velocities and the previous step's homogeneous flow.
-      compute_contact_forces(s, law, s.previous_velocity_gradient, dt, s.bonds);
+      if (!s.forces_current)
+        refresh_forces();
 
       // Leapfrog with local non-viscous damping of the fluctuating motion, in the objective vector
       // form F - alpha |F| v / |v| (the per-component form of Cundall would depend on the frame,
@@ -149,7 +171,16 @@ namespace frost
         sx[k] += dt * (H_inv.xx * vx[k] + H_inv.xy * vy[k]);
         sy[k] += dt * (H_inv.yx * vx[k] + H_inv.yy * vy[k]);
       }
+      s.forces_current = 0;
       ++s.n_steps;
+    }
+
+
+    void
+    Rve::step(const Mat2 &L)
+    {
+      advance(L);
+      evaluate_forces(s.time_step);
     }
 
 
@@ -212,6 +243,7 @@ namespace frost
       if (NeighborSearch::needs_rebuild(s))
         search.rebuild(s);
       form_or_melt_bonds(s.ice_saturation);
+      refresh_forces();
     }
 
 
@@ -227,16 +259,21 @@ namespace frost
       const bool ice = S_old > 0 || S_new > 0;
 
       if (S_new <= s.parameters.melting_saturation && S_old > s.parameters.melting_saturation)
+      {
         form_or_melt_bonds(S_new);
+        refresh_forces(); // the melted bonds no longer pull
+      }
       for (unsigned int k = 0; k < n; ++k)
       {
+        advance(L);
+        // The forces at the end of the DEM step see the radii and the law of its S_c.
         if (ice)
         {
           s.ice_saturation = k + 1 == n ? S_new : S_old + (S_new - S_old) * (k + 1.0) / n;
           law              = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
           update_radii(s.ice_saturation);
         }
-        step(L);
+        evaluate_forces(s.time_step);
       }
       s.ice_saturation = S_new;
       if (S_new >= s.parameters.formation_saturation)

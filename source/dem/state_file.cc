@@ -157,6 +157,7 @@ namespace frost
         ar(state.max_overlap);
         ar(state.n_contacts);
         ar(state.n_bonds);
+        ar(state.forces_current);
       }
     } // namespace
 

@@ -1,6 +1,7 @@
 // Objectivity: rotating the whole RVE (cell, grains, velocities) by a rigid rotation Q rotates the
-// Love-Weber stress to Q sigma Q^T and leaves sigma_v and sigma_d unchanged; a cell rotated by
-// the velocity gradient of a spin (Eq. 52) does the same to first order.
+// Love-Weber stress (and the current forces) to Q sigma Q^T and leaves sigma_v and sigma_d
+// unchanged; a cell rotated by the velocity gradient of a spin (Eq. 52) does the same to first
+// order.
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
 
@@ -17,7 +18,7 @@ main()
   {
     // A sheared state with deviatoric stress.
     Rve shear(state);
-    shear.apply(Mat2{0, 2e-3, 0, 0}, 0.0, {400, 200});
+    shear.apply(Mat2{0, 4e-3, 0, 0}, 0.0, {400, 200});
     state = shear.state();
   }
 
@@ -31,7 +32,12 @@ main()
     const Vec2 v         = Q * Vec2{state.grains.vx[k], state.grains.vy[k]};
     rotated.grains.vx[k] = v.x;
     rotated.grains.vy[k] = v.y;
+    // The forces of the current configuration rotate with it (torques do not change).
+    const Vec2 f         = Q * Vec2{state.grains.fx[k], state.grains.fy[k]};
+    rotated.grains.fx[k] = f.x;
+    rotated.grains.fy[k] = f.y;
   }
+  rotated.stress = Q * state.stress * Q.transpose();
   Rve a(state), b(rotated);
   for (int k = 0; k < 20; ++k)
   {

@@ -51,12 +51,14 @@ namespace frost
       RveResult
       apply(const Mat2 &grad_u, double S_c, const IncrementControl &control = {});
 
-      /// One DEM step with the velocity gradient L (1/s).
+      /// One DEM step with the velocity gradient L (1/s): the grains and the cell move with the
+      /// forces of the current configuration, then the forces are evaluated where they arrived.
       void
       step(const Mat2 &L);
 
-      /// Stress and diagnostics of the last DEM step (gathered in its loops: the call costs
-      /// nothing per grain or contact); porosity and bond counters are those of now.
+      /// Stress and diagnostics of the current configuration, i.e. at the end of the last DEM step
+      /// (gathered in its force loop: the call costs nothing per grain or contact); porosity and
+      /// bond counters are those of now.
       RveResult
       result() const;
 
@@ -103,6 +105,17 @@ namespace frost
       set_ice_saturation(double S_c);
 
     private:
+      /// Kick and drift of one DEM step with the forces of the current configuration (evaluated
+      /// first if a change of radii or law made them stale).
+      void
+      advance(const Mat2 &L);
+      /// Contact forces and Love-Weber stress at the current configuration; the tangential
+      /// springs advance by the relative motion over @p tangential_dt.
+      void
+      evaluate_forces(double tangential_dt);
+      /// Forces of the unmoved configuration after its radii or law changed.
+      void
+      refresh_forces();
       void
       update_radii(double S_c);
       double

@@ -89,6 +89,9 @@ namespace frost
       double              max_overlap       = 0; ///< largest overlap / harmonic radius, last step
       std::uint32_t       n_contacts        = 0; ///< pairs that carried force in the last step
       std::uint32_t       n_bonds           = 0; ///< intact bonds after the last step
+      /// 1 when fx, fy, torque and stress are those of the current positions, radii and law (the
+      /// end of the last step); 0 after a change that makes them stale.
+      std::uint32_t forces_current = 0;
     };
   } // namespace dem
 } // namespace frost

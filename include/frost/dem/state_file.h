@@ -18,7 +18,7 @@ namespace frost
     };
 
     /// Version of the binary RVE state format written by save_state().
-    constexpr std::uint32_t state_file_version = 1;
+    constexpr std::uint32_t state_file_version = 2;
 
     /// The complete state in Frost's versioned binary format (with a checksum).
     std::string
