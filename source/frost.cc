@@ -113,6 +113,12 @@ main(int argc, char **argv)
       std::cerr << "frost: error: " << e.what() << std::endl;
     return 1;
   }
+  catch (const frost::RunStopped &e)
+  {
+    if (is_root)
+      std::cerr << "frost: stopped: " << e.what() << std::endl;
+    return e.exit_code;
+  }
   catch (const std::exception &e)
   {
     std::cerr << "frost: internal error on rank " << dealii::Utilities::MPI::this_mpi_process(comm)

@@ -1,7 +1,13 @@
+#include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_pool.h>
+#include <frost/dem/state_file.h>
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
+#include <chrono>
+#include <climits>
+#include <numeric>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -9,14 +15,51 @@ namespace frost
 {
   namespace coupling
   {
+    namespace
+    {
+      using Clock = std::chrono::steady_clock;
+
+      double
+      seconds_since(const Clock::time_point &start)
+      {
+        return std::chrono::duration<double>(Clock::now() - start).count();
+      }
+
+      /// What a point sends the owner of its RVE: id, grad u (4), Delta T, S_c, current stress (3).
+      struct Request
+      {
+        unsigned long long id;
+        double             grad_v[4];
+        double             dT, S_c;
+        double             stress[3];
+      };
+
+      /// What the owner sends back.
+      struct Reply
+      {
+        double        stress[3];
+        std::uint32_t health;
+        std::uint32_t pad = 0;
+      };
+
+      constexpr std::uint64_t pool_magic = 0x4c4f4f5045565246ull; // "FRVEPOOL"
+    }                                                             // namespace
+
+
     RvePool::RvePool(const dem::RveState         &packing,
                      const dem::IncrementControl &control,
                      const double                 beta_s,
-                     const double                 p_wave_modulus)
+                     const double                 p_wave_modulus,
+                     MPI_Comm                     comm,
+                     const dem::HealthLimits     &limits,
+                     const unsigned int           rebalance_interval)
         : packing(packing)
         , control(control)
         , beta_s(beta_s)
         , given_modulus(p_wave_modulus)
+        , comm(comm)
+        , limits(limits)
+        , rebalance_interval(rebalance_interval)
     {
       AssertThrow(control.steps > 0, dealii::ExcMessage("An RVE needs at least one DEM step."));
       increment_modulus = measure_increment_modulus(1e-6);
@@ -28,8 +71,7 @@ namespace frost
     {
       // The stiffness an RVE shows within one increment of this control: the response to a
       // uniaxial compression increment minus its drift under a zero increment (a prepared packing
-      // is in equilibrium only to a tolerance). With few DEM steps the grains have no time to
-      // rearrange and the answer approaches the affine stiffness.
+      // is in equilibrium only to a tolerance).
       dem::Rve   loaded(packing), idle(packing);
       const auto a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, packing.ice_saturation, control);
       const auto b = idle.apply(dem::Mat2{}, packing.ice_saturation, control);
@@ -37,13 +79,125 @@ namespace frost
     }
 
 
-    dem::Rve &
-    RvePool::rve(const unsigned long long id)
+    RvePool::Entry &
+    RvePool::entry(const unsigned long long id)
     {
       auto it = rves.find(id);
       if (it == rves.end())
-        it = rves.emplace(id, std::make_unique<dem::Rve>(packing)).first;
-      return *it->second;
+      {
+        it              = rves.emplace(id, Entry()).first;
+        it->second.rve  = std::make_unique<dem::Rve>(packing);
+        it->second.last = it->second.rve->result();
+      }
+      return it->second;
+    }
+
+
+    dem::Rve &
+    RvePool::rve(const unsigned long long id)
+    {
+      return *entry(id).rve;
+    }
+
+
+    double
+    RvePool::cost(const Entry &e) const
+    {
+      // Work per increment: the force loop over candidate pairs and the grain loops.
+      if (e.failed)
+        return 1;
+      const auto &s = e.rve->state();
+      return (control.steps + control.relaxation_steps) * double(s.pairs.size() + s.grains.size());
+    }
+
+
+    unsigned int
+    RvePool::owner(const unsigned long long id) const
+    {
+      Assert(!bounds.empty(), dealii::ExcMessage("The pool has not assigned its RVEs yet."));
+      return std::upper_bound(bounds.begin() + 1, bounds.end() - 1, id) - (bounds.begin() + 1);
+    }
+
+
+    void
+    RvePool::assign_owners(const std::vector<IdCost> &local_costs)
+    {
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      auto               costs   = all_gather_concatenated(comm, local_costs);
+      std::sort(costs.begin(),
+                costs.end(),
+                [](const IdCost &a, const IdCost &b) { return a.id < b.id; });
+      costs.erase(std::unique(costs.begin(),
+                              costs.end(),
+                              [](const IdCost &a, const IdCost &b) { return a.id == b.id; }),
+                  costs.end());
+      double total = 0;
+      for (const auto &c : costs)
+        total += c.cost;
+      // Contiguous ranges of ids, cut where the running cost passes r / n_ranks of the total.
+      bounds.assign(n_ranks + 1, 0);
+      bounds[n_ranks]      = ULLONG_MAX;
+      double       running = 0;
+      unsigned int r       = 1;
+      for (std::size_t k = 0; k < costs.size() && r < n_ranks; ++k)
+      {
+        while (r < n_ranks && running >= total * r / n_ranks)
+          bounds[r++] = costs[k].id;
+        running += costs[k].cost;
+      }
+      for (; r < n_ranks; ++r)
+        bounds[r] = costs.empty() ? 0 : costs.back().id + 1;
+      for (r = 1; r <= n_ranks; ++r)
+        bounds[r] = std::max(bounds[r], bounds[r - 1]);
+    }
+
+
+    void
+    RvePool::rebalance()
+    {
+      const unsigned int me = dealii::Utilities::MPI::this_mpi_process(comm);
+      const unsigned int n  = dealii::Utilities::MPI::n_mpi_processes(comm);
+      if (n == 1)
+        return;
+      std::vector<IdCost> local;
+      for (const auto &[id, e] : rves)
+        local.push_back({id, cost(e)});
+      assign_owners(local);
+      std::vector<std::string> send(n);
+      for (auto it = rves.begin(); it != rves.end();)
+      {
+        const unsigned int o = owner(it->first);
+        if (o == me)
+        {
+          ++it;
+          continue;
+        }
+        const std::string bytes = dem::serialize_state(it->second.rve->state());
+        put(send[o], it->first);
+        put(send[o], it->second.unsettled);
+        put(send[o], it->second.failed);
+        put(send[o], static_cast<std::uint64_t>(bytes.size()));
+        send[o] += bytes;
+        it = rves.erase(it);
+      }
+      const auto received = exchange_bytes(comm, std::move(send));
+      for (const auto &buffer : received)
+      {
+        std::size_t pos = 0;
+        while (pos < buffer.size())
+        {
+          const auto id = get<unsigned long long>(buffer, pos);
+          Entry      e;
+          e.unsettled     = get<std::uint32_t>(buffer, pos);
+          e.failed        = get<std::uint32_t>(buffer, pos);
+          const auto size = get<std::uint64_t>(buffer, pos);
+          e.rve           = std::make_unique<dem::Rve>(
+              dem::deserialize_state(buffer.substr(pos, size), "an RVE moved between ranks"));
+          pos += size;
+          e.last = e.rve->result();
+          rves.emplace(id, std::move(e));
+        }
+      }
     }
 
 
@@ -51,13 +205,46 @@ namespace frost
     RvePool::initial_stresses(const std::vector<unsigned long long>      &ids,
                               std::vector<dealii::SymmetricTensor<2, 2>> &stresses)
     {
+      // A call with the current stresses and no increment: the RVEs are created at their owners
+      // and report their packing's stress.
+      std::vector<physics::StressIncrement<2>> none(ids.size());
+      for (std::size_t k = 0; k < ids.size(); ++k)
+        none[k].ice_saturation = packing.ice_saturation;
+      if (bounds.empty())
+      {
+        std::vector<IdCost> local;
+        for (const auto id : ids)
+          local.push_back({id, 1.0});
+        assign_owners(local);
+      }
+      const unsigned int       me = dealii::Utilities::MPI::this_mpi_process(comm);
+      const unsigned int       n  = dealii::Utilities::MPI::n_mpi_processes(comm);
+      std::vector<std::string> send(n);
+      for (const auto id : ids)
+        put(send[owner(id)], id);
+      const auto               received = exchange_bytes(comm, std::move(send));
+      std::vector<std::string> reply(n);
+      for (unsigned int src = 0; src < n; ++src)
+      {
+        std::size_t pos = 0;
+        while (pos < received[src].size())
+        {
+          const auto      id = get<unsigned long long>(received[src], pos);
+          const dem::Mat2 s  = rve(id).stress();
+          for (const double v : {s.xx, s.yy, 0.5 * (s.xy + s.yx)})
+            put(reply[src], v);
+        }
+      }
+      (void)me;
+      const auto answers = exchange_bytes(comm, std::move(reply));
       stresses.resize(ids.size());
+      std::vector<std::size_t> pos(n, 0);
       for (std::size_t k = 0; k < ids.size(); ++k)
       {
-        const dem::Mat2 s = rve(ids[k]).stress();
-        stresses[k][0][0] = s.xx;
-        stresses[k][1][1] = s.yy;
-        stresses[k][0][1] = 0.5 * (s.xy + s.yx);
+        const unsigned int o = owner(ids[k]);
+        stresses[k][0][0]    = get<double>(answers[o], pos[o]);
+        stresses[k][1][1]    = get<double>(answers[o], pos[o]);
+        stresses[k][0][1]    = get<double>(answers[o], pos[o]);
       }
     }
 
@@ -69,45 +256,236 @@ namespace frost
     {
       AssertDimension(ids.size(), increments.size());
       AssertDimension(ids.size(), stresses.size());
-      // The map is changed (new RVEs) only here, before the parallel part.
-      batch.resize(ids.size());
+      const unsigned int n = dealii::Utilities::MPI::n_mpi_processes(comm);
+      if (bounds.empty())
+      {
+        std::vector<IdCost> local;
+        for (const auto id : ids)
+          local.push_back({id, 1.0});
+        assign_owners(local);
+      }
+      if (rebalance_interval > 0 && calls > 0 && calls % rebalance_interval == 0)
+      {
+        const auto start = Clock::now();
+        rebalance();
+        exchange_seconds += seconds_since(start);
+      }
+      ++calls;
+
+      // To the owners.
+      auto                     start = Clock::now();
+      std::vector<std::string> send(n);
       for (std::size_t k = 0; k < ids.size(); ++k)
-        batch[k] = &rve(ids[k]);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ids.size()),
+      {
+        const auto &inc = increments[k];
+        const auto &L   = inc.velocity_gradient_increment;
+        Request     q{ids[k],
+                  {L[0][0], L[0][1], L[1][0], L[1][1]},
+                  inc.temperature_increment,
+                  inc.ice_saturation,
+                  {stresses[k][0][0], stresses[k][1][1], stresses[k][0][1]}};
+        put(send[owner(ids[k])], q);
+      }
+      const auto requests = exchange_bytes(comm, std::move(send));
+
+      // The owned RVEs of this call, run on all threads. The map changes (new RVEs) only here,
+      // before the parallel part.
+      struct Job
+      {
+        Entry       *e;
+        Request      q;
+        unsigned int src;
+        Reply        reply;
+      };
+      std::vector<Job> jobs;
+      for (unsigned int src = 0; src < n; ++src)
+      {
+        std::size_t pos = 0;
+        while (pos < requests[src].size())
+        {
+          const auto q = get<Request>(requests[src], pos);
+          jobs.push_back({&entry(q.id), q, src, Reply{}});
+        }
+      }
+      exchange_seconds += seconds_since(start);
+
+      start = Clock::now();
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs.size()),
                         [&](const tbb::blocked_range<std::size_t> &range)
                         {
                           for (std::size_t k = range.begin(); k < range.end(); ++k)
                           {
-                            const auto     &inc = increments[k];
-                            const auto     &L   = inc.velocity_gradient_increment;
-                            const double    e_T = beta_s * inc.temperature_increment;
-                            const dem::Mat2 grad_u{L[0][0] - e_T, L[0][1], L[1][0], L[1][1] - e_T};
-                            const auto r = batch[k]->apply(grad_u, inc.ice_saturation, control);
-                            stresses[k][0][0] = r.stress.xx;
-                            stresses[k][1][1] = r.stress.yy;
-                            stresses[k][0][1] = 0.5 * (r.stress.xy + r.stress.yx);
+                            Job   &job = jobs[k];
+                            Entry &e   = *job.e;
+                            Reply &out = job.reply;
+                            if (e.failed)
+                            {
+                              // 'keep last stress': the point keeps what it has, the RVE is not
+                              // run.
+                              std::copy(job.q.stress, job.q.stress + 3, out.stress);
+                              continue;
+                            }
+                            const double   *g   = job.q.grad_v;
+                            const double    e_T = beta_s * job.q.dT;
+                            const dem::Mat2 grad_u{g[0] - e_T, g[1], g[2], g[3] - e_T};
+                            dem::Health     health = dem::Health::ok;
+                            try
+                            {
+                              e.last = e.rve->apply(grad_u, job.q.S_c, control);
+                              health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
+                            }
+                            catch (const std::exception &)
+                            {
+                              // The neighbour search refuses a cell narrower than the contact
+                              // range.
+                              health = dem::Health::cell_collapses;
+                            }
+                            if (health != dem::Health::ok)
+                            {
+                              e.failed = 1;
+                              std::copy(job.q.stress, job.q.stress + 3, out.stress);
+                            }
+                            else
+                            {
+                              out.stress[0] = e.last.stress.xx;
+                              out.stress[1] = e.last.stress.yy;
+                              out.stress[2] = e.last.stress.xy; // symmetric part (RveResult)
+                            }
+                            out.health = static_cast<std::uint32_t>(health);
                           }
                         });
+      dem_seconds += seconds_since(start);
+
+      // Failures are known on every rank. A failed RVE hands back the point's stress from before
+      // the step, so that the step completes consistently; the scene then stops or goes on.
+      start = Clock::now();
+      std::vector<RveFailureReport> local_failures;
+      for (const Job &job : jobs)
+        if (job.reply.health != 0)
+          local_failures.push_back({job.q.id, static_cast<dem::Health>(job.reply.health)});
+      last_failures = all_gather_concatenated(comm, local_failures);
+      std::sort(last_failures.begin(),
+                last_failures.end(),
+                [](const auto &a, const auto &b) { return a.id < b.id; });
+
+      // Back to the points, in the order they were sent.
+      std::vector<std::string> reply(n);
+      for (const Job &job : jobs)
+        put(reply[job.src], job.reply);
+      const auto               replies = exchange_bytes(comm, std::move(reply));
+      std::vector<std::size_t> pos(n, 0);
+      for (std::size_t k = 0; k < ids.size(); ++k)
+      {
+        const unsigned int o = owner(ids[k]);
+        const auto         r = get<Reply>(replies[o], pos[o]);
+        stresses[k][0][0]    = r.stress[0];
+        stresses[k][1][1]    = r.stress[1];
+        stresses[k][0][1]    = r.stress[2];
+      }
+      exchange_seconds += seconds_since(start);
     }
 
 
-    std::uint64_t
-    RvePool::dem_steps() const
+    RveStatistics
+    RvePool::statistics() const
     {
-      std::uint64_t n = 0;
-      for (const auto &[id, r] : rves)
-        n += r->state().n_steps - packing.n_steps;
-      return n;
+      RveStatistics s;
+      double        coordination = 0;
+      for (const auto &[id, e] : rves)
+      {
+        const auto &st = e.rve->state();
+        ++s.n_rves;
+        s.n_failed += e.failed;
+        s.intact_bonds += st.n_bonds;
+        s.formed += st.bonds.formed;
+        s.broken_tension += st.bonds.broken_tension;
+        s.broken_shear += st.bonds.broken_shear;
+        s.melted += st.bonds.melted;
+        coordination += 2.0 * st.n_contacts / st.grains.size();
+        s.max_unbalanced_force = std::max(s.max_unbalanced_force, e.last.unbalanced_force);
+        s.dem_steps += st.n_steps - packing.n_steps;
+        s.grain_steps += (st.n_steps - packing.n_steps) * st.grains.size();
+      }
+      using dealii::Utilities::MPI::sum;
+      for (std::uint64_t *v : {&s.n_rves,
+                               &s.n_failed,
+                               &s.intact_bonds,
+                               &s.formed,
+                               &s.broken_tension,
+                               &s.broken_shear,
+                               &s.melted,
+                               &s.dem_steps,
+                               &s.grain_steps})
+        *v = sum(static_cast<unsigned long long>(*v), comm);
+      coordination           = sum(coordination, comm);
+      s.mean_coordination    = s.n_rves > 0 ? coordination / s.n_rves : 0.0;
+      s.max_unbalanced_force = dealii::Utilities::MPI::max(s.max_unbalanced_force, comm);
+      return s;
     }
 
 
-    std::uint64_t
-    RvePool::grain_steps() const
+    std::string
+    RvePool::serialize() const
     {
-      std::uint64_t n = 0;
-      for (const auto &[id, r] : rves)
-        n += (r->state().n_steps - packing.n_steps) * r->state().grains.r0.size();
-      return n;
+      std::string out;
+      put(out, pool_magic);
+      put(out, static_cast<std::uint64_t>(bounds.size()));
+      for (const auto b : bounds)
+        put(out, b);
+      put(out, calls);
+      put(out, static_cast<std::uint64_t>(rves.size()));
+      for (const auto &[id, e] : rves)
+      {
+        const std::string bytes = dem::serialize_state(e.rve->state());
+        put(out, id);
+        put(out, e.unsettled);
+        put(out, e.failed);
+        put(out, static_cast<std::uint64_t>(bytes.size()));
+        out += bytes;
+      }
+      return out;
+    }
+
+
+    void
+    RvePool::deserialize(const std::string &part)
+    {
+      std::size_t pos  = 0;
+      auto        need = [&](const std::size_t k)
+      {
+        if (pos + k > part.size())
+          throw std::runtime_error("the RVE data is truncated");
+      };
+      need(16);
+      if (get<std::uint64_t>(part, pos) != pool_magic)
+        throw std::runtime_error("the RVE data has a wrong signature");
+      const auto n_bounds = get<std::uint64_t>(part, pos);
+      if (n_bounds != dealii::Utilities::MPI::n_mpi_processes(comm) + 1)
+        throw std::runtime_error("the RVE data was written by another number of ranks");
+      need(n_bounds * 8 + 12);
+      bounds.resize(n_bounds);
+      for (auto &b : bounds)
+        b = get<unsigned long long>(part, pos);
+      calls            = get<unsigned int>(part, pos);
+      const auto count = get<std::uint64_t>(part, pos);
+      rves.clear();
+      for (std::uint64_t k = 0; k < count; ++k)
+      {
+        need(24);
+        const auto id = get<unsigned long long>(part, pos);
+        Entry      e;
+        e.unsettled     = get<std::uint32_t>(part, pos);
+        e.failed        = get<std::uint32_t>(part, pos);
+        const auto size = get<std::uint64_t>(part, pos);
+        need(size);
+        e.rve = std::make_unique<dem::Rve>(
+            dem::deserialize_state(part.substr(pos, size), "checkpoint"));
+        e.last = e.rve->result();
+        pos += size;
+        rves.emplace(id, std::move(e));
+      }
+      if (pos != part.size())
+        throw std::runtime_error("the RVE data has trailing bytes");
     }
   } // namespace coupling
 } // namespace frost

@@ -101,6 +101,27 @@ namespace frost
 
 
   template <int dim>
+  void
+  Probes<dim>::reattach(const std::vector<dealii::types::particle_index> &new_ids,
+                        const std::string                                &file,
+                        const std::string                                &content,
+                        const MPI_Comm                                    comm)
+  {
+    if (new_ids.size() != names.size())
+      throw InputError("The checkpoint has " + std::to_string(new_ids.size()) +
+                       " probes and 'Output/Probes' names " + std::to_string(names.size()) +
+                       "; the probes cannot change on a restart.");
+    ids = new_ids;
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+    {
+      out.open(file, std::ios::trunc);
+      out << content;
+      out.flush();
+    }
+  }
+
+
+  template <int dim>
   std::vector<double>
   Probes<dim>::values(const mpm::MaterialPoints<dim> &points, const MPI_Comm comm) const
   {

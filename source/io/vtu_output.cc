@@ -1,3 +1,4 @@
+#include <frost/base/input_error.h>
 #include <frost/io/vtu_output.h>
 
 #include <deal.II/base/utilities.h>
@@ -5,6 +6,7 @@
 #include <deal.II/particles/data_out.h>
 
 #include <fstream>
+#include <sstream>
 
 namespace frost
 {
@@ -116,6 +118,42 @@ namespace frost
     }
     ++counter;
   }
+
+  template <int dim>
+  std::string
+  VtuOutput<dim>::serialize() const
+  {
+    std::ostringstream out;
+    out.precision(17);
+    out << counter << '\n';
+    for (const auto *records : {&solution_records, &particle_records})
+    {
+      out << records->size() << '\n';
+      for (const auto &[time, name] : *records)
+        out << time << ' ' << name << '\n';
+    }
+    return out.str();
+  }
+
+
+  template <int dim>
+  void
+  VtuOutput<dim>::deserialize(const std::string &bytes)
+  {
+    std::istringstream in(bytes);
+    in >> counter;
+    for (auto *records : {&solution_records, &particle_records})
+    {
+      std::size_t n = 0;
+      in >> n;
+      records->resize(n);
+      for (auto &[time, name] : *records)
+        in >> time >> name;
+    }
+    if (!in)
+      throw InputError("The checkpoint's output records cannot be read.");
+  }
+
 
   template class VtuOutput<2>;
 } // namespace frost

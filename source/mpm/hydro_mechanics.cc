@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 
 namespace frost
@@ -664,6 +665,40 @@ namespace frost
         ++p;
       }
     }
+
+    template <int dim>
+    std::string
+    HydroMechanics<dim>::serialize() const
+    {
+      std::string out;
+      for (const auto &[node, value] : drained_pressure)
+      {
+        out.append(reinterpret_cast<const char *>(&node), sizeof(node));
+        out.append(reinterpret_cast<const char *>(&value), sizeof(value));
+      }
+      return out;
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::deserialize(const std::string &bytes)
+    {
+      constexpr std::size_t record = sizeof(dealii::types::global_dof_index) + sizeof(double);
+      AssertThrow(bytes.size() % record == 0,
+                  dealii::ExcMessage("The checkpoint's drained-node pressures are malformed."));
+      drained_pressure.clear();
+      for (std::size_t pos = 0; pos < bytes.size(); pos += record)
+      {
+        dealii::types::global_dof_index node;
+        double                          value;
+        std::memcpy(&node, bytes.data() + pos, sizeof(node));
+        std::memcpy(&value, bytes.data() + pos + sizeof(node), sizeof(value));
+        drained_pressure[node] = value;
+      }
+      pressure.reset_preconditioner();
+    }
+
 
     template class HydroMechanics<2>;
   } // namespace mpm

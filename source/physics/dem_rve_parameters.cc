@@ -12,6 +12,7 @@ namespace frost
     using dealii::Patterns::Double;
     using dealii::Patterns::FileName;
     using dealii::Patterns::Integer;
+    using dealii::Patterns::Selection;
 
     void
     DemRveParameters::declare_parameters(dealii::ParameterHandler &prm)
@@ -141,6 +142,41 @@ namespace frost
                           "Further DEM steps at a fixed cell after each increment.");
         prm.leave_subsection();
       }
+      {
+        prm.enter_subsection("Failure");
+        prm.declare_entry("Action",
+                          "stop",
+                          Selection("stop|keep last stress"),
+                          "What a scene does when the RVE of a material point fails: stop (write a "
+                          "checkpoint, name the point, the time and the reason, exit with an "
+                          "error), or keep last stress (the point keeps the stress of its last "
+                          "healthy increment and its RVE is no longer run; the run reports how "
+                          "many RVEs failed).");
+        prm.declare_entry("Maximum unbalanced force",
+                          "1",
+                          Double(0),
+                          "Mean net force on a grain over mean contact force above which an RVE "
+                          "increment counts as unsettled.");
+        prm.declare_entry("Unsettled increments",
+                          "1000",
+                          Integer(1),
+                          "Consecutive unsettled increments after which the RVE has failed.");
+        prm.declare_entry("Minimum volume ratio",
+                          "0.5",
+                          Double(0),
+                          "Smallest det F of the periodic cell; below it the cell has collapsed.");
+        prm.declare_entry("Maximum volume ratio",
+                          "2",
+                          Double(1),
+                          "Largest det F of the periodic cell; above it the packing has fallen "
+                          "apart.");
+        prm.declare_entry("Maximum step displacement",
+                          "0.5",
+                          Double(0),
+                          "Largest displacement of a grain in one DEM step, as a fraction of its "
+                          "radius; a faster grain escapes through its neighbours.");
+        prm.leave_subsection();
+      }
       prm.leave_subsection();
     }
 
@@ -189,6 +225,21 @@ namespace frost
         increment.steps            = prm.get_integer("DEM steps per increment");
         increment.relaxation_steps = prm.get_integer("Relaxation steps");
         prm.leave_subsection();
+      }
+      {
+        prm.enter_subsection("Failure");
+        failure_action =
+            prm.get("Action") == "stop" ? FailureAction::stop : FailureAction::keep_last_stress;
+        health.max_unbalanced_force  = prm.get_double("Maximum unbalanced force");
+        health.unsettled_increments  = prm.get_integer("Unsettled increments");
+        health.min_volume_ratio      = prm.get_double("Minimum volume ratio");
+        health.max_volume_ratio      = prm.get_double("Maximum volume ratio");
+        health.max_step_displacement = prm.get_double("Maximum step displacement");
+        prm.leave_subsection();
+        if (!(health.min_volume_ratio < 1))
+          throw InputError("Entry 'DEM RVE/Failure/Minimum volume ratio' = " +
+                           std::to_string(health.min_volume_ratio) +
+                           " must be below 1 (a prepared packing has det F = 1).");
       }
       prm.leave_subsection();
 

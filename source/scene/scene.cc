@@ -1,7 +1,9 @@
 #include <frost/base/expression.h>
 #include <frost/base/input_error.h>
+#include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_pool.h>
 #include <frost/dem/packing.h>
+#include <frost/dem/state_file.h>
 #include <frost/io/particle_snapshot.h>
 #include <frost/io/probes.h>
 #include <frost/io/progress.h>
@@ -15,13 +17,25 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace frost
 {
+  namespace
+  {
+    std::string
+    scene_signature(dealii::ParameterHandler &prm);
+  }
+
+
   template <int dim>
   void
   Scene<dim>::declare_parameters(dealii::ParameterHandler &prm)
@@ -35,6 +49,7 @@ namespace frost
     mpm::HydraulicParameters<dim>::declare_parameters(prm);
     physics::DemRveParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
+    CheckpointParameters::declare_parameters(prm);
   }
 
 
@@ -51,6 +66,8 @@ namespace frost
     hydraulics.parse_parameters(prm);
     rve_parameters.parse_parameters(prm);
     output_parameters.parse_parameters(prm);
+    checkpoint_parameters.parse_parameters(prm);
+    signature = scene_signature(prm);
     // Expressions are checked now, not when first evaluated, so that no output is written for a
     // file with a bad one.
     Expression<dim>(point_parameters.region, "Material points/Region");
@@ -65,6 +82,46 @@ namespace frost
 
   namespace
   {
+    /// The entries a checkpoint must agree with, one "Section/Entry = value" per line.
+    std::string
+    scene_signature(dealii::ParameterHandler &prm)
+    {
+      std::ostringstream all;
+      prm.print_parameters(all, dealii::ParameterHandler::ShortPRM);
+      std::istringstream       in(all.str());
+      std::vector<std::string> path;
+      std::string              line, out;
+      auto                     trim = [](std::string s)
+      {
+        const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+        return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+      };
+      while (std::getline(in, line))
+      {
+        line = trim(line);
+        if (line.rfind("subsection ", 0) == 0)
+          path.push_back(trim(line.substr(11)));
+        else if (line == "end")
+          path.pop_back();
+        else if (line.rfind("set ", 0) == 0 && !path.empty())
+        {
+          const auto  eq    = line.find('=');
+          std::string entry = path[0];
+          for (std::size_t k = 1; k < path.size(); ++k)
+            entry += "/" + path[k];
+          entry += "/" + trim(line.substr(4, eq - 4));
+          const bool relevant =
+              (path[0] == "Grid" || path[0] == "Material points" || path[0] == "Material" ||
+               (path[0] == "DEM RVE" && (path.size() < 2 || path[1] != "Failure")) ||
+               entry == "Simulation control/Time step" || entry == "Simulation control/Start time");
+          if (relevant)
+            out += entry + " = " + trim(line.substr(eq + 1)) + "\n";
+        }
+      }
+      return out;
+    }
+
+
     /// Mass of the grains, n_s rho_s V summed over the points: constant by construction (Eq. 1).
     template <int dim>
     double
@@ -92,33 +149,49 @@ namespace frost
                                                                  material.phases.beta_s);
     AssertThrow(dim == 2, dealii::ExcNotImplemented());
     // One packing for all points: loaded, or prepared here (as the RVE laboratory does).
+    // Rank 0 loads or prepares it and sends it to all ranks (every rank may own RVEs).
     dem::RveState packing;
-    if (!rve_parameters.packing_file.empty())
-    {
-      packing = physics::load_packing(rve_parameters);
-    }
-    else
-    {
-      pcout << "Preparing the RVE packing (" << rve_parameters.packing.n_grains << " grains)"
-            << std::endl;
-      packing = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
-      dem::compact_isotropically(packing, rve_parameters.packing, nullptr);
-    }
+    std::string   bytes, error;
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      try
+      {
+        if (!rve_parameters.packing_file.empty())
+        {
+          packing = physics::load_packing(rve_parameters);
+        }
+        else
+        {
+          pcout << "Preparing the RVE packing (" << rve_parameters.packing.n_grains << " grains)"
+                << std::endl;
+          packing = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
+          dem::compact_isotropically(packing, rve_parameters.packing, nullptr);
+        }
+        bytes = dem::serialize_state(packing);
+      }
+      catch (const InputError &e)
+      {
+        error = e.what();
+      }
+    // A refused packing file stops every rank with the same message.
+    error = dealii::Utilities::MPI::broadcast(comm, error, 0);
+    if (!error.empty())
+      throw InputError(error);
+    bytes   = dealii::Utilities::MPI::broadcast(comm, bytes, 0);
+    packing = dem::deserialize_state(bytes, "the packing sent by rank 0");
     {
       // The run's contact law (the packing may have been compacted with another friction).
       dem::Rve rve(packing);
       rve.set_parameters(rve_parameters.contact);
       packing = rve.state();
     }
-    pcout << "Warning: the DEM RVE effective-stress model is being built (issue 5); see "
-             "doc/coupling.md."
-          << std::endl;
     if constexpr (dim == 2)
     {
       auto pool = std::make_unique<coupling::RvePool>(packing,
                                                       rve_parameters.increment,
                                                       material.phases.beta_s,
-                                                      material.rve_p_wave_modulus);
+                                                      material.rve_p_wave_modulus,
+                                                      comm,
+                                                      rve_parameters.health);
       char line[200];
       std::snprintf(
           line,
@@ -151,6 +224,46 @@ namespace frost
     points.generate(point_parameters, material);
     Probes<dim> probes(output_parameters.probes, "Output/Probes");
 
+    // A restart reads and checks its checkpoint before anything is written or
+    // prepared.
+    const bool           restart = !checkpoint_parameters.restart_from.empty();
+    checkpoint::Contents restored;
+    std::size_t          header_pos = 0;
+    auto                 get_string = [](const std::string &bytes, std::size_t &pos)
+    {
+      const auto n = coupling::get<std::uint64_t>(bytes, pos);
+      if (pos + n > bytes.size())
+        throw InputError("Checkpoint/Restart from: the checkpoint's contents are malformed.");
+      std::string out = bytes.substr(pos, n);
+      pos += n;
+      return out;
+    };
+    if (restart)
+    {
+      restored = checkpoint::read(checkpoint_parameters.restart_from, comm);
+      try
+      {
+        const std::string theirs = get_string(restored.header, header_pos);
+        if (theirs != signature)
+        {
+          // Name the first entry that differs.
+          std::istringstream a(theirs), b(signature);
+          std::string        la, lb;
+          while (std::getline(a, la) && std::getline(b, lb) && la == lb)
+            ;
+          throw InputError("Checkpoint/Restart from = '" + checkpoint_parameters.restart_from +
+                           "' was written for another scene: it has '" + la +
+                           "' where this file has '" + lb +
+                           "'. The grid, points, material, DEM RVE and time step must not "
+                           "change on a restart.");
+        }
+      }
+      catch (const std::out_of_range &)
+      {
+        throw InputError("Checkpoint/Restart from: the checkpoint's contents are malformed.");
+      }
+    }
+
     std::unique_ptr<mpm::HeatTransfer<dim>> heat;
     if (thermal.enabled)
     {
@@ -177,7 +290,7 @@ namespace frost
                                                                    mechanics,
                                                                    hydraulics,
                                                                    make_stress_model(pcout));
-    if (hydro_mechanics)
+    if (hydro_mechanics && !restart)
       hydro_mechanics->initialize_stresses(points);
     if (mechanics.enabled)
     {
@@ -232,16 +345,23 @@ namespace frost
               "supported.");
       }
     }
-    prepare_output_directory(output_parameters, comm);
+    if (!restart)
+      prepare_output_directory(output_parameters, comm);
+    else if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      std::filesystem::create_directories(output_parameters.directory);
+    MPI_Barrier(comm);
 
-    dealii::TimerOutput timer(comm,
-                              pcout,
-                              output_parameters.timer_summary ? dealii::TimerOutput::summary
-                                                              : dealii::TimerOutput::never,
-                              dealii::TimerOutput::wall_times);
-    pcout << "Grid: " << grid.triangulation.n_global_active_cells() << " cells, "
-          << grid.dof_handler.n_dofs() << " nodes; material points: " << points.n_global_points()
-          << "; ranks: " << dealii::Utilities::MPI::n_mpi_processes(comm) << std::endl;
+    // Held by a pointer so that a run that stops can end it before the exception leaves run().
+    auto timer_holder = std::make_unique<dealii::TimerOutput>(
+        comm,
+        pcout,
+        output_parameters.timer_summary ? dealii::TimerOutput::summary : dealii::TimerOutput::never,
+        dealii::TimerOutput::wall_times);
+    dealii::TimerOutput &timer      = *timer_holder;
+    const auto           wall_start = std::chrono::steady_clock::now();
+    auto                *pool       = hydro_mechanics && mechanics.enabled
+                                          ? dynamic_cast<coupling::RvePool *>(&hydro_mechanics->model_mutable())
+                                          : nullptr;
 
     VtuOutput<dim>   output(output_parameters.directory);
     mpm::NodalVector nodal_mass, nodal_temperature;
@@ -260,18 +380,61 @@ namespace frost
       dealii::TimerOutput::Scope t(timer, "output");
       mpm::transfer_mass_and_temperature(grid, points, nodal_mass, nodal_temperature);
     };
-    const double heat_0       = heat ? heat->heat_content(points) : 0.0;
-    const double grain_mass_0 = grain_mass(points, comm);
+    double heat_0       = heat ? heat->heat_content(points) : 0.0;
+    double grain_mass_0 = grain_mass(points, comm);
 
-    // Probes and snapshots start at t = 0, after a preparation stage if there is one.
-    const std::string probe_file    = output_parameters.directory + "/probes.csv";
-    auto              start_records = [&](const double time)
+    // Probes, the RVE statistics and snapshots start at t = 0, after a preparation stage if
+    // there is one.
+    const std::string probe_file = output_parameters.directory + "/probes.csv";
+    const std::string rve_file   = output_parameters.directory + "/rves.csv";
+    const bool        is_root    = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+    std::ofstream     rve_out;
+    auto              record_rves = [&](const double time)
+    {
+      if (!pool)
+        return;
+      const auto st = pool->statistics();
+      if (is_root)
+      {
+        char row[400];
+        std::snprintf(row,
+                      sizeof(row),
+                      "%.12g,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6g,%.6g\n",
+                      time,
+                      (unsigned long long)st.n_rves,
+                      (unsigned long long)st.n_failed,
+                      (unsigned long long)st.intact_bonds,
+                      (unsigned long long)st.formed,
+                      (unsigned long long)st.broken_tension,
+                      (unsigned long long)st.broken_shear,
+                      (unsigned long long)st.melted,
+                      st.mean_coordination,
+                      st.max_unbalanced_force);
+        rve_out << row;
+        rve_out.flush();
+      }
+    };
+    auto start_records = [&](const double time)
     {
       if (!probes.empty())
       {
         probes.attach(points, probe_file, comm);
         probes.record(points, time, comm);
       }
+      if (pool && is_root)
+      {
+        rve_out.open(rve_file, std::ios::trunc);
+        rve_out << "time,rves,failed,intact_bonds,bonds_formed,broken_tension,broken_shear,"
+                   "melted,mean_coordination,max_unbalanced_force\n";
+      }
+      record_rves(time);
+    };
+    auto read_file = [](const std::string &name)
+    {
+      std::ifstream      in(name, std::ios::binary);
+      std::ostringstream buffer;
+      buffer << in.rdbuf();
+      return buffer.str();
     };
 
     mpm::ParticleGridWeights<dim> weights(grid);
@@ -280,31 +443,198 @@ namespace frost
     std::vector<double>                 temperature_increment;
     std::vector<dealii::Tensor<1, dim>> relative_velocity;
 
-    ProgressReporter progress(pcout, control.end_time);
-    double           time = control.start_time;
-    unsigned int     step = 0;
-    transfer();
-    write_output(time);
-    double next_output = time + output_parameters.interval;
-    double next_probe  = 0;
-    if (time >= 0)
-    {
-      start_records(time);
-      next_probe = time + output_parameters.probe_interval;
-    }
+    ProgressReporter    progress(pcout, control.end_time);
+    double              time          = control.start_time;
+    unsigned int        step          = 0;
+    double              next_output   = 0;
+    double              next_probe    = 0;
+    unsigned int        next_snapshot = 0;
     std::vector<double> snapshots;
     for (const double t : output_parameters.snapshot_times)
-      if (t >= time)
+      if (t >= control.start_time)
         snapshots.push_back(t);
-    unsigned int next_snapshot = 0;
-    auto         snapshot_due  = [&](const double t)
+    auto snapshot_due = [&](const double t)
     { return next_snapshot < snapshots.size() && t == snapshots[next_snapshot]; };
-    if (snapshot_due(time))
+
+    // The whole state: header (rank 0) and this rank's points and RVEs.
+    const std::string checkpoint_dir   = output_parameters.directory + "/checkpoint";
+    auto              write_checkpoint = [&](const std::string &directory)
     {
-      write_particle_snapshot(points, output_parameters.directory, time, comm);
-      ++next_snapshot;
+      dealii::TimerOutput::Scope t(timer, "checkpoint");
+      auto                       put_string = [](std::string &out, const std::string &v)
+      {
+        coupling::put(out, static_cast<std::uint64_t>(v.size()));
+        out += v;
+      };
+      std::string header;
+      if (is_root)
+      {
+        put_string(header, signature);
+        for (const double v : {time, next_output, next_probe, heat_0, grain_mass_0})
+          coupling::put(header, v);
+        coupling::put(header, static_cast<std::uint64_t>(step));
+        coupling::put(header, static_cast<std::uint64_t>(next_snapshot));
+        coupling::put(header, static_cast<std::uint64_t>(points.n_global_points()));
+        const auto &ids = probes.attached_ids();
+        coupling::put(header, static_cast<std::uint64_t>(ids.size()));
+        for (const auto id : ids)
+          coupling::put(header, static_cast<std::uint64_t>(id));
+        put_string(header, time >= 0 && !probes.empty() ? read_file(probe_file) : std::string());
+        put_string(header, time >= 0 && pool ? read_file(rve_file) : std::string());
+        put_string(header, output.serialize());
+      }
+      std::string part;
+      coupling::put(
+          part,
+          static_cast<std::uint64_t>(points.particle_handler.n_locally_owned_particles()));
+      for (const auto &particle : points.particle_handler)
+      {
+        coupling::put(part, static_cast<std::uint64_t>(particle.get_id()));
+        for (unsigned int d = 0; d < dim; ++d)
+          coupling::put(part, particle.get_location()[d]);
+        for (unsigned int d = 0; d < dim; ++d)
+          coupling::put(part, particle.get_reference_location()[d]);
+        coupling::put(part, particle.get_surrounding_cell()->id().template to_binary<dim>());
+        const auto props = particle.get_properties();
+        for (unsigned int c = 0; c < Layout::n_properties; ++c)
+          coupling::put(part, props[c]);
+      }
+      put_string(part, hydro_mechanics ? hydro_mechanics->serialize() : std::string());
+      put_string(part, pool ? pool->serialize() : std::string());
+      checkpoint::write(directory, comm, step, header, part);
+      // The restarted run builds its AMG hierarchy afresh; so does this one.
+      if (hydro_mechanics)
+        hydro_mechanics->reset_preconditioner();
+    };
+
+    if (restart)
+    {
+      // Continue: counters, points, RVEs and records from the checkpoint.
+      try
+      {
+        const std::string &h = restored.header;
+        for (double *v : {&time, &next_output, &next_probe, &heat_0, &grain_mass_0})
+          *v = coupling::get<double>(h, header_pos);
+        step                = coupling::get<std::uint64_t>(h, header_pos);
+        next_snapshot       = coupling::get<std::uint64_t>(h, header_pos);
+        const auto n_points = coupling::get<std::uint64_t>(h, header_pos);
+        std::vector<dealii::types::particle_index> ids(coupling::get<std::uint64_t>(h, header_pos));
+        for (auto &id : ids)
+          id = coupling::get<std::uint64_t>(h, header_pos);
+        const std::string probe_rows = get_string(h, header_pos);
+        const std::string rve_rows   = get_string(h, header_pos);
+        output.deserialize(get_string(h, header_pos));
+
+        const std::string &q   = restored.part;
+        std::size_t        pos = 0;
+        points.particle_handler.clear();
+        const auto          n_local = coupling::get<std::uint64_t>(q, pos);
+        std::vector<double> props(Layout::n_properties);
+        using CellBinary = dealii::CellId::binary_type;
+        for (std::uint64_t k = 0; k < n_local; ++k)
+        {
+          const auto         id = coupling::get<std::uint64_t>(q, pos);
+          dealii::Point<dim> x, xi;
+          for (unsigned int d = 0; d < dim; ++d)
+            x[d] = coupling::get<double>(q, pos);
+          for (unsigned int d = 0; d < dim; ++d)
+            xi[d] = coupling::get<double>(q, pos);
+          const auto cell_id = coupling::get<CellBinary>(q, pos);
+          for (auto &v : props)
+            v = coupling::get<double>(q, pos);
+          const auto cell = grid.triangulation.create_cell_iterator(dealii::CellId(cell_id));
+          if (!cell->is_active() || !cell->is_locally_owned())
+            throw InputError("Checkpoint/Restart from: a material point lies in a cell this rank "
+                             "does not own; the mesh or its partition differs.");
+          points.particle_handler.insert_particle(
+              x,
+              xi,
+              id,
+              cell,
+              dealii::ArrayView<const double>(props.data(), props.size()));
+        }
+        points.particle_handler.update_cached_numbers();
+        if (points.n_global_points() != n_points)
+          throw InputError("Checkpoint/Restart from: the checkpoint holds " +
+                           std::to_string(n_points) + " material points, " +
+                           std::to_string(points.n_global_points()) + " were restored.");
+        if (hydro_mechanics)
+          hydro_mechanics->deserialize(get_string(q, pos));
+        else
+          get_string(q, pos);
+        const std::string rves = get_string(q, pos);
+        if (pool)
+          pool->deserialize(rves);
+        if (pos != q.size())
+          throw InputError("Checkpoint/Restart from: the checkpoint has trailing data.");
+        if (time >= 0)
+        {
+          if (!probes.empty())
+            probes.reattach(ids, probe_file, probe_rows, comm);
+          if (pool && is_root)
+          {
+            rve_out.open(rve_file, std::ios::trunc);
+            rve_out << rve_rows;
+          }
+        }
+      }
+      catch (const std::runtime_error &e)
+      {
+        if (dynamic_cast<const InputError *>(&e))
+          throw;
+        throw InputError(std::string("Checkpoint/Restart from: the checkpoint's contents are "
+                                     "malformed (") +
+                         e.what() + ").");
+      }
+      pcout << "Restarted from '" << checkpoint_parameters.restart_from << "' at step " << step
+            << ", t = " << time << " s" << std::endl;
+    }
+
+    pcout << "Grid: " << grid.triangulation.n_global_active_cells() << " cells, "
+          << grid.dof_handler.n_dofs() << " nodes; material points: " << points.n_global_points()
+          << "; ranks: " << dealii::Utilities::MPI::n_mpi_processes(comm) << std::endl;
+
+    if (!restart)
+    {
+      transfer();
+      write_output(time);
+      next_output = time + output_parameters.interval;
+      if (time >= 0)
+      {
+        start_records(time);
+        next_probe = time + output_parameters.probe_interval;
+      }
+      if (snapshot_due(time))
+      {
+        write_particle_snapshot(points, output_parameters.directory, time, comm);
+        ++next_snapshot;
+      }
     }
     const double end = control.end_time;
+
+    // SIGINT and SIGTERM end the run after the current step, with a checkpoint.
+    static volatile std::sig_atomic_t received_signal = 0;
+    received_signal                                   = 0;
+    auto       on_signal                              = [](int s) { received_signal = s; };
+    const auto previous_int                           = std::signal(SIGINT, on_signal);
+    const auto previous_term                          = std::signal(SIGTERM, on_signal);
+    struct RestoreSignals
+    {
+      decltype(previous_int) a, b;
+      ~RestoreSignals()
+      {
+        std::signal(SIGINT, a);
+        std::signal(SIGTERM, b);
+      }
+    } restore_signals{previous_int, previous_term};
+    unsigned int  n_failed_rves = 0;
+    std::uint64_t dem_steps_0 = 0, grain_steps_0 = 0;
+    if (pool)
+    {
+      const auto st = pool->statistics();
+      dem_steps_0   = st.dem_steps;
+      grain_steps_0 = st.grain_steps;
+    }
 
     // Each part of the MPM step runs only if the scene switches it on.
     while (time < end - 1e-6 * control.time_step)
@@ -382,10 +712,13 @@ namespace frost
         start_records(time);
         next_probe = time + output_parameters.probe_interval;
       }
-      else if (time >= 0 && !probes.empty() && time >= next_probe - 1e-9 * control.time_step)
+      else if (time >= 0 && (!probes.empty() || pool) &&
+               time >= next_probe - 1e-9 * control.time_step)
       {
         dealii::TimerOutput::Scope t(timer, "output");
-        probes.record(points, time, comm);
+        if (!probes.empty())
+          probes.record(points, time, comm);
+        record_rves(time);
         next_probe += output_parameters.probe_interval;
         if (next_probe < time)
           next_probe = time;
@@ -409,6 +742,67 @@ namespace frost
         while (next_output <= time + 1e-9 * control.time_step && output_parameters.interval > 0)
           next_output += output_parameters.interval;
       }
+
+      // RVE failures of this step (the same list on every rank).
+      if (pool && !pool->new_failures().empty())
+      {
+        const auto &failures = pool->new_failures();
+        n_failed_rves += failures.size();
+        for (const auto &f : failures)
+        {
+          // Where the point is now (its owner knows).
+          double x[2] = {0, 0};
+          for (const auto &particle : points.particle_handler)
+            if (particle.get_id() == f.id)
+              for (unsigned int d = 0; d < 2; ++d)
+                x[d] = particle.get_location()[d];
+          for (double &v : x)
+            v = dealii::Utilities::MPI::sum(v, comm);
+          std::snprintf(line,
+                        sizeof(line),
+                        "material point %llu at (%.6g, %.6g), t = %.9g s (step %u)",
+                        f.id,
+                        x[0],
+                        x[1],
+                        time,
+                        step);
+          const std::string what = std::string("the RVE of ") + line +
+                                   " failed: " + dem::describe(f.health, pool->health_limits());
+          if (rve_parameters.failure_action ==
+              physics::DemRveParameters::FailureAction::keep_last_stress)
+            pcout << "Warning: " << what << "; the point keeps its last stress." << std::endl;
+          else
+          {
+            const std::string dir = output_parameters.directory + "/failure-checkpoint";
+            write_checkpoint(dir);
+            timer_holder.reset(); // no summary for a stopped run
+            throw RunStopped(what +
+                                 (failures.size() > 1 ? " (" + std::to_string(failures.size() - 1) +
+                                                            " more RVEs failed in the same step)"
+                                                      : std::string()) +
+                                 ". The state at the end of that step is in '" + dir +
+                                 "' (the failed RVEs are marked and keep their points' last "
+                                 "stress if the run continues from it). Set 'DEM RVE/Failure/"
+                                 "Action = keep last stress' to go on instead.",
+                             3);
+          }
+        }
+      }
+      const bool checkpoint_due =
+          checkpoint_parameters.interval > 0 && step % checkpoint_parameters.interval == 0 && !last;
+      int signal_seen = received_signal;
+      if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+        signal_seen = dealii::Utilities::MPI::max(signal_seen, comm);
+      if (checkpoint_due || signal_seen)
+        write_checkpoint(checkpoint_dir);
+      if (signal_seen)
+        timer_holder.reset();
+      if (signal_seen)
+        throw RunStopped("interrupted by signal " + std::to_string(signal_seen) +
+                             " at t = " + std::to_string(time) + " s (step " +
+                             std::to_string(step) + "). The state is in '" + checkpoint_dir +
+                             "'; continue with 'Checkpoint/Restart from = " + checkpoint_dir + "'.",
+                         128 + signal_seen);
     }
 
     // Conservation of mass by the transfer: the nodal masses add up to the points' mass.
@@ -444,20 +838,39 @@ namespace frost
                     grain_mass(points, comm));
       pcout << line;
     }
-    if (hydro_mechanics && mechanics.enabled)
-      if (const auto *pool = dynamic_cast<const coupling::RvePool *>(&hydro_mechanics->model()))
-      {
-        const double seconds =
-            timer.get_summary_data(dealii::TimerOutput::total_wall_time)["stress update"];
-        std::snprintf(line,
-                      sizeof(line),
-                      "RVEs: %zu on rank 0, %llu DEM steps, %.3e grain steps per second of the "
-                      "stress update\n",
-                      pool->size(),
-                      static_cast<unsigned long long>(pool->dem_steps()),
-                      seconds > 0 ? pool->grain_steps() / seconds : 0.0);
-        pcout << line;
-      }
+    if (pool)
+    {
+      // Cost split of the slowest rank: DEM (the RVE steps), exchange (increments to the RVEs'
+      // owners and stresses back), MPM (all the rest of the run).
+      const auto   st = pool->statistics();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      const double dem_s    = dealii::Utilities::MPI::max(pool->dem_seconds, comm);
+      const double exchange = dealii::Utilities::MPI::max(pool->exchange_seconds, comm);
+      std::snprintf(line,
+                    sizeof(line),
+                    "RVEs: %llu (%llu failed), %llu DEM steps in this run; intact bonds %llu, "
+                    "formed %llu, broken %llu (tension) + %llu (shear), melted %llu\n",
+                    (unsigned long long)st.n_rves,
+                    (unsigned long long)n_failed_rves,
+                    (unsigned long long)(st.dem_steps - dem_steps_0),
+                    (unsigned long long)st.intact_bonds,
+                    (unsigned long long)st.formed,
+                    (unsigned long long)st.broken_tension,
+                    (unsigned long long)st.broken_shear,
+                    (unsigned long long)st.melted);
+      pcout << line;
+      std::snprintf(line,
+                    sizeof(line),
+                    "Cost (wall s, slowest rank): MPM %.3f, DEM %.3f, exchange %.3f; %.4e RVE "
+                    "steps per second, %.4e grain steps per second of DEM time\n",
+                    wall - dem_s - exchange,
+                    dem_s,
+                    exchange,
+                    dem_s > 0 ? (st.dem_steps - dem_steps_0) / dem_s : 0.0,
+                    dem_s > 0 ? (st.grain_steps - grain_steps_0) / dem_s : 0.0);
+      pcout << line;
+    }
     if (hydraulics.enabled)
     {
       const auto &solver = hydro_mechanics->pressure_solver();

@@ -5,6 +5,8 @@
 // of threads.
 #include <frost/coupling/rve_pool.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <dem_test_tools.h>
 #include <frost_tests.h>
 #include <tbb/global_control.h>
@@ -18,8 +20,8 @@ namespace
   std::vector<dealii::SymmetricTensor<2, 2>>
   run_pool(const dem::RveState &packing, const double beta_s, dem::IncrementControl control)
   {
-    coupling::RvePool                          pool(packing, control, beta_s, 23.53e6);
-    const std::vector<unsigned long long>      ids = {3, 8};
+    coupling::RvePool                     pool(packing, control, beta_s, 23.53e6, MPI_COMM_SELF);
+    const std::vector<unsigned long long> ids = {3, 8};
     std::vector<dealii::SymmetricTensor<2, 2>> stresses(2), history;
     pool.initial_stresses(ids, stresses);
     for (int k = 0; k < 5; ++k)
@@ -43,11 +45,12 @@ namespace
 
 
 int
-main()
+main(int argc, char **argv)
 {
-  dem::RveState               packing = dem_test::compacted_packing(40, 7);
-  const double                beta_s  = 1.5e-5;
-  const dem::IncrementControl control{3, 2};
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
+  dem::RveState                            packing = dem_test::compacted_packing(40, 7);
+  const double                             beta_s  = 1.5e-5;
+  const dem::IncrementControl              control{3, 2};
 
   const auto pooled = run_pool(packing, beta_s, control);
 
@@ -74,7 +77,7 @@ main()
                      "two points with different histories have different stresses");
 
   {
-    coupling::RvePool                          pool(packing, control, beta_s, 23.53e6);
+    coupling::RvePool pool(packing, control, beta_s, 23.53e6, MPI_COMM_SELF);
     std::vector<dealii::SymmetricTensor<2, 2>> s;
     pool.initial_stresses({1}, s);
     const dem::Mat2 expected = dem::Rve(packing).stress();

@@ -19,3 +19,22 @@ namespace frost
     }
   };
 } // namespace frost
+
+namespace frost
+{
+  /**
+   * A run that stopped on purpose before its end (a signal, or an RVE failure with the action
+   * 'stop') after writing a checkpoint. The message says why and how to continue; the executable
+   * prints it once and exits with @p exit_code.
+   */
+  class RunStopped : public std::runtime_error
+  {
+  public:
+    RunStopped(const std::string &message, int exit_code)
+        : std::runtime_error(message)
+        , exit_code(exit_code)
+    {
+    }
+    int exit_code;
+  };
+} // namespace frost

@@ -1,12 +1,16 @@
 #pragma once
 
 #include <frost/dem/rve.h>
+#include <frost/dem/rve_health.h>
+#include <frost/physics/dem_rve_parameters.h>
 #include <frost/physics/effective_stress_model.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mpi.h>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +18,23 @@ namespace frost
 {
   namespace coupling
   {
+    /// One failed RVE: the material point's id and what happened.
+    struct RveFailureReport
+    {
+      unsigned long long id;
+      dem::Health        health;
+    };
+
+    /// Sums over all RVEs of a pool (the same on every rank).
+    struct RveStatistics
+    {
+      std::uint64_t n_rves = 0, n_failed = 0;
+      std::uint64_t intact_bonds = 0, formed = 0, broken_tension = 0, broken_shear = 0, melted = 0;
+      double        mean_coordination    = 0;
+      double        max_unbalanced_force = 0;
+      std::uint64_t dem_steps = 0, grain_steps = 0;
+    };
+
     /**
      * The DEM RVE effective-stress model (paper Secs. 4-5): one frost-dem RVE per material point,
      * keyed by the point's global id, each a copy of one prepared packing when it is first needed.
@@ -22,8 +43,11 @@ namespace frost
      * applies it over its DEM steps (IncrementControl) and returns its homogenised stress (Eq. 53).
      * An RVE keeps its history (contacts, bonds, cell) from step to step.
      *
-     * The RVEs of one call run on all threads of the rank (TBB): each is deterministic given its
-     * inputs, so results do not depend on the number of threads.
+     * Distribution: the RVEs do not live with their material points. Rank r owns the ids in
+     * [bounds[r], bounds[r+1]), contiguous ranges of equal cost (grains plus candidate pairs),
+     * rebalanced every rebalance_interval calls. Each call sends every increment to the owner of
+     * its RVE and the stress back, so an RVE survives the migration of its point, and the result
+     * of an RVE does not depend on where it runs. The RVEs of a rank run on all its threads (TBB).
      */
     class RvePool final : public physics::EffectiveStressModel<2>
     {
@@ -35,19 +59,25 @@ namespace frost
       RvePool(const dem::RveState         &packing,
               const dem::IncrementControl &control,
               double                       beta_s,
-              double                       p_wave_modulus);
+              double                       p_wave_modulus,
+              MPI_Comm                     comm,
+              const dem::HealthLimits     &limits             = {},
+              unsigned int                 rebalance_interval = 100);
 
+      /// Collective. An RVE that fails returns the point's previous stress and is no longer run;
+      /// new_failures() lists it on every rank.
       void
       update_stresses(const std::vector<unsigned long long>          &ids,
                       const std::vector<physics::StressIncrement<2>> &increments,
                       std::vector<dealii::SymmetricTensor<2, 2>>     &stresses) override;
 
+      /// Collective: the stresses of the RVEs of @p ids (created from the packing if needed).
       void
       initial_stresses(const std::vector<unsigned long long>      &ids,
                        std::vector<dealii::SymmetricTensor<2, 2>> &stresses) override;
 
       /// The larger of the given modulus and the one measured for one increment of this control
-      /// (the RVE's unrelaxed stiffness with few DEM steps per increment).
+      /// (the RVE's stiffness within one increment).
       double
       p_wave_modulus() const override
       {
@@ -67,34 +97,94 @@ namespace frost
         return "DEM RVE";
       }
 
-      /// The RVE of point @p id (created from the packing if it does not exist yet).
+      /// The locally owned RVE of point @p id (created from the packing if it does not exist).
       dem::Rve &
       rve(unsigned long long id);
 
+      /// RVEs owned by this rank.
       std::size_t
       size() const
       {
         return rves.size();
       }
 
-      /// DEM steps run by all RVEs of this pool so far (since they were copied from the packing).
-      std::uint64_t
-      dem_steps() const;
+      /// The rank that owns the RVE of @p id (after the first collective call).
+      unsigned int
+      owner(unsigned long long id) const;
 
-      /// Grain steps (DEM steps times grains) run so far.
-      std::uint64_t
-      grain_steps() const;
+      /// Moves RVEs between ranks so that each owns a contiguous id range of equal cost
+      /// (collective).
+      void
+      rebalance();
+
+      /// Sums over all RVEs (collective).
+      RveStatistics
+      statistics() const;
+
+      /// Wall time (s) of this rank in the DEM steps and in the exchange with the points.
+      double dem_seconds = 0, exchange_seconds = 0;
+
+      /// RVEs that failed in the last call (the same list on every rank, sorted by id).
+      const std::vector<RveFailureReport> &
+      new_failures() const
+      {
+        return last_failures;
+      }
+
+      /// The limits an RVE is checked against.
+      const dem::HealthLimits &
+      health_limits() const
+      {
+        return limits;
+      }
+
+      /// The ownership ranges and the owned RVEs with their health counters, as bytes (for a
+      /// checkpoint).
+      std::string
+      serialize() const;
+
+      /**
+       * Replaces the pool's RVEs and ownership by those serialize() wrote on this rank (a restart
+       * on the same number of ranks). Throws std::runtime_error on malformed data.
+       */
+      void
+      deserialize(const std::string &part);
 
     private:
-      dem::RveState         packing;
-      dem::IncrementControl control;
+      /// An RVE's id and its cost per increment.
+      struct IdCost
+      {
+        unsigned long long id;
+        double             cost;
+      };
+      struct Entry
+      {
+        std::unique_ptr<dem::Rve> rve;
+        std::uint32_t             unsettled = 0;
+        std::uint32_t             failed    = 0;
+        dem::RveResult            last;
+      };
+
       /// Stiffness within one increment: d sigma_yy / d eps_yy of a uniaxial increment @p strain.
       double
       measure_increment_modulus(double strain) const;
+      /// Sets the owner ranges from all ids and their costs (collective).
+      void
+      assign_owners(const std::vector<IdCost> &local_costs);
+      Entry &
+      entry(unsigned long long id);
+      double
+      cost(const Entry &e) const;
 
-      double beta_s, given_modulus, increment_modulus = 0;
-      std::map<unsigned long long, std::unique_ptr<dem::Rve>> rves;
-      std::vector<dem::Rve *>                                 batch;
+      dem::RveState                       packing;
+      dem::IncrementControl               control;
+      double                              beta_s, given_modulus, increment_modulus = 0;
+      MPI_Comm                            comm;
+      dem::HealthLimits                   limits;
+      unsigned int                        rebalance_interval, calls = 0;
+      std::vector<unsigned long long>     bounds;
+      std::map<unsigned long long, Entry> rves;
+      std::vector<RveFailureReport>       last_failures;
     };
   } // namespace coupling
 } // namespace frost

@@ -37,6 +37,21 @@ namespace frost
     void
     attach(const mpm::MaterialPoints<dim> &points, const std::string &file, MPI_Comm comm);
 
+    /// Continues from a checkpoint: the probes follow @p ids again, and rank 0 rewrites @p file
+    /// with @p content (the rows written before the checkpoint) and appends to it.
+    void
+    reattach(const std::vector<dealii::types::particle_index> &ids,
+             const std::string                                &file,
+             const std::string                                &content,
+             MPI_Comm                                          comm);
+
+    /// The ids of the points the probes follow (after attach).
+    const std::vector<dealii::types::particle_index> &
+    attached_ids() const
+    {
+      return ids;
+    }
+
     /// Values of all probes (probe-major, n_fields each), the same on every rank (collective).
     std::vector<double>
     values(const mpm::MaterialPoints<dim> &points, MPI_Comm comm) const;

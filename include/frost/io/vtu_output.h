@@ -27,6 +27,14 @@ namespace frost
           const std::vector<std::pair<std::string, const mpm::NodalVector *>> &nodal_fields,
           double                                                               time);
 
+    /// Counter and .pvd records, for a checkpoint.
+    std::string
+    serialize() const;
+
+    /// Continues the numbering and the .pvd files of a checkpointed run.
+    void
+    deserialize(const std::string &bytes);
+
     unsigned int
     n_outputs() const
     {

@@ -82,6 +82,28 @@ namespace frost
         return pressure;
       }
 
+      /// State kept between steps beyond the points' properties (for a checkpoint): the pore
+      /// pressures last imposed on drained nodes (FLIP transfer of p).
+      std::string
+      serialize() const;
+
+      /// Restores serialize()'s state and drops the AMG hierarchy (see PressurePoisson).
+      void
+      deserialize(const std::string &bytes);
+
+      /// Drops the AMG hierarchy of the pressure solver.
+      void
+      reset_preconditioner()
+      {
+        pressure.reset_preconditioner();
+      }
+
+      physics::EffectiveStressModel<dim> &
+      model_mutable()
+      {
+        return *stress_model;
+      }
+
       /// Nodal fields of the last step (for output).
       const NodalVector &
       nodal_pressure() const

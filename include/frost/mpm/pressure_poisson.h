@@ -67,6 +67,14 @@ namespace frost
             NodalVector                                                           &dp,
             dealii::TimerOutput                                                   &timer);
 
+      /// Drops the AMG hierarchy: the next solve builds it afresh. A checkpoint does this, so that
+      /// a restarted run and the uninterrupted one precondition alike (bitwise continuation).
+      void
+      reset_preconditioner()
+      {
+        amg.reset();
+      }
+
       unsigned int total_iterations = 0; ///< CG iterations of all solves
       unsigned int n_solves         = 0;
       unsigned int n_amg_setups     = 0;

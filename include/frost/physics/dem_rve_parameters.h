@@ -3,6 +3,7 @@
 #include <frost/dem/contact_parameters.h>
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
+#include <frost/dem/rve_health.h>
 
 #include <string>
 
@@ -26,6 +27,14 @@ namespace frost
       dem::ContactParameters contact;
       dem::PackingParameters packing;
       dem::IncrementControl  increment;
+      /// When an RVE at a material point counts as failed (subsection "Failure").
+      dem::HealthLimits health;
+      /// What a scene does when an RVE fails.
+      enum class FailureAction
+      {
+        stop,            ///< write a checkpoint, name the point, time and reason, and stop
+        keep_last_stress ///< the point keeps its last stress, the RVE is no longer run
+      } failure_action = FailureAction::stop;
       /// A prepared packing to load instead of preparing one ("" = prepare).
       std::string packing_file;
       /// Where to save the prepared packing ("" = do not save).

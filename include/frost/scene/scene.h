@@ -1,5 +1,6 @@
 #pragma once
 
+#include <frost/io/checkpoint.h>
 #include <frost/io/output_parameters.h>
 #include <frost/mpm/grid_parameters.h>
 #include <frost/mpm/heat_transfer.h>
@@ -57,5 +58,9 @@ namespace frost
     mpm::HydraulicParameters<dim> hydraulics;
     physics::DemRveParameters     rve_parameters;
     OutputParameters              output_parameters;
+    CheckpointParameters          checkpoint_parameters;
+    /// "Section/Entry = value" lines of what a checkpoint must agree with (grid, points,
+    /// material, DEM RVE, time step).
+    std::string signature;
   };
 } // namespace frost

@@ -1,0 +1,248 @@
+#include <frost/base/input_error.h>
+#include <frost/io/checkpoint.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace frost
+{
+  void
+  CheckpointParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    prm.declare_entry(
+        "Interval",
+        "0",
+        dealii::Patterns::Integer(0),
+        "Write a checkpoint of the whole state (mesh signature, material points, "
+        "RVEs, time, probe history, output counters) to OUTPUT/checkpoint every this "
+        "many steps; 0: only when the run receives SIGINT or SIGTERM, and when an RVE "
+        "fails. Writing is atomic.");
+    prm.declare_entry("Restart from",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Directory of a checkpoint to continue from (for example "
+                      "output/checkpoint); empty: start afresh. The scene's grid, points, "
+                      "material, DEM RVE and time step must be those the checkpoint was written "
+                      "with, and so must the number of MPI ranks.");
+    prm.leave_subsection();
+  }
+
+
+  void
+  CheckpointParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    interval     = prm.get_integer("Interval");
+    restart_from = prm.get("Restart from");
+    prm.leave_subsection();
+  }
+
+
+  namespace checkpoint
+  {
+    namespace
+    {
+      namespace fs = std::filesystem;
+
+      constexpr char magic[8] = {'F', 'R', 'O', 'S', 'T', 'C', 'K', 'P'};
+
+      std::uint64_t
+      fnv1a(const char *data, const std::size_t n)
+      {
+        std::uint64_t h = 1469598103934665603ull;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          h ^= static_cast<unsigned char>(data[k]);
+          h *= 1099511628211ull;
+        }
+        return h;
+      }
+
+      /// magic | version | n_ranks | rank | step | payload length | payload | checksum
+      std::string
+      frame(const std::string  &payload,
+            const std::uint32_t n_ranks,
+            const std::uint32_t rank,
+            const std::uint64_t step)
+      {
+        std::string out(magic, sizeof(magic));
+        auto put = [&](const auto v) { out.append(reinterpret_cast<const char *>(&v), sizeof(v)); };
+        put(format_version);
+        put(n_ranks);
+        put(rank);
+        put(step);
+        put(static_cast<std::uint64_t>(payload.size()));
+        out += payload;
+        put(fnv1a(out.data(), out.size()));
+        return out;
+      }
+
+      void
+      write_synced(const fs::path &file, const std::string &bytes)
+      {
+        {
+          std::ofstream out(file, std::ios::binary | std::ios::trunc);
+          out.write(bytes.data(), bytes.size());
+          out.flush();
+          if (!out)
+            throw std::runtime_error("cannot write checkpoint file '" + file.string() + "'");
+        }
+        const int fd = ::open(file.c_str(), O_RDONLY);
+        if (fd >= 0)
+        {
+          ::fsync(fd);
+          ::close(fd);
+        }
+      }
+
+      struct Frame
+      {
+        std::uint32_t n_ranks = 0, rank = 0;
+        std::uint64_t step = 0;
+        std::string   payload;
+      };
+
+      /// Reads and verifies one file; returns an error message or "" with @p f filled.
+      std::string
+      read_frame(const fs::path &file, Frame &f)
+      {
+        std::ifstream in(file, std::ios::binary);
+        if (!in)
+          return "file '" + file.string() + "' is missing or unreadable";
+        std::ostringstream buffer;
+        buffer << in.rdbuf();
+        const std::string bytes = buffer.str();
+        const std::size_t head  = sizeof(magic) + 3 * 4 + 2 * 8;
+        if (bytes.size() < sizeof(magic) || std::memcmp(bytes.data(), magic, sizeof(magic)) != 0)
+          return "file '" + file.string() + "' is not a Frost checkpoint file (wrong signature)";
+        if (bytes.size() < head + 8)
+          return "file '" + file.string() + "' is truncated";
+        std::size_t pos = sizeof(magic);
+        auto        get = [&](auto &v)
+        {
+          std::memcpy(&v, bytes.data() + pos, sizeof(v));
+          pos += sizeof(v);
+        };
+        std::uint32_t version;
+        std::uint64_t length;
+        get(version);
+        if (version != format_version)
+          return "file '" + file.string() + "' has checkpoint format version " +
+                 std::to_string(version) + "; this Frost reads version " +
+                 std::to_string(format_version);
+        get(f.n_ranks);
+        get(f.rank);
+        get(f.step);
+        get(length);
+        if (length > bytes.size() - head - 8 || bytes.size() != head + length + 8)
+          return "file '" + file.string() + "' is truncated or has trailing data";
+        std::uint64_t stored;
+        std::memcpy(&stored, bytes.data() + head + length, sizeof(stored));
+        if (stored != fnv1a(bytes.data(), head + length))
+          return "file '" + file.string() + "' is corrupted (checksum mismatch)";
+        f.payload = bytes.substr(head, length);
+        return "";
+      }
+
+      std::string
+      rank_file(const unsigned int rank)
+      {
+        char name[32];
+        std::snprintf(name, sizeof(name), "rank-%04u.bin", rank);
+        return name;
+      }
+    } // namespace
+
+
+    void
+    write(const std::string  &directory,
+          MPI_Comm            comm,
+          const std::uint64_t step,
+          const std::string  &header,
+          const std::string  &part)
+    {
+      const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      const fs::path     final_dir(directory), tmp(directory + ".tmp"), old(directory + ".old");
+      std::string        error;
+      if (rank == 0)
+      {
+        std::error_code ec;
+        fs::remove_all(tmp, ec);
+        if (!fs::create_directories(tmp, ec) || ec)
+          error = "cannot create '" + tmp.string() + "': " + ec.message();
+      }
+      error = dealii::Utilities::MPI::broadcast(comm, error, 0);
+      if (!error.empty())
+        throw std::runtime_error(error);
+      int ok = 1;
+      try
+      {
+        write_synced(tmp / rank_file(rank), frame(part, n_ranks, rank, step));
+      }
+      catch (const std::exception &e)
+      {
+        error = e.what();
+        ok    = 0;
+      }
+      // The header last, once every part is on disk: a directory with a header is complete.
+      ok = dealii::Utilities::MPI::min(ok, comm);
+      if (ok && rank == 0)
+      {
+        write_synced(tmp / "header.bin", frame(header, n_ranks, 0, step));
+        std::error_code ec;
+        fs::remove_all(old, ec);
+        if (fs::exists(final_dir))
+          fs::rename(final_dir, old);
+        fs::rename(tmp, final_dir);
+        fs::remove_all(old, ec);
+      }
+      ok = dealii::Utilities::MPI::min(ok, comm);
+      if (!ok)
+        throw std::runtime_error("writing the checkpoint failed" +
+                                 (error.empty() ? std::string() : ": " + error) +
+                                 "; the previous checkpoint is kept");
+    }
+
+
+    Contents
+    read(const std::string &directory, MPI_Comm comm)
+    {
+      const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      const fs::path     dir(directory);
+      Frame              header, part;
+      std::string        error;
+      if (!fs::is_directory(dir))
+        error = "it is not a directory";
+      if (error.empty())
+        error = read_frame(dir / "header.bin", header);
+      if (error.empty() && header.n_ranks != n_ranks)
+        error = "it was written by " + std::to_string(header.n_ranks) +
+                " MPI ranks and this run has " + std::to_string(n_ranks) +
+                "; restart with the same number of ranks";
+      if (error.empty())
+        error = read_frame(dir / rank_file(rank), part);
+      if (error.empty() &&
+          (part.rank != rank || part.step != header.step || part.n_ranks != header.n_ranks))
+        error = "file '" + (dir / rank_file(rank)).string() +
+                "' belongs to another checkpoint (step " + std::to_string(part.step) +
+                ", the header's is " + std::to_string(header.step) + ")";
+      // The first error of any rank stops all of them with one message.
+      const auto errors = dealii::Utilities::MPI::all_gather(comm, error);
+      for (const auto &e : errors)
+        if (!e.empty())
+          throw InputError("Checkpoint/Restart from = '" + directory + "' cannot be used: " + e +
+                           ".");
+      return {header.step, std::move(header.payload), std::move(part.payload)};
+    }
+  } // namespace checkpoint
+} // namespace frost
