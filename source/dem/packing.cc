@@ -135,5 +135,52 @@ namespace frost
       state.initial_porosity = 1.0 - area / std::abs(state.cell.determinant());
       return steps;
     }
+
+    unsigned long
+    equilibrate_isotropically(RveState           &state,
+                              const double        pressure,
+                              const double        tolerance,
+                              const double        modulus,
+                              const unsigned long max_steps)
+    {
+      Rve           rve(state);
+      unsigned long steps = 0, settled = 0;
+      // Strain per step proportional to the stress error, at a small fraction of the quasi-static
+      // correction (the grains need time to follow), and never above 1e-6.
+      const double gain = 0.02 / modulus;
+      while (steps < max_steps)
+      {
+        const Mat2   s   = rve.stress();
+        const double sxy = 0.5 * (s.xy + s.yx);
+        auto         d   = [&](const double error, const double g)
+        { return std::clamp(error * g, -1e-6, 1e-6) / rve.time_step(); };
+        // sigma_xx above -pressure (too little compression): compress in x, and so on.
+        const double Lxx = -d(s.xx + pressure, gain), Lyy = -d(s.yy + pressure, gain);
+        const double Lxy = -d(sxy, 2 * gain);
+        rve.step(Mat2{Lxx, Lxy, Lxy, Lyy});
+        ++steps;
+        if (steps % 50 == 0)
+        {
+          const double worst =
+              std::max({std::abs(s.xx + pressure), std::abs(s.yy + pressure), std::abs(sxy)});
+          if (worst < tolerance * pressure && rve.result().unbalanced_force < 0.01)
+            ++settled;
+          else
+            settled = 0;
+          if (settled >= 10)
+            break;
+        }
+      }
+      if (steps >= max_steps)
+        throw std::runtime_error("packing: the stress did not settle at the target within the "
+                                 "step limit");
+      state                = rve.state();
+      state.reference_cell = state.cell;
+      double area          = 0;
+      for (std::size_t k = 0; k < state.grains.size(); ++k)
+        area += M_PI * state.grains.r0[k] * state.grains.r0[k];
+      state.initial_porosity = 1.0 - area / std::abs(state.cell.determinant());
+      return steps;
+    }
   } // namespace dem
 } // namespace frost

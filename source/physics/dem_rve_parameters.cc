@@ -119,6 +119,13 @@ namespace frost
                           "1e5",
                           Double(0),
                           "Mean compressive stress of the prepared packing (Pa).");
+        prm.declare_entry("Equilibrium tolerance",
+                          "1e-4",
+                          Double(0),
+                          "An MPM scene brings the packing its points start from to the isotropic "
+                          "target pressure in every stress component, to this fraction of it, "
+                          "before the RVEs are copied (so that the surcharge balances them "
+                          "exactly); 0: use the packing as prepared or loaded.");
         prm.declare_entry("Compaction friction",
                           "0.08",
                           Double(0),
@@ -216,6 +223,7 @@ namespace frost
         packing.r_max                  = prm.get_double("Maximum radius");
         packing.seed                   = prm.get_integer("Seed");
         packing.target_pressure        = prm.get_double("Target pressure");
+        equilibrium_tolerance          = prm.get_double("Equilibrium tolerance");
         packing.compaction_friction    = prm.get_double("Compaction friction");
         packing.initial_solid_fraction = prm.get_double("Initial solid fraction");
         prm.leave_subsection();

@@ -166,6 +166,29 @@ namespace frost
           packing = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
           dem::compact_isotropically(packing, rve_parameters.packing, nullptr);
         }
+        {
+          // The run's contact law (the packing may have been compacted with another friction).
+          dem::Rve rve(packing);
+          rve.set_parameters(rve_parameters.contact);
+          packing = rve.state();
+        }
+        if (rve_parameters.equilibrium_tolerance > 0)
+        {
+          const auto      steps = dem::equilibrate_isotropically(packing,
+                                                            rve_parameters.packing.target_pressure,
+                                                            rve_parameters.equilibrium_tolerance,
+                                                            material.rve_p_wave_modulus);
+          const dem::Mat2 st    = dem::Rve(packing).stress();
+          char            text[200];
+          std::snprintf(text,
+                        sizeof(text),
+                        "RVE packing equilibrated in %lu DEM steps: stress %.6g, %.6g, %.6g Pa\n",
+                        steps,
+                        st.xx,
+                        st.yy,
+                        0.5 * (st.xy + st.yx));
+          pcout << text;
+        }
         bytes = dem::serialize_state(packing);
       }
       catch (const InputError &e)
@@ -178,12 +201,6 @@ namespace frost
       throw InputError(error);
     bytes   = dealii::Utilities::MPI::broadcast(comm, bytes, 0);
     packing = dem::deserialize_state(bytes, "the packing sent by rank 0");
-    {
-      // The run's contact law (the packing may have been compacted with another friction).
-      dem::Rve rve(packing);
-      rve.set_parameters(rve_parameters.contact);
-      packing = rve.state();
-    }
     if constexpr (dim == 2)
     {
       auto pool = std::make_unique<coupling::RvePool>(packing,

@@ -38,5 +38,20 @@ namespace frost
      */
     unsigned long
     compact_isotropically(RveState &state, const PackingParameters &packing, std::ostream *log);
+
+    /**
+     * Servo-controls the cell of a prepared packing until its stress is the isotropic
+     * -@p pressure (tension positive) in every component to @p tolerance * pressure, with a
+     * settled unbalanced force: the packing then balances a surcharge of @p pressure exactly, so
+     * that a scene whose points start from it starts in equilibrium. The prepared state becomes
+     * the reference (cell, porosity). @p modulus is an estimate of the constrained modulus (it
+     * sets the gain). Returns the DEM steps taken; throws if it does not settle in @p max_steps.
+     */
+    unsigned long
+    equilibrate_isotropically(RveState     &state,
+                              double        pressure,
+                              double        tolerance,
+                              double        modulus,
+                              unsigned long max_steps = 400000);
   } // namespace dem
 } // namespace frost

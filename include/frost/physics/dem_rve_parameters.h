@@ -35,6 +35,8 @@ namespace frost
         stop,            ///< write a checkpoint, name the point, time and reason, and stop
         keep_last_stress ///< the point keeps its last stress, the RVE is no longer run
       } failure_action = FailureAction::stop;
+      /// Relative stress tolerance of the equilibration an MPM scene applies (0: none).
+      double equilibrium_tolerance = 1e-4;
       /// A prepared packing to load instead of preparing one ("" = prepare).
       std::string packing_file;
       /// Where to save the prepared packing ("" = do not save).
