@@ -32,7 +32,9 @@ namespace
 int
 main(int argc, char **argv)
 {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // Threads: deal.II divides the cores of a node among its MPI processes (the RVE pool runs on
+  // them; one rank on two cores uses both).
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
   const MPI_Comm                           comm = MPI_COMM_WORLD;
   const bool is_root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 

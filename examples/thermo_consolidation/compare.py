@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Errors of a Frost run of the 1D consolidation cases against Eqs. 58-60.
 
-usage: compare.py CASE OUTPUT_DIRECTORY
+usage: compare.py CASE OUTPUT_DIRECTORY [--dem]
 Prints, for every snapshot particles_t=TIME.csv from 0.032 s on, the largest pore-pressure error
 along the column over the load scale (q_s; for case 2 the peak pressure of the analytical
 solution), the largest temperature error over T_s, and the displacement of the top row of points against Eq. 60 at their depth.
-Exits with status 1 if any figure is beyond the accuracy the example promises (2%, 0.5%, 2%).
+Exits with status 1 if any figure is beyond the accuracy the example promises: for MPM 2% (p),
+0.5% (T) and 2% (u at t = 1 s); with --dem, for the MPM-DEM runs caseN_dem.prm, 5% (p), 0.5% (T)
+and 5% (u) at every snapshot from t = 0.032 s on (issue 5).
 """
 import glob
 import os
@@ -61,6 +63,8 @@ def errors(case, directory):
 
 if __name__ == "__main__":
     case, directory = int(sys.argv[1]), sys.argv[2]
+    dem = "--dem" in sys.argv[3:]
+    p_bound, u_bound = (0.05, 0.05) if dem else (0.02, 0.02)
     ok = True
     print("case %d, load scale %.6g Pa" % (case, load_scale(case)))
     print("%8s %12s %12s %14s %14s %10s" % ("t", "p err/scale", "T err/T_s", "u top Frost",
@@ -68,8 +72,8 @@ if __name__ == "__main__":
     for t, e_p, e_T, u_f, u_a, e_u in errors(case, directory):
         print("%8.4g %12.4e %12.4e %14.6e %14.6e %10.4e" % (t, e_p, e_T, u_f, u_a, e_u))
         if t >= 0.032 - 1e-12:
-            ok &= e_p <= 0.02 and e_T <= 0.005
-        if abs(t - 1) < 1e-12:
-            ok &= e_u <= 0.02
+            ok &= e_p <= p_bound and e_T <= 0.005
+        if abs(t - 1) < 1e-12 or (dem and t >= 0.032 - 1e-12):
+            ok &= e_u <= u_bound
     print("within the promised accuracy" if ok else "NOT within the promised accuracy")
     sys.exit(0 if ok else 1)

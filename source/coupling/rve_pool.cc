@@ -1,13 +1,16 @@
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_pool.h>
+#include <frost/dem/fabric.h>
 #include <frost/dem/state_file.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
 
 #include <chrono>
 #include <climits>
 #include <numeric>
+#include <optional>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -53,7 +56,25 @@ namespace frost
                      MPI_Comm                     comm,
                      const dem::HealthLimits     &limits,
                      const unsigned int           rebalance_interval)
-        : packing(packing)
+        : RvePool(std::vector<dem::RveState>{packing},
+                  control,
+                  beta_s,
+                  p_wave_modulus,
+                  comm,
+                  limits,
+                  rebalance_interval)
+    {
+    }
+
+
+    RvePool::RvePool(const std::vector<dem::RveState> &packings,
+                     const dem::IncrementControl      &control,
+                     const double                      beta_s,
+                     const double                      p_wave_modulus,
+                     MPI_Comm                          comm,
+                     const dem::HealthLimits          &limits,
+                     const unsigned int                rebalance_interval)
+        : packings(packings)
         , control(control)
         , beta_s(beta_s)
         , given_modulus(p_wave_modulus)
@@ -62,12 +83,14 @@ namespace frost
         , rebalance_interval(rebalance_interval)
     {
       AssertThrow(control.steps > 0, dealii::ExcMessage("An RVE needs at least one DEM step."));
-      increment_modulus = measure_increment_modulus(1e-6);
+      AssertThrow(!packings.empty(), dealii::ExcMessage("The RVE pool needs a packing."));
+      for (const auto &p : packings)
+        increment_modulus = std::max(increment_modulus, measure_increment_modulus(p, 1e-6));
     }
 
 
     double
-    RvePool::measure_increment_modulus(const double strain) const
+    RvePool::measure_increment_modulus(const dem::RveState &packing, const double strain) const
     {
       // The stiffness an RVE shows within one increment of this control: the response to a
       // uniaxial compression increment minus its drift under a zero increment (a prepared packing
@@ -86,7 +109,7 @@ namespace frost
       if (it == rves.end())
       {
         it              = rves.emplace(id, Entry()).first;
-        it->second.rve  = std::make_unique<dem::Rve>(packing);
+        it->second.rve  = std::make_unique<dem::Rve>(packing_of(id));
         it->second.last = it->second.rve->result();
       }
       return it->second;
@@ -209,7 +232,7 @@ namespace frost
       // and report their packing's stress.
       std::vector<physics::StressIncrement<2>> none(ids.size());
       for (std::size_t k = 0; k < ids.size(); ++k)
-        none[k].ice_saturation = packing.ice_saturation;
+        none[k].ice_saturation = packing_of(ids[k]).ice_saturation;
       if (bounds.empty())
       {
         std::vector<IdCost> local;
@@ -273,6 +296,9 @@ namespace frost
       ++calls;
 
       // To the owners.
+      std::optional<dealii::TimerOutput::Scope> section;
+      if (timer)
+        section.emplace(*timer, "RVE exchange");
       auto                     start = Clock::now();
       std::vector<std::string> send(n);
       for (std::size_t k = 0; k < ids.size(); ++k)
@@ -309,6 +335,9 @@ namespace frost
       }
       exchange_seconds += seconds_since(start);
 
+      section.reset();
+      if (timer)
+        section.emplace(*timer, "DEM (RVE steps)");
       start = Clock::now();
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs.size()),
                         [&](const tbb::blocked_range<std::size_t> &range)
@@ -355,6 +384,9 @@ namespace frost
                           }
                         });
       dem_seconds += seconds_since(start);
+      section.reset();
+      if (timer)
+        section.emplace(*timer, "RVE exchange");
 
       // Failures are known on every rank. A failed RVE hands back the point's stress from before
       // the step, so that the step completes consistently; the scene then stops or goes on.
@@ -386,6 +418,17 @@ namespace frost
     }
 
 
+    bool
+    RvePool::write_snapshot(const unsigned long long id, const std::string &prefix) const
+    {
+      const auto it = rves.find(id);
+      if (it == rves.end())
+        return false;
+      dem::write_snapshot(it->second.rve->state(), it->second.rve->contact_law(), prefix);
+      return true;
+    }
+
+
     RveStatistics
     RvePool::statistics() const
     {
@@ -403,8 +446,9 @@ namespace frost
         s.melted += st.bonds.melted;
         coordination += 2.0 * st.n_contacts / st.grains.size();
         s.max_unbalanced_force = std::max(s.max_unbalanced_force, e.last.unbalanced_force);
-        s.dem_steps += st.n_steps - packing.n_steps;
-        s.grain_steps += (st.n_steps - packing.n_steps) * st.grains.size();
+        const auto n0          = packing_of(id).n_steps;
+        s.dem_steps += st.n_steps - n0;
+        s.grain_steps += (st.n_steps - n0) * st.grains.size();
       }
       using dealii::Utilities::MPI::sum;
       for (std::uint64_t *v : {&s.n_rves,

@@ -48,7 +48,9 @@ namespace frost
         "",
         dealii::Patterns::List(dealii::Patterns::Double(0)),
         "Times (s) at which particles_t=TIME.csv holds every material point (x, y, "
-        "ux, uy, T, p, Sl, sxx, syy, sxy). The time steps are shortened to hit them.");
+        "ux, uy, T, p, Sl, sxx, syy, sxy). The time steps are shortened to hit them. With DEM "
+        "RVEs, the RVE of each probed point is written too, as rve_PROBE_t=TIME_grains.csv, "
+        "_contacts.csv and _cell.csv (examples/rve_oedometer/plot_packing.py draws them).");
     prm.declare_entry("Timer summary",
                       "true",
                       dealii::Patterns::Bool(),

@@ -3,6 +3,7 @@
 #include <frost/physics/dem_rve_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 namespace frost
 {
@@ -99,7 +100,10 @@ namespace frost
             "Packing file",
             "",
             dealii::Patterns::Anything(),
-            "A prepared packing (Frost RVE state file) to load; empty: prepare one as below.");
+            "A prepared packing (Frost RVE state file) to load, or a comma-separated list of them: "
+            "in an MPM scene the material point with id k then starts from packing k mod n of "
+            "the n files (ids follow the cells and the points within them). Empty: prepare one "
+            "as below.");
         prm.declare_entry("Save packing to",
                           "",
                           dealii::Patterns::Anything(),
@@ -266,13 +270,24 @@ namespace frost
                          "'Bond formation saturation'.");
     }
 
+    std::vector<std::string>
+    DemRveParameters::packing_files() const
+    {
+      std::vector<std::string> files;
+      for (const auto &f : dealii::Utilities::split_string_list(packing_file, ','))
+        if (!f.empty())
+          files.push_back(f);
+      return files;
+    }
+
+
     dem::RveState
-    load_packing(const DemRveParameters &parameters)
+    load_packing(const DemRveParameters &parameters, const std::string &file)
     {
       dem::RveState packing;
       try
       {
-        packing = dem::load_state(parameters.packing_file);
+        packing = dem::load_state(file);
       }
       catch (const dem::StateFileError &e)
       {
@@ -282,7 +297,7 @@ namespace frost
       const auto &saved = packing.parameters;
       if (saved.thickness != parameters.contact.thickness ||
           saved.grain_density != parameters.contact.grain_density)
-        throw InputError("The packing '" + parameters.packing_file +
+        throw InputError("The packing '" + file +
                          "' was prepared with 'Thickness' = " + std::to_string(saved.thickness) +
                          " and 'Grain density' = " + std::to_string(saved.grain_density) +
                          "; subsection 'DEM RVE/Contact' asks for " +
@@ -290,6 +305,18 @@ namespace frost
                          std::to_string(parameters.contact.grain_density) +
                          ". Use the same values, or prepare a new packing.");
       return packing;
+    }
+
+
+    dem::RveState
+    load_packing(const DemRveParameters &parameters)
+    {
+      const auto files = parameters.packing_files();
+      if (files.size() != 1)
+        throw InputError("Entry 'DEM RVE/Packing/Packing file' names " +
+                         std::to_string(files.size()) +
+                         " files; the RVE laboratory tests one packing.");
+      return load_packing(parameters, files[0]);
     }
   } // namespace physics
 } // namespace frost

@@ -148,62 +148,78 @@ namespace frost
                                                                  material.shear_modulus,
                                                                  material.phases.beta_s);
     AssertThrow(dim == 2, dealii::ExcNotImplemented());
-    // One packing for all points: loaded, or prepared here (as the RVE laboratory does).
-    // Rank 0 loads or prepares it and sends it to all ranks (every rank may own RVEs).
-    dem::RveState packing;
-    std::string   bytes, error;
+    // The packings the points start from: loaded (point id k takes file k mod n), or one prepared
+    // here (as the RVE laboratory does). Rank 0 loads or prepares them and sends them to all
+    // ranks (every rank may own RVEs).
+    std::vector<dem::RveState> packings;
+    std::string                bytes, error;
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       try
       {
-        if (!rve_parameters.packing_file.empty())
-        {
-          packing = physics::load_packing(rve_parameters);
-        }
+        const auto files = rve_parameters.packing_files();
+        if (!files.empty())
+          for (const auto &file : files)
+            packings.push_back(physics::load_packing(rve_parameters, file));
         else
         {
           pcout << "Preparing the RVE packing (" << rve_parameters.packing.n_grains << " grains)"
                 << std::endl;
-          packing = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
-          dem::compact_isotropically(packing, rve_parameters.packing, nullptr);
+          packings.push_back(
+              dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact));
+          dem::compact_isotropically(packings.back(), rve_parameters.packing, nullptr);
         }
+        for (auto &packing : packings)
         {
-          // The run's contact law (the packing may have been compacted with another friction).
-          dem::Rve rve(packing);
-          rve.set_parameters(rve_parameters.contact);
-          packing = rve.state();
+          {
+            // The run's contact law (the packing may have been compacted with another friction).
+            dem::Rve rve(packing);
+            rve.set_parameters(rve_parameters.contact);
+            packing = rve.state();
+          }
+          if (rve_parameters.equilibrium_tolerance > 0)
+          {
+            const auto steps =
+                dem::equilibrate_isotropically(packing,
+                                               rve_parameters.packing.target_pressure,
+                                               rve_parameters.equilibrium_tolerance,
+                                               material.rve_p_wave_modulus);
+            const dem::Mat2 st = dem::Rve(packing).stress();
+            char            text[200];
+            std::snprintf(text,
+                          sizeof(text),
+                          "RVE packing equilibrated in %lu DEM steps: stress %.6g, %.6g, %.6g Pa\n",
+                          steps,
+                          st.xx,
+                          st.yy,
+                          0.5 * (st.xy + st.yx));
+            pcout << text;
+          }
+          const std::string one = dem::serialize_state(packing);
+          coupling::put(bytes, static_cast<std::uint64_t>(one.size()));
+          bytes += one;
         }
-        if (rve_parameters.equilibrium_tolerance > 0)
-        {
-          const auto      steps = dem::equilibrate_isotropically(packing,
-                                                            rve_parameters.packing.target_pressure,
-                                                            rve_parameters.equilibrium_tolerance,
-                                                            material.rve_p_wave_modulus);
-          const dem::Mat2 st    = dem::Rve(packing).stress();
-          char            text[200];
-          std::snprintf(text,
-                        sizeof(text),
-                        "RVE packing equilibrated in %lu DEM steps: stress %.6g, %.6g, %.6g Pa\n",
-                        steps,
-                        st.xx,
-                        st.yy,
-                        0.5 * (st.xy + st.yx));
-          pcout << text;
-        }
-        bytes = dem::serialize_state(packing);
       }
-      catch (const InputError &e)
+      catch (const std::runtime_error &e)
       {
+        // A refused file, or a packing that does not settle.
         error = e.what();
       }
-    // A refused packing file stops every rank with the same message.
+    // A refused packing stops every rank with the same message.
     error = dealii::Utilities::MPI::broadcast(comm, error, 0);
     if (!error.empty())
       throw InputError(error);
-    bytes   = dealii::Utilities::MPI::broadcast(comm, bytes, 0);
-    packing = dem::deserialize_state(bytes, "the packing sent by rank 0");
+    bytes = dealii::Utilities::MPI::broadcast(comm, bytes, 0);
+    packings.clear();
+    for (std::size_t pos = 0; pos < bytes.size();)
+    {
+      const auto size = coupling::get<std::uint64_t>(bytes, pos);
+      packings.push_back(
+          dem::deserialize_state(bytes.substr(pos, size), "a packing sent by rank 0"));
+      pos += size;
+    }
     if constexpr (dim == 2)
     {
-      auto pool = std::make_unique<coupling::RvePool>(packing,
+      auto pool = std::make_unique<coupling::RvePool>(packings,
                                                       rve_parameters.increment,
                                                       material.phases.beta_s,
                                                       material.rve_p_wave_modulus,
@@ -379,6 +395,8 @@ namespace frost
     auto                *pool       = hydro_mechanics && mechanics.enabled
                                           ? dynamic_cast<coupling::RvePool *>(&hydro_mechanics->model_mutable())
                                           : nullptr;
+    if (pool)
+      pool->set_timer(&timer);
 
     VtuOutput<dim>   output(output_parameters.directory);
     mpm::NodalVector nodal_mass, nodal_temperature;
@@ -615,7 +633,12 @@ namespace frost
     {
       transfer();
       write_output(time);
-      next_output = time + output_parameters.interval;
+      // Outputs fall on multiples of the interval, counted from t = 0 (a preparation stage of any
+      // length keeps them aligned).
+      next_output = output_parameters.interval > 0
+                        ? std::floor(time / output_parameters.interval + 1 + 1e-9) *
+                              output_parameters.interval
+                        : time;
       if (time >= 0)
       {
         start_records(time);
@@ -624,6 +647,15 @@ namespace frost
       if (snapshot_due(time))
       {
         write_particle_snapshot(points, output_parameters.directory, time, comm);
+        // The RVEs of the probed points, for force chains and fabric (plot_packing.py).
+        if (pool && time >= 0 && !probes.empty())
+          for (std::size_t k = 0; k < probes.probe_names().size(); ++k)
+          {
+            std::ostringstream prefix;
+            prefix << output_parameters.directory << "/rve_" << probes.probe_names()[k]
+                   << "_t=" << time;
+            pool->write_snapshot(probes.attached_ids()[k], prefix.str());
+          }
         ++next_snapshot;
       }
     }
@@ -744,6 +776,15 @@ namespace frost
       {
         dealii::TimerOutput::Scope t(timer, "output");
         write_particle_snapshot(points, output_parameters.directory, time, comm);
+        // The RVEs of the probed points, for force chains and fabric (plot_packing.py).
+        if (pool && time >= 0 && !probes.empty())
+          for (std::size_t k = 0; k < probes.probe_names().size(); ++k)
+          {
+            std::ostringstream prefix;
+            prefix << output_parameters.directory << "/rve_" << probes.probe_names()[k]
+                   << "_t=" << time;
+            pool->write_snapshot(probes.attached_ids()[k], prefix.str());
+          }
         ++next_snapshot;
       }
       const bool last = !(time < end - 1e-6 * control.time_step);
@@ -792,6 +833,7 @@ namespace frost
           {
             const std::string dir = output_parameters.directory + "/failure-checkpoint";
             write_checkpoint(dir);
+            pool->set_timer(nullptr);
             timer_holder.reset(); // no summary for a stopped run
             throw RunStopped(what +
                                  (failures.size() > 1 ? " (" + std::to_string(failures.size() - 1) +
@@ -813,7 +855,11 @@ namespace frost
       if (checkpoint_due || signal_seen)
         write_checkpoint(checkpoint_dir);
       if (signal_seen)
+      {
+        if (pool)
+          pool->set_timer(nullptr);
         timer_holder.reset();
+      }
       if (signal_seen)
         throw RunStopped("interrupted by signal " + std::to_string(signal_seen) +
                              " at t = " + std::to_string(time) + " s (step " +

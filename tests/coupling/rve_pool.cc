@@ -87,6 +87,21 @@ main(int argc, char **argv)
   }
 
   {
+    // Two packings: point id k starts from packing k mod 2.
+    const dem::RveState                        other = dem_test::compacted_packing(40, 11);
+    coupling::RvePool                          pool(std::vector<dem::RveState>{packing, other},
+                           control,
+                           beta_s,
+                           23.53e6,
+                           MPI_COMM_SELF);
+    std::vector<dealii::SymmetricTensor<2, 2>> s;
+    pool.initial_stresses({4, 7}, s);
+    const dem::Mat2 a = dem::Rve(packing).stress(), b = dem::Rve(other).stress();
+    frost_tests::check(s[0][0][0] == a.xx && s[1][0][0] == b.xx && a.xx != b.xx,
+                       "with two packings, even ids start from the first, odd ids from the second");
+  }
+
+  {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     const auto          serial = run_pool(packing, beta_s, control);
     bool                equal  = serial.size() == pooled.size();

@@ -10,6 +10,11 @@
 #include <map>
 #include <memory>
 #include <mpi.h>
+
+namespace dealii
+{
+  class TimerOutput;
+}
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,11 +42,12 @@ namespace frost
 
     /**
      * The DEM RVE effective-stress model (paper Secs. 4-5): one frost-dem RVE per material point,
-     * keyed by the point's global id, each a copy of one prepared packing when it is first needed.
-     * Each MPM step hands every RVE its displacement-gradient increment with the thermal part
-     * removed, grad u = dt grad v_s - beta_s dT I (Eq. 51), and its ice saturation S_c. The RVE
-     * applies it over its DEM steps (IncrementControl) and returns its homogenised stress (Eq. 53).
-     * An RVE keeps its history (contacts, bonds, cell) from step to step.
+     * keyed by the point's global id, each a copy of a prepared packing when it is first needed
+     * (point id k takes packing k mod n of n packings). Each MPM step hands every RVE its
+     * displacement-gradient increment with the thermal part removed, grad u = dt grad v_s - beta_s
+     * dT I (Eq. 51), and its ice saturation S_c. The RVE applies it over its DEM steps
+     * (IncrementControl) and returns its homogenised stress (Eq. 53). An RVE keeps its history
+     * (contacts, bonds, cell) from step to step.
      *
      * Distribution: the RVEs do not live with their material points. Rank r owns the ids in
      * [bounds[r], bounds[r+1]), contiguous ranges of equal cost (grains plus candidate pairs),
@@ -63,6 +69,15 @@ namespace frost
               MPI_Comm                     comm,
               const dem::HealthLimits     &limits             = {},
               unsigned int                 rebalance_interval = 100);
+
+      /// Several packings: the RVE of point id starts from packings[id % packings.size()].
+      RvePool(const std::vector<dem::RveState> &packings,
+              const dem::IncrementControl      &control,
+              double                            beta_s,
+              double                            p_wave_modulus,
+              MPI_Comm                          comm,
+              const dem::HealthLimits          &limits             = {},
+              unsigned int                      rebalance_interval = 100);
 
       /// Collective. An RVE that fails returns the point's previous stress and is no longer run;
       /// new_failures() lists it on every rank.
@@ -117,12 +132,26 @@ namespace frost
       void
       rebalance();
 
+      /// Writes the RVE of point @p id (grains, contacts, cell: dem::write_snapshot) to the CSV
+      /// files PREFIX_*.csv, on the rank that owns it (not collective); returns whether this rank
+      /// wrote it.
+      bool
+      write_snapshot(unsigned long long id, const std::string &prefix) const;
+
       /// Sums over all RVEs (collective).
       RveStatistics
       statistics() const;
 
       /// Wall time (s) of this rank in the DEM steps and in the exchange with the points.
       double dem_seconds = 0, exchange_seconds = 0;
+
+      /// Times the DEM steps and the exchange also as the sections "DEM (RVE steps)" and
+      /// "RVE exchange" of @p timer (inside the scene's "stress update"); nullptr: not.
+      void
+      set_timer(dealii::TimerOutput *timer)
+      {
+        this->timer = timer;
+      }
 
       /// RVEs that failed in the last call (the same list on every rank, sorted by id).
       const std::vector<RveFailureReport> &
@@ -165,9 +194,16 @@ namespace frost
         dem::RveResult            last;
       };
 
-      /// Stiffness within one increment: d sigma_yy / d eps_yy of a uniaxial increment @p strain.
+      /// Stiffness within one increment of @p packing: d sigma_yy / d eps_yy of a uniaxial
+      /// increment @p strain.
       double
-      measure_increment_modulus(double strain) const;
+      measure_increment_modulus(const dem::RveState &packing, double strain) const;
+      /// The packing the RVE of @p id starts from.
+      const dem::RveState &
+      packing_of(unsigned long long id) const
+      {
+        return packings[id % packings.size()];
+      }
       /// Sets the owner ranges from all ids and their costs (collective).
       void
       assign_owners(const std::vector<IdCost> &local_costs);
@@ -176,7 +212,7 @@ namespace frost
       double
       cost(const Entry &e) const;
 
-      dem::RveState                       packing;
+      std::vector<dem::RveState>          packings;
       dem::IncrementControl               control;
       double                              beta_s, given_modulus, increment_modulus = 0;
       MPI_Comm                            comm;
@@ -185,6 +221,7 @@ namespace frost
       std::vector<unsigned long long>     bounds;
       std::map<unsigned long long, Entry> rves;
       std::vector<RveFailureReport>       last_failures;
+      dealii::TimerOutput                *timer = nullptr;
     };
   } // namespace coupling
 } // namespace frost

@@ -6,6 +6,7 @@
 #include <frost/dem/rve_health.h>
 
 #include <string>
+#include <vector>
 
 namespace dealii
 {
@@ -42,6 +43,10 @@ namespace frost
       /// Where to save the prepared packing ("" = do not save).
       std::string save_packing_file;
 
+      /// The files of 'Packing file' (a comma-separated list; empty if none).
+      std::vector<std::string>
+      packing_files() const;
+
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
@@ -54,6 +59,10 @@ namespace frost
      * with another out-of-plane thickness or grain density than @p parameters give (its stresses
      * would not hold), is refused with a frost::InputError naming the entry.
      */
+    dem::RveState
+    load_packing(const DemRveParameters &parameters, const std::string &file);
+
+    /// The one packing file of @p parameters (the RVE laboratory); refuses a list.
     dem::RveState
     load_packing(const DemRveParameters &parameters);
   } // namespace physics

@@ -1,0 +1,37 @@
+#!/bin/bash
+# Case 1 with 100-grain RVEs (0.5 s stage, then 0.1 s), on one and on two MPI ranks, the PPE solved
+# to 1e-12: the largest deviation of the probe values by time window (doc/coupling.md,
+# "Distribution over MPI ranks").
+# usage: rank_comparison.sh [FROST_EXECUTABLE]
+set -e
+frost=${1:-../../build/frost}
+here=$(dirname "$0")
+mkdir -p output-ranks
+for n in 1 2; do
+  sed -e "s/set End time   = 1/set End time   = 0.1/" \
+      -e "s#output-case1_dem#output-ranks/run$n#" \
+      -e "s/set Output interval = 0.1/set Output interval = 0\n  set Probe interval = 1e-3/" \
+      -e "/Snapshot times/d" \
+      -e "s/  set Liquid velocity = bottom/  set Solver tolerance = 1e-12\n  set Liquid velocity = bottom/" \
+      -e "s/    set DEM steps per increment = 1/    set DEM steps per increment = 1\n  end\n  subsection Packing\n    set Number of grains = 100/" \
+      "$here/case1_dem.prm" > "output-ranks/run$n.prm"
+done
+"$frost" output-ranks/run1.prm > output-ranks/run1.log
+mpirun -np 2 "$frost" output-ranks/run2.prm > output-ranks/run2.log
+/usr/bin/python3 - <<'PY'
+import csv
+a = list(csv.DictReader(open("output-ranks/run1/probes.csv")))
+b = list(csv.DictReader(open("output-ranks/run2/probes.csv")))
+fields = [f for f in a[0] if f != "time"]
+scale = {f: max(abs(float(r[f])) for r in a) for f in fields}
+for t0, t1 in [(0, 1e-4), (1e-4, 0.0201), (0.0201, 0.0501), (0.0501, 0.11)]:
+    worst, where = 0.0, ""
+    for x, y in zip(a, b):
+        if t0 <= float(x["time"]) < t1:
+            for f in fields:
+                if scale[f] > 0:
+                    d = abs(float(x[f]) - float(y[f])) / scale[f]
+                    if d > worst:
+                        worst, where = d, f
+    print("t in [%g, %g): largest relative deviation %.2e (%s)" % (t0, t1, worst, where))
+PY
