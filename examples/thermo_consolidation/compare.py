@@ -7,7 +7,7 @@ along the column over the load scale (q_s; for case 2 the peak pressure of the a
 solution), the largest temperature error over T_s, and the displacement of the top row of points against Eq. 60 at their depth.
 Exits with status 1 if any figure is beyond the accuracy the example promises: for MPM 2% (p),
 0.5% (T) and 2% (u at t = 1 s); with --dem, for the MPM-DEM runs caseN_dem.prm, 5% (p), 0.5% (T)
-and 5% (u) at every snapshot from t = 0.032 s on (issue 5).
+and 5% (u, of its largest value) at every snapshot from t = 0.032 s on (issue 5).
 """
 import glob
 import os
@@ -69,7 +69,16 @@ if __name__ == "__main__":
     print("case %d, load scale %.6g Pa" % (case, load_scale(case)))
     print("%8s %12s %12s %14s %14s %10s" % ("t", "p err/scale", "T err/T_s", "u top Frost",
                                            "u top Eq. 60", "u err"))
-    for t, e_p, e_T, u_f, u_a, e_u in errors(case, directory):
+    rows = errors(case, directory)
+    if dem:
+        # The surface displacement of case 3 changes sign: measure its error against the largest
+        # displacement of the snapshots from 0.032 s on.
+        u_scale = max(abs(r[4]) for r in rows if r[0] >= 0.032 - 1e-12)
+        rows = [(t, e_p, e_T, u_f, u_a, abs(u_f - u_a) / u_scale)
+                for t, e_p, e_T, u_f, u_a, _ in rows]
+        print("(--dem: u err is relative to the largest |u| of Eq. 60 from 0.032 s on, %.4e m)"
+              % u_scale)
+    for t, e_p, e_T, u_f, u_a, e_u in rows:
         print("%8.4g %12.4e %12.4e %14.6e %14.6e %10.4e" % (t, e_p, e_T, u_f, u_a, e_u))
         if t >= 0.032 - 1e-12:
             ok &= e_p <= p_bound and e_T <= 0.005

@@ -119,6 +119,13 @@ namespace frost
                           Double(0),
                           "Grain radii are uniform in [minimum, maximum] (m).");
         prm.declare_entry("Seed", "1", Integer(0), "Seed of the random packing.");
+        prm.declare_entry("Number of packings",
+                          "1",
+                          Integer(1),
+                          "Packings an MPM scene prepares when no packing file is given, with the "
+                          "seeds Seed, Seed + 1, ...; the material point with id k starts from "
+                          "packing k mod n, so that the scene averages over the spread of the "
+                          "packings' moduli (doc/dem.md).");
         prm.declare_entry("Target pressure",
                           "1e5",
                           Double(0),
@@ -151,6 +158,16 @@ namespace frost
                           "0",
                           Integer(0),
                           "Further DEM steps at a fixed cell after each increment.");
+        prm.declare_entry(
+            "Thermal strain",
+            "in-plane",
+            Selection("in-plane|plane strain"),
+            "The thermal strain taken out of an increment before the RVE sees it (Eq. 51): "
+            "in-plane, beta_s dT I in the RVE's plane as printed; or plane strain, scaled by "
+            "(3 lambda + 2 G) / (2 lambda + 2 G) with 'Material/Lame lambda' and 'Shear "
+            "modulus' (the moduli the RVE is calibrated to), so that a 2D RVE carries the thermal "
+            "stress (3 lambda + 2 G) beta_s dT of a plane-strain soil whose out-of-plane "
+            "expansion is held (doc/coupling.md).");
         prm.leave_subsection();
       }
       {
@@ -226,6 +243,7 @@ namespace frost
         packing.r_min                  = prm.get_double("Minimum radius");
         packing.r_max                  = prm.get_double("Maximum radius");
         packing.seed                   = prm.get_integer("Seed");
+        n_packings                     = prm.get_integer("Number of packings");
         packing.target_pressure        = prm.get_double("Target pressure");
         equilibrium_tolerance          = prm.get_double("Equilibrium tolerance");
         packing.compaction_friction    = prm.get_double("Compaction friction");
@@ -236,6 +254,7 @@ namespace frost
         prm.enter_subsection("Increment");
         increment.steps            = prm.get_integer("DEM steps per increment");
         increment.relaxation_steps = prm.get_integer("Relaxation steps");
+        plane_strain_thermal       = prm.get("Thermal strain") == "plane strain";
         prm.leave_subsection();
       }
       {

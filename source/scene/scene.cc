@@ -162,11 +162,15 @@ namespace frost
             packings.push_back(physics::load_packing(rve_parameters, file));
         else
         {
-          pcout << "Preparing the RVE packing (" << rve_parameters.packing.n_grains << " grains)"
-                << std::endl;
-          packings.push_back(
-              dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact));
-          dem::compact_isotropically(packings.back(), rve_parameters.packing, nullptr);
+          for (unsigned int k = 0; k < rve_parameters.n_packings; ++k)
+          {
+            dem::PackingParameters parameters = rve_parameters.packing;
+            parameters.seed += k;
+            pcout << "Preparing the RVE packing (" << parameters.n_grains << " grains, seed "
+                  << parameters.seed << ")" << std::endl;
+            packings.push_back(dem::generate_random_packing(parameters, rve_parameters.contact));
+            dem::compact_isotropically(packings.back(), parameters, nullptr);
+          }
         }
         for (auto &packing : packings)
         {
@@ -217,11 +221,25 @@ namespace frost
           dem::deserialize_state(bytes.substr(pos, size), "a packing sent by rank 0"));
       pos += size;
     }
+    // Eq. 51 removes beta_s dT in the RVE's plane; a 2D RVE then carries 2 (lambda + G) beta_s dT
+    // of thermal stress where a plane-strain soil carries (3 lambda + 2 G) beta_s dT.
+    double thermal_beta = material.phases.beta_s;
+    if (rve_parameters.plane_strain_thermal)
+    {
+      const double l = material.lame_lambda, G = material.shear_modulus;
+      thermal_beta *= (3 * l + 2 * G) / (2 * l + 2 * G);
+      char text[200];
+      std::snprintf(text,
+                    sizeof(text),
+                    "RVE thermal strain: plane-strain equivalent, beta_s times %.6g\n",
+                    (3 * l + 2 * G) / (2 * l + 2 * G));
+      pcout << text;
+    }
     if constexpr (dim == 2)
     {
       auto pool = std::make_unique<coupling::RvePool>(packings,
                                                       rve_parameters.increment,
-                                                      material.phases.beta_s,
+                                                      thermal_beta,
                                                       material.rve_p_wave_modulus,
                                                       comm,
                                                       rve_parameters.health);

@@ -36,6 +36,10 @@ namespace frost
         stop,            ///< write a checkpoint, name the point, time and reason, and stop
         keep_last_stress ///< the point keeps its last stress, the RVE is no longer run
       } failure_action = FailureAction::stop;
+      /// Packings a scene prepares (seeds packing.seed, packing.seed + 1, ...).
+      unsigned int n_packings = 1;
+      /// Whether the thermal strain of Eq. 51 is scaled to the plane-strain thermal stress.
+      bool plane_strain_thermal = false;
       /// Relative stress tolerance of the equilibration an MPM scene applies (0: none).
       double equilibrium_tolerance = 1e-4;
       /// A prepared packing to load instead of preparing one ("" = prepare).
