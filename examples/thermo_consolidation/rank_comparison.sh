@@ -1,5 +1,5 @@
 #!/bin/bash
-# Case 1 with 100-grain RVEs (0.5 s stage, then 0.1 s), on one and on two MPI ranks, the PPE solved
+# case1_dem.prm with one 100-grain packing (0.5 s stage, then 0.1 s), on one and on two MPI ranks, the PPE solved
 # to 1e-12: the largest deviation of the probe values by time window (doc/coupling.md,
 # "Distribution over MPI ranks").
 # usage: rank_comparison.sh [FROST_EXECUTABLE]
@@ -13,7 +13,7 @@ for n in 1 2; do
       -e "s/set Output interval = 0.1/set Output interval = 0\n  set Probe interval = 1e-3/" \
       -e "/Snapshot times/d" \
       -e "s/  set Liquid velocity = bottom/  set Solver tolerance = 1e-12\n  set Liquid velocity = bottom/" \
-      -e "s/    set DEM steps per increment = 1/    set DEM steps per increment = 1\n  end\n  subsection Packing\n    set Number of grains = 100/" \
+      -e "s/    set Number of packings = 3/    set Number of packings = 1\n    set Number of grains = 100/" \
       "$here/case1_dem.prm" > "output-ranks/run$n.prm"
 done
 "$frost" output-ranks/run1.prm > output-ranks/run1.log
