@@ -81,6 +81,21 @@ namespace frost
     }
 
 
+    namespace
+    {
+      /// The current cell becomes the packing's reference H_0, with the porosity phi_0 of Eq. 45.
+      void
+      make_reference(RveState &state)
+      {
+        state.reference_cell = state.cell;
+        double area          = 0;
+        for (std::size_t k = 0; k < state.grains.size(); ++k)
+          area += M_PI * state.grains.r0[k] * state.grains.r0[k];
+        state.initial_porosity = 1.0 - area / std::abs(state.cell.determinant());
+      }
+    } // namespace
+
+
     unsigned long
     compact_isotropically(RveState &state, const PackingParameters &packing, std::ostream *log)
     {
@@ -126,13 +141,9 @@ namespace frost
       if (steps >= packing.max_steps)
         throw std::runtime_error("packing: compaction did not settle within the step limit");
 
-      state = rve.state();
       // Velocities of the settled packing are left as they are: the prepared state continues.
-      state.reference_cell = state.cell;
-      double area          = 0;
-      for (std::size_t k = 0; k < state.grains.size(); ++k)
-        area += M_PI * state.grains.r0[k] * state.grains.r0[k];
-      state.initial_porosity = 1.0 - area / std::abs(state.cell.determinant());
+      state = rve.state();
+      make_reference(state);
       return steps;
     }
 
@@ -174,12 +185,9 @@ namespace frost
       if (steps >= max_steps)
         throw std::runtime_error("packing: the stress did not settle at the target within the "
                                  "step limit");
-      state                = rve.state();
-      state.reference_cell = state.cell;
-      double area          = 0;
-      for (std::size_t k = 0; k < state.grains.size(); ++k)
-        area += M_PI * state.grains.r0[k] * state.grains.r0[k];
-      state.initial_porosity = 1.0 - area / std::abs(state.cell.determinant());
+      // Velocities of the settled packing are left as they are: the prepared state continues.
+      state = rve.state();
+      make_reference(state);
       return steps;
     }
   } // namespace dem

@@ -14,17 +14,6 @@ namespace frost
       constexpr char          magic[8]   = {'F', 'R', 'O', 'S', 'T', 'R', 'V', 'E'};
       constexpr std::uint32_t endian_tag = 0x01020304u;
 
-      std::uint64_t
-      fnv1a(const char *data, const std::size_t n)
-      {
-        std::uint64_t h = 1469598103934665603ull;
-        for (std::size_t k = 0; k < n; ++k)
-        {
-          h ^= static_cast<unsigned char>(data[k]);
-          h *= 1099511628211ull;
-        }
-        return h;
-      }
 
       /// Appends values to a byte string.
       class Writer
@@ -160,6 +149,19 @@ namespace frost
         ar(state.forces_current);
       }
     } // namespace
+
+
+    std::uint64_t
+    fnv1a(const char *data, const std::size_t n)
+    {
+      std::uint64_t h = 1469598103934665603ull;
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        h ^= static_cast<unsigned char>(data[k]);
+        h *= 1099511628211ull;
+      }
+      return h;
+    }
 
 
     std::string

@@ -1,4 +1,5 @@
 #include <frost/base/input_error.h>
+#include <frost/dem/state_file.h>
 #include <frost/io/checkpoint.h>
 
 #include <deal.II/base/mpi.h>
@@ -54,17 +55,7 @@ namespace frost
 
       constexpr char magic[8] = {'F', 'R', 'O', 'S', 'T', 'C', 'K', 'P'};
 
-      std::uint64_t
-      fnv1a(const char *data, const std::size_t n)
-      {
-        std::uint64_t h = 1469598103934665603ull;
-        for (std::size_t k = 0; k < n; ++k)
-        {
-          h ^= static_cast<unsigned char>(data[k]);
-          h *= 1099511628211ull;
-        }
-        return h;
-      }
+      using dem::fnv1a;
 
       /// magic | version | n_ranks | rank | step | payload length | payload | checksum
       std::string

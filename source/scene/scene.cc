@@ -506,6 +506,18 @@ namespace frost
     for (const double t : output_parameters.snapshot_times)
       if (t >= control.start_time)
         snapshots.push_back(t);
+    // The points, and the RVEs of the probed points (force chains and fabric, plot_packing.py).
+    auto write_snapshot = [&](const double t)
+    {
+      write_particle_snapshot(points, output_parameters.directory, t, comm);
+      if (pool && t >= 0 && !probes.empty())
+        for (std::size_t k = 0; k < probes.probe_names().size(); ++k)
+        {
+          std::ostringstream prefix;
+          prefix << output_parameters.directory << "/rve_" << probes.probe_names()[k] << "_t=" << t;
+          pool->write_snapshot(probes.attached_ids()[k], prefix.str());
+        }
+    };
     auto snapshot_due = [&](const double t)
     { return next_snapshot < snapshots.size() && t == snapshots[next_snapshot]; };
 
@@ -664,16 +676,7 @@ namespace frost
       }
       if (snapshot_due(time))
       {
-        write_particle_snapshot(points, output_parameters.directory, time, comm);
-        // The RVEs of the probed points, for force chains and fabric (plot_packing.py).
-        if (pool && time >= 0 && !probes.empty())
-          for (std::size_t k = 0; k < probes.probe_names().size(); ++k)
-          {
-            std::ostringstream prefix;
-            prefix << output_parameters.directory << "/rve_" << probes.probe_names()[k]
-                   << "_t=" << time;
-            pool->write_snapshot(probes.attached_ids()[k], prefix.str());
-          }
+        write_snapshot(time);
         ++next_snapshot;
       }
     }
@@ -793,16 +796,7 @@ namespace frost
       if (snapshot_due(time))
       {
         dealii::TimerOutput::Scope t(timer, "output");
-        write_particle_snapshot(points, output_parameters.directory, time, comm);
-        // The RVEs of the probed points, for force chains and fabric (plot_packing.py).
-        if (pool && time >= 0 && !probes.empty())
-          for (std::size_t k = 0; k < probes.probe_names().size(); ++k)
-          {
-            std::ostringstream prefix;
-            prefix << output_parameters.directory << "/rve_" << probes.probe_names()[k]
-                   << "_t=" << time;
-            pool->write_snapshot(probes.attached_ids()[k], prefix.str());
-          }
+        write_snapshot(time);
         ++next_snapshot;
       }
       const bool last = !(time < end - 1e-6 * control.time_step);

@@ -20,6 +20,10 @@ namespace frost
     /// Version of the binary RVE state format written by save_state().
     constexpr std::uint32_t state_file_version = 2;
 
+    /// 64-bit FNV-1a hash of @p n bytes: the checksum of Frost's binary files.
+    std::uint64_t
+    fnv1a(const char *data, std::size_t n);
+
     /// The complete state in Frost's versioned binary format (with a checksum).
     std::string
     serialize_state(const RveState &state);
