@@ -30,8 +30,9 @@ namespace frost
                                                         parameters.upper,
                                                         /*colorize=*/true);
       triangulation.refine_global(parameters.global_refinements);
-      lower = parameters.lower;
-      upper = parameters.upper;
+      lower            = parameters.lower;
+      upper            = parameters.upper;
+      rank_independent = parameters.rank_independent;
       setup_dofs();
     }
 

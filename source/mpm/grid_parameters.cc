@@ -31,6 +31,17 @@ namespace frost
                         "0",
                         dealii::Patterns::Integer(0, 12),
                         "Number of uniform refinements of the initial grid.");
+      prm.declare_entry(
+          "Rank-independent results",
+          "true",
+          dealii::Patterns::Bool(),
+          "Sum the points' contributions to the nodes exactly (each rounded to a multiple of a "
+          "power of two, at most 1.1e-13 of the largest contribution; up to 512 points may reach a "
+          "node) and solve the pressure Poisson "
+          "equation on rank 0 in a numbering of the nodes by position, so that a run gives "
+          "bitwise the same results on any number of ranks. If false, the equation is solved "
+          "distributed (for grids too large for one rank's solver) and results differ between "
+          "rank counts by round-off and the solver tolerance (doc/design_decisions.md).");
       prm.leave_subsection();
     }
 
@@ -47,6 +58,7 @@ namespace frost
       const auto n =
           dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(prm.get("Cells")));
       global_refinements = prm.get_integer("Global refinements");
+      rank_independent   = prm.get_bool("Rank-independent results");
       prm.leave_subsection();
       for (unsigned int d = 0; d < dim; ++d)
       {

@@ -1,8 +1,11 @@
+#include <frost/mpm/exact_sum.h>
 #include <frost/mpm/shape_functions.h>
 
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/la_parallel_vector.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace frost
@@ -180,6 +183,27 @@ namespace frost
           offset.push_back(node_position[relevant.index_within_set(scratch_node[k])] - x_p);
         }
         offsets[++p] = node.size();
+      }
+
+      // Exact sums need fewer than 2^headroom_bits terms at a node (ExactSums).
+      if (grid.rank_independent)
+      {
+        dealii::LinearAlgebra::distributed::Vector<double> count(grid.locally_owned_dofs,
+                                                                 grid.locally_relevant_dofs,
+                                                                 grid.comm);
+        for (const auto i : node)
+          count(i) += 1;
+        count.compress(dealii::VectorOperation::add);
+        const double most = count.linfty_norm();
+        // Half the bound: boundary-face terms come on top of the points'.
+        const double limit = std::ldexp(1.0, ExactSums::headroom_bits - 1);
+        AssertThrow(
+            most <= limit,
+            dealii::ExcMessage("The points of " + std::to_string(static_cast<unsigned long>(most)) +
+                               " material points reach one grid node, more than the " +
+                               std::to_string(static_cast<unsigned long>(limit)) +
+                               " for which rank-independent sums are exact. Use fewer points per "
+                               "cell or set 'Grid/Rank-independent results = false'."));
       }
     }
 

@@ -41,6 +41,10 @@ namespace frost
       dealii::IndexSet                                  locally_relevant_dofs;
       /// Corners of the box the grid covers (boundary ids 0 .. 2 dim - 1 are its faces).
       dealii::Point<dim> lower, upper;
+      /// Particle-to-grid sums exact (ExactSums) and the pressure Poisson equation solved on
+      /// rank 0 in a numbering by node position, so that results do not depend on the number of
+      /// ranks ('Simulation control/Rank-independent results').
+      bool rank_independent = true;
     };
   } // namespace mpm
 } // namespace frost

@@ -24,6 +24,7 @@ namespace frost
       dealii::Point<dim>            upper;
       std::array<unsigned int, dim> cells{};
       unsigned int                  global_refinements = 0;
+      bool                          rank_independent   = true;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

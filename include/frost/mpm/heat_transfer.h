@@ -3,6 +3,7 @@
 #include <frost/base/expression.h>
 #include <frost/mpm/background_grid.h>
 #include <frost/mpm/boundary_conditions.h>
+#include <frost/mpm/exact_sum.h>
 #include <frost/mpm/material_points.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/shape_functions.h>
@@ -120,6 +121,8 @@ namespace frost
       std::vector<std::vector<std::pair<dealii::types::global_dof_index, dealii::Point<dim>>>>
                                                 fixed_nodes;
       std::unique_ptr<ParticleGridWeights<dim>> own_weights;
+      /// Exact sums (ExactSums) of the capacity and temperature transfer and of the heat flow.
+      ExactSums   capacity_sums, flow_sums;
       NodalVector capacity, temperature, conduction_temperature, heat_flow, new_temperature,
           fixed_marker;
     };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <frost/mpm/exact_sum.h>
 #include <frost/mpm/hydraulic_parameters.h>
 #include <frost/mpm/mechanics_parameters.h>
 #include <frost/mpm/particle_to_grid.h>
@@ -149,6 +150,12 @@ namespace frost
       std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model;
       PressurePoisson<dim>                                pressure;
       double                                              h_min;
+
+      /// Fields of the first transfer: m_s, m_l, p, n_l, drag, then P_s, P_l and f_1 by
+      /// component.
+      static constexpr unsigned int transfer_fields = 5 + 3 * dim;
+      /// Exact sums (ExactSums) of the first transfer, of f_2 and of the corrector's K dp.
+      ExactSums transfer_sums, liquid_sums, corrector_sums;
 
       NodalVector                  m_s, m_l, drag, nodal_p, nodal_nl, dp;
       std::array<NodalVector, dim> p_s, p_l, f_1, f_2, v_s_old, v_l_old, v_s, v_l, g_s, g_l;

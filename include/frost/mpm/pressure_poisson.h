@@ -1,5 +1,6 @@
 #pragma once
 
+#include <frost/mpm/exact_sum.h>
 #include <frost/mpm/hydraulic_parameters.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/shape_functions.h>
@@ -44,6 +45,11 @@ namespace frost
      * matrix stays symmetric positive definite and CG with Trilinos ML (AMG) applies. The matrix
      * lives on a pattern fixed for the mesh (ParticleGridWeights::add_couplings), and the AMG
      * hierarchy is kept while the set of constrained nodes does not change.
+     *
+     * With BackgroundGrid::rank_independent the point terms are summed exactly (ExactSums), the
+     * assembled rows are gathered on rank 0, which eliminates the constraints and solves in a
+     * numbering of the nodes by position, and broadcasts the increments: the same system and the
+     * same arithmetic on any number of ranks. Otherwise the system is solved distributed.
      */
     template <int dim>
     class PressurePoisson
@@ -80,6 +86,20 @@ namespace frost
       unsigned int n_amg_setups     = 0;
 
     private:
+      /// Rank 0's numbering of the nodes by position and the pattern of the gathered system.
+      void
+      reinit_gathered();
+
+      /// Gathers the assembled system on rank 0, solves it there and broadcasts the increments
+      /// into #solution. @p fixed_value is NaN on free owned nodes.
+      void
+      solve_gathered(const std::vector<double> &fixed_value, std::uint64_t signature);
+
+      /// CG with the AMG of @p system (rebuilt if needed) on @p A x = b; returns the iterations.
+      template <class Matrix, class Vector>
+      unsigned int
+      solve_with_amg(const Matrix &A, Vector &x, const Vector &b, std::uint64_t signature);
+
       const BackgroundGrid<dim>                                 &grid;
       const HydraulicParameters<dim>                            &parameters;
       dealii::TrilinosWrappers::SparseMatrix                     matrix;
@@ -87,6 +107,20 @@ namespace frost
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
       std::uint64_t                                              constraint_signature = 0;
       bool                                                       pattern_ready        = false;
+      ExactSums                                                  sums;
+
+      // The gathered system on rank 0: node k of the position numbering is global node
+      // by_position[k]; entry e of the rows rank r sends lands at CSR position
+      // gathered_position[offset[r] + e].
+      std::vector<dealii::types::global_dof_index> by_position;
+      std::vector<unsigned int>                    position_of; ///< global node -> position
+      std::vector<unsigned int>                    row_start, diagonal, gathered_position;
+      std::vector<unsigned int>                    gathered_row, gathered_length;
+      std::vector<dealii::types::global_dof_index> column;
+      std::vector<int>                             counts, offsets;
+      std::vector<double>                          value, send, received, broadcast;
+      dealii::TrilinosWrappers::SparseMatrix       serial_matrix;
+      dealii::TrilinosWrappers::MPI::Vector        serial_rhs, serial_solution;
     };
   } // namespace mpm
 } // namespace frost
