@@ -7,7 +7,8 @@ along the column over the load scale (q_s; for case 2 the peak pressure of the a
 solution), the largest temperature error over T_s, and the displacement of the top row of points against Eq. 60 at their depth.
 Exits with status 1 if any figure is beyond the accuracy the example promises: for MPM 2% (p),
 0.5% (T) and 2% (u at t = 1 s); with --dem, for the MPM-DEM runs caseN_dem.prm, 5% (p), 0.5% (T)
-and 5% (u, of its largest value) at every snapshot from t = 0.032 s on (issue 5).
+and 5% (u, of its largest value) at every snapshot from t = 0.032 s on, and 5% (p) along the
+histories of the probes z04 and z10 (probes.csv) from 0.032 s on (issue 5).
 """
 import glob
 import os
@@ -61,6 +62,29 @@ def errors(case, directory):
     return rows
 
 
+def probe_errors(case, directory, probes=(("z04", 0.01, 0.6), ("z10", 0.01, 0.0))):
+    """Largest pore-pressure error over the load scale of each probe's history (probes.csv) from
+    0.032 s on, and its time. A probe is the point nearest to its position at t = 0; its depth is
+    that point's reference position y - u_y, taken from the first snapshot."""
+    first = load(min(glob.glob(os.path.join(directory, "particles_t=*.csv")),
+                     key=lambda p: float(p.split("=")[1][:-4])))
+    y0 = first["y"] - first["uy"]
+    history = np.genfromtxt(os.path.join(directory, "probes.csv"), delimiter=",", names=True)
+    scale = load_scale(case)
+    result = {}
+    for name, x, y in probes:
+        k = np.argmin((first["x"] - x) ** 2 + (y0 - y) ** 2)
+        depth = analytical.H - y0[k]
+        worst, when = 0.0, 0.0
+        for t, p in zip(history["time"], history[name + "p"]):
+            if t >= 0.032 - 1e-12:
+                e = abs(p - analytical.solution(case, t, np.array([depth]))[1][0]) / scale
+                if e > worst:
+                    worst, when = e, t
+        result[name] = (worst, when, depth)
+    return result
+
+
 if __name__ == "__main__":
     case, directory = int(sys.argv[1]), sys.argv[2]
     dem = "--dem" in sys.argv[3:]
@@ -84,5 +108,11 @@ if __name__ == "__main__":
             ok &= e_p <= p_bound and e_T <= 0.005
         if abs(t - 1) < 1e-12 or (dem and t >= 0.032 - 1e-12):
             ok &= e_u <= u_bound
+    if dem:
+        # Issue 5 states the bound at the two probes: check their histories as well.
+        for name, (e, t, depth) in probe_errors(case, directory).items():
+            print("probe %s (depth %.4f m): largest p err/scale %.4e at t = %.4g s"
+                  % (name, depth, e, t))
+            ok &= e <= p_bound
     print("within the promised accuracy" if ok else "NOT within the promised accuracy")
     sys.exit(0 if ok else 1)

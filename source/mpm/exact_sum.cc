@@ -11,28 +11,31 @@ namespace frost
     {
       if (!enabled)
         return true;
-      std::vector<double> global(largest.size());
-      const int           ierr = MPI_Allreduce(largest.data(),
+      std::vector<double> local(fields.size()), global(fields.size());
+      for (unsigned int k = 0; k < fields.size(); ++k)
+        local[k] = fields[k].largest;
+      const int ierr = MPI_Allreduce(local.data(),
                                      global.data(),
-                                     static_cast<int>(largest.size()),
+                                     static_cast<int>(local.size()),
                                      MPI_DOUBLE,
                                      MPI_MAX,
                                      comm);
       AssertThrowMPI(ierr);
       bool right = true;
-      for (unsigned int k = 0; k < largest.size(); ++k)
+      for (unsigned int k = 0; k < fields.size(); ++k)
       {
-        largest[k] = 0;
+        Field &f  = fields[k];
+        f.largest = 0;
         // A field of zeros is exact with any quantum; a NaN or infinite term leaves it as it is
         // (the result is not finite anyway and the run's checks report it).
         if (!(global[k] > 0) || !std::isfinite(global[k]))
           continue;
         const double q = std::ldexp(1.0, std::ilogb(global[k]) + headroom_bits - 52);
-        if (q != quantum[k])
+        if (q != f.quantum)
         {
-          right      = false;
-          quantum[k] = q;
-          inverse[k] = 1.0 / q;
+          right     = false;
+          f.quantum = q;
+          f.inverse = 1.0 / q;
         }
       }
       return right;

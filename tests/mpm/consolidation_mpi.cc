@@ -1,6 +1,7 @@
 // The consolidating, heated column (case 3, shortened) on all ranks and, on rank 0 alone, on one
-// rank: the probe values agree to 1e-8 of each field's magnitude, so results do not depend on
-// the partition (the PPE is solved to a relative residual of 1e-12 here).
+// rank, with the distributed PPE solve and rank-dependent sums ('Grid/Rank-independent results =
+// false'; coupling/rank_independence tests the default): the probe values agree to 1e-8 of each
+// field's magnitude (the PPE is solved to a relative residual of 1e-12 here).
 #include <frost/scene/scene.h>
 
 #include <deal.II/base/mpi.h>
@@ -25,7 +26,9 @@ namespace
                                              1e-4,
                                              "",
                                              "subsection Hydraulics\n  set Solver tolerance = "
-                                             "1e-12\nend\n");
+                                             "1e-12\nend\n"
+                                             "subsection Grid\n  set Rank-independent results = "
+                                             "false\nend\n");
     text.erase(0, text.find('\n') + 1); // 'set Scene' belongs to the executable
     dealii::ParameterHandler prm;
     frost::Scene<2>::declare_parameters(prm);

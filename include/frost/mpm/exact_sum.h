@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <mpi.h>
 #include <vector>
@@ -40,9 +41,7 @@ namespace frost
 
       ExactSums(const unsigned int n_fields, const bool enabled)
           : enabled(enabled)
-          , largest(n_fields, 0.0)
-          , quantum(n_fields, 0.0)
-          , inverse(n_fields, 0.0)
+          , fields(n_fields)
       {
       }
 
@@ -58,14 +57,13 @@ namespace frost
       {
         if (!enabled)
           return x;
-        const double a = std::abs(x);
-        if (a > largest[k])
-          largest[k] = a;
+        Field &f  = fields[k];
+        f.largest = std::max(f.largest, std::abs(x));
         // Round to nearest integer multiple: exact for |x / q| < 2^51, and the sum with the
         // constant 1.5 * 2^52 is not reassociated without -ffast-math.
         constexpr double shift = 6755399441055744.0;
-        const double     s     = x * inverse[k];
-        return ((s + shift) - shift) * quantum[k];
+        const double     s     = x * f.inverse;
+        return ((s + shift) - shift) * f.quantum;
       }
 
       /**
@@ -86,8 +84,12 @@ namespace frost
       }
 
     private:
-      bool                enabled;
-      std::vector<double> largest, quantum, inverse;
+      struct Field
+      {
+        double largest = 0, quantum = 0, inverse = 0;
+      };
+      bool               enabled;
+      std::vector<Field> fields;
     };
 
 
