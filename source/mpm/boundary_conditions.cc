@@ -64,7 +64,10 @@ namespace frost
         for (unsigned int f = 0; f < 2 * dim; ++f)
           s += std::string(f ? ", " : "") + face_names[f] + " (" + std::to_string(f) + ")";
         if (allow_segment)
-          s += dim == 2 ? ", segment(x0, y0, x1, y1)" : ", segment(x0, y0, z0, x1, y1, z1)";
+          s += std::string(dim == 2 ? ", segment(x0, y0, x1, y1)"
+                                    : ", segment(x0, y0, z0, x1, y1, z1)") +
+               ", where(EXPRESSION) (the nodes where a muparser expression of " +
+               (dim == 2 ? "x, y" : "x, y, z") + " is positive)";
         return s;
       }
     } // namespace
@@ -85,6 +88,12 @@ namespace frost
           region.boundary_id = f;
           return region;
         }
+      if (allow_segment && name.rfind("where(", 0) == 0 && name.back() == ')')
+      {
+        region.selector =
+            std::make_shared<const Expression<dim>>(name.substr(6, name.size() - 7), entry);
+        return region;
+      }
       if (allow_segment && name.rfind("segment(", 0) == 0 && name.back() == ')')
       {
         const auto coordinates = split_top_level(name.substr(8, name.size() - 9));
@@ -121,6 +130,8 @@ namespace frost
                                   const double               h_min) const
     {
       const double tolerance = 1e-9 * (grid.upper - grid.lower).norm();
+      if (selector)
+        return selector->value(x, 0.0) > 0.0;
       if (!is_segment)
       {
         const unsigned int d = boundary_id / 2;

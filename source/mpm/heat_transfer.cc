@@ -77,7 +77,7 @@ namespace frost
       const auto flux = parse_scalar_conditions<2>(heat_flux, "Heat transfer/Heat flux", false);
       for (const auto &f : fixed)
         for (const auto &q : flux)
-          if (!f.region.is_segment && f.region.boundary_id == q.region.boundary_id)
+          if (f.region.on_face() && f.region.boundary_id == q.region.boundary_id)
             throw InputError("Subsection 'Heat transfer': boundary '" + f.region.text +
                              "' has both a fixed temperature and a heat flux; give one of them.");
     }

@@ -24,7 +24,9 @@ namespace frost
                         "Prescribed pore pressure (Pa, Eq. 9), i.e. drained boundaries: 'REGION: "
                         "EXPR; ...', e.g. 'top: 0'. Elsewhere the boundary is impermeable to the "
                         "pressure increment (zero normal gradient) and impermeable: the liquid's "
-                        "normal velocity is the solid's.");
+                        "normal velocity is the solid's. A free surface inside the grid (room "
+                        "for heave) is drained through the nodes at and above it, e.g. "
+                        "'where(y > 9 - 1e-9): 0', which its points reach as it rises.");
       prm.declare_entry("Liquid velocity",
                         "",
                         dealii::Patterns::Anything(),

@@ -110,7 +110,7 @@ namespace frost
       {
         bool open = false;
         for (const auto &c : hydraulics.pore_pressure)
-          open |= !c.region.is_segment && c.region.boundary_id == f;
+          open |= c.region.on_face() && c.region.boundary_id == f;
         for (const auto &c : hydraulics.liquid_traction)
           open |= c.region.boundary_id == f;
         BoundaryRegion<dim> face;

@@ -21,7 +21,10 @@ namespace frost
                         "1",
                         dealii::Patterns::Anything(),
                         "Where material points are generated: a muparser expression of x, y (and "
-                        "z) that is positive inside the material, e.g. 'y < 0.5'.");
+                        "z) that is positive inside the material, e.g. 'y < 9' in a grid up to "
+                        "y = 10 leaves room for heave; 'Mechanics/Traction' on 'top' then acts "
+                        "on the surface y = 9, and 'Hydraulics/Pore pressure' can drain it with "
+                        "a segment.");
       prm.declare_entry("Initial temperature",
                         "0",
                         dealii::Patterns::Anything(),

@@ -77,15 +77,27 @@ namespace frost
           props[Layout::liquid_mass] = n.n_l * material.phases.rho_l * sub_volume;
           for (unsigned int d = 0; d < dim; ++d)
             props[Layout::domain_half_length + d] = 0.5 * cell->extent_in_direction(d) / k;
-          // The points whose domain lies on a face of the grid form the material's surface there.
+          // A point's domain face lies on the material's surface facing grid face f when no
+          // material lies between it and that face of the grid: on the grid's face itself, or on
+          // the free surface of a region with room beyond it (heave). Tractions on f act there.
           unsigned int faces = 0;
           for (unsigned int d = 0; d < dim; ++d)
           {
-            const double l = 0.5 * cell->extent_in_direction(d) / k, tol = 1e-9 * l;
-            if (std::abs(x[d] - l - grid.lower[d]) <= tol)
-              faces |= 1u << (2 * d);
-            if (std::abs(x[d] + l - grid.upper[d]) <= tol)
-              faces |= 1u << (2 * d + 1);
+            const double spacing = cell->extent_in_direction(d) / k;
+            for (const int side : {0, 1})
+            {
+              bool               material_beyond = false;
+              dealii::Point<dim> y               = x;
+              const double       step            = side == 0 ? -spacing : spacing;
+              for (y[d] += step; y[d] > grid.lower[d] && y[d] < grid.upper[d]; y[d] += step)
+                if (region.value(y, 0.0) > 0.0)
+                {
+                  material_beyond = true;
+                  break;
+                }
+              if (!material_beyond)
+                faces |= 1u << (2 * d + side);
+            }
           }
           props[Layout::boundary_faces] = faces;
         }

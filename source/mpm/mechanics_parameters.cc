@@ -33,8 +33,11 @@ namespace frost
                         "",
                         dealii::Patterns::Anything(),
                         "Mixture traction n . sigma (Pa, Eq. 11) on faces: 'REGION: EXPR_x, "
-                        "EXPR_y; ...', e.g. 'top: 0, -100e3'. Faces in no list are traction "
-                        "free.");
+                        "EXPR_y; ...', e.g. 'top: 0, -100e3'. It acts on the material's surface "
+                        "facing that face of the grid: the face itself, or the free surface of "
+                        "a 'Material points/Region' that leaves room beyond it (the surface "
+                        "points' domain faces with no material between them and the grid's "
+                        "face). Faces in no list are traction free.");
       prm.declare_entry("FLIP fraction",
                         "1",
                         dealii::Patterns::Double(0, 1),

@@ -381,9 +381,9 @@ namespace frost
         touched[f]   = dealii::Utilities::MPI::max(touched[f], comm);
         bool drained = false, constrained = false;
         for (const auto &c : hydraulics.pore_pressure)
-          drained |= !c.region.is_segment && c.region.boundary_id == f;
+          drained |= c.region.on_face() && c.region.boundary_id == f;
         for (const auto &c : mechanics.solid_velocity)
-          constrained |= !c.region.is_segment && c.region.boundary_id == f && c.component == f / 2;
+          constrained |= c.region.on_face() && c.region.boundary_id == f && c.component == f / 2;
         const char *names[] = {"left", "right", "bottom", "top", "front", "back"};
         if (touched[f] && !drained && !constrained)
           throw InputError(

@@ -81,6 +81,11 @@ main()
       "unknown boundary region",
       frost + " " +
           write_file("b18.prm", "subsection Hydraulics\n  set Pore pressure = roof: 0\nend\n"));
+  expect_refused(
+      "bad expression in a node set",
+      frost + " " +
+          write_file("b18w.prm",
+                     "subsection Hydraulics\n  set Pore pressure = where(y >* 1): 0\nend\n"));
   expect_refused("traction on a segment",
                  frost + " " +
                      write_file("b19.prm",

@@ -17,16 +17,27 @@ namespace frost
      * Where a boundary condition acts: a face of the grid's box (by name, left right bottom top
      * (front back in 3D), or by boundary id 0 .. 2 dim - 1), or a line segment
      * 'segment(x0, y0, x1, y1)' anywhere in the domain (the paper's pile-like heat source).
-     * A segment selects the nodes within half the smallest cell size of it; it can carry values
-     * (temperature, velocity, pore pressure), not fluxes or tractions, which live on faces.
+     * A segment selects the nodes within half the smallest cell size of it. 'where(EXPRESSION)'
+     * selects the nodes at which a muparser expression of x, y (and z) is positive, e.g.
+     * 'where(y >= 9)': the nodes at and above a free surface, which its points reach as the
+     * ground heaves. Both carry values (temperature, velocity, pore pressure), not fluxes or
+     * tractions, which live on faces.
      */
     template <int dim>
     struct BoundaryRegion
     {
-      bool               is_segment  = false;
-      unsigned int       boundary_id = 0;
-      dealii::Point<dim> a, b;
-      std::string        text;
+      bool                                   is_segment  = false;
+      unsigned int                           boundary_id = 0;
+      dealii::Point<dim>                     a, b;
+      std::shared_ptr<const Expression<dim>> selector; ///< set for 'where(EXPRESSION)'
+      std::string                            text;
+
+      /// Whether the region is a face of the grid (not a segment or a 'where' node set).
+      bool
+      on_face() const
+      {
+        return !is_segment && !selector;
+      }
 
       /// Parses a region; @p entry names the parameter for messages.
       static BoundaryRegion
