@@ -46,6 +46,12 @@ namespace frost
         "keeping its solid fraction expands by eps_v = phi_0 S_c / (1 - phi_0 - "
         "S_c), without bound as S_c approaches 1 - phi_0), or in a fixed cell (the "
         "pressure rises; the loading then holds the frozen lateral stress).");
+    prm.declare_entry("Thaw",
+                      "false",
+                      Bool(),
+                      "After freezing (and loading), thaw: S_c falls back to 0 over 'Freezing "
+                      "increments' under the freezing condition, the grains shrink back (Eq. 45) "
+                      "and the bonds melt (rows 'thawing' of rve_test.csv).");
     prm.declare_entry("Confining pressure",
                       "1e5",
                       Double(0),
@@ -87,6 +93,7 @@ namespace frost
     freezing_increments      = prm.get_integer("Freezing increments");
     confining_pressure       = prm.get_double("Confining pressure");
     constant_volume_freezing = prm.get("Freezing condition") == "constant volume";
+    thaw                     = prm.get_bool("Thaw");
     strain_increment         = prm.get_double("Strain increment");
     final_strain             = prm.get_double("Final strain");
     output_every             = prm.get_integer("Output every");
@@ -415,6 +422,34 @@ namespace frost
       summary << line;
       if (lab.snapshots)
         dem::write_snapshot(rve.state(), rve.contact_law(), dir + "rve_after_loading");
+    }
+
+    // 4. Thawing: S_c back to 0 under the freezing condition; the bonds melt.
+    if (lab.thaw && lab.ice_saturation > 0)
+    {
+      dealii::TimerOutput::Scope t(timer, "thawing");
+      const unsigned int         n  = lab.freezing_increments;
+      const double               S0 = rve.state().ice_saturation;
+      for (unsigned int k = 1; k <= n; ++k)
+      {
+        const double S = S0 * (n - k) / n;
+        r              = rve.apply(dem::Mat2{}, S, control);
+        if (!lab.constant_volume_freezing)
+          hold_pressure(r, S, true, 50);
+        if (k % lab.output_every == 0 || k == n)
+          write_row("thawing", k, r);
+      }
+      std::snprintf(line,
+                    sizeof(line),
+                    "Thawed to S_c = 0: eps_v %.4e, mean stress %.4e Pa, %u bonds intact, %llu "
+                    "formed, %llu melted, %llu broken\n",
+                    dem::volumetric_strain(small_strain(rve)),
+                    r.mean_stress,
+                    r.n_bonds,
+                    (unsigned long long)r.bonds.formed,
+                    (unsigned long long)r.bonds.melted,
+                    (unsigned long long)(r.bonds.broken_tension + r.bonds.broken_shear));
+      pcout << line;
     }
 
     const dem::Fabric f = dem::contact_fabric(rve.state());

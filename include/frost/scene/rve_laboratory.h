@@ -33,6 +33,7 @@ namespace frost
     unsigned int freezing_increments      = 100;
     double       confining_pressure       = 1e5;
     bool         constant_volume_freezing = false;
+    bool         thaw                     = false;
     double       strain_increment         = 1e-5;
     double       final_strain             = 1e-3;
     unsigned int output_every             = 10;
