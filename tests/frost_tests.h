@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -87,5 +88,15 @@ namespace frost_tests
     const int status = pclose(pipe);
     result.status    = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
+  }
+
+  /// The bytes of @p file (empty if it cannot be read), for byte-wise comparisons of outputs.
+  inline std::string
+  read_file(const std::string &file)
+  {
+    std::ifstream      in(file, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
   }
 } // namespace frost_tests

@@ -80,15 +80,6 @@ namespace
     std::cout.rdbuf(previous);
   }
 
-  std::string
-  read(const std::string &file)
-  {
-    std::ifstream      in(file, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-
   /// Runs @p text expecting an InputError whose message contains @p reason.
   void
   refused(const std::string &text,
@@ -191,9 +182,11 @@ main(int argc, char **argv)
 
   if (rank == 0)
   {
-    frost_tests::check(read("restarted/probes.csv") == read("parallel/probes.csv") &&
-                           read("restarted/rves.csv") == read("parallel/rves.csv") &&
-                           !read("parallel/rves.csv").empty(),
+    frost_tests::check(frost_tests::read_file("restarted/probes.csv") ==
+                               frost_tests::read_file("parallel/probes.csv") &&
+                           frost_tests::read_file("restarted/rves.csv") ==
+                               frost_tests::read_file("parallel/rves.csv") &&
+                           !frost_tests::read_file("parallel/rves.csv").empty(),
                        "the restarted run writes bitwise the probes and RVE records of the "
                        "uninterrupted one");
 

@@ -45,15 +45,6 @@ namespace
     std::cout.rdbuf(previous);
   }
 
-  std::string
-  read(const std::string &file)
-  {
-    std::ifstream      in(file, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-
   /// Largest |a - b| / max |a| over the columns of two probe files.
   double
   deviation(const std::string &a_file, const std::string &b_file)
@@ -92,15 +83,17 @@ main(int argc, char **argv)
     MPI_Barrier(MPI_COMM_WORLD);
     if (!root)
       continue;
-    const bool   probes = read("one_" + tag + "/probes.csv") == read("two_" + tag + "/probes.csv");
-    const bool   rves   = read("one_" + tag + "/rves.csv") == read("two_" + tag + "/rves.csv");
-    const double d      = deviation("one_" + tag + "/probes.csv", "two_" + tag + "/probes.csv");
+    const bool probes = frost_tests::read_file("one_" + tag + "/probes.csv") ==
+                        frost_tests::read_file("two_" + tag + "/probes.csv");
+    const bool rves = frost_tests::read_file("one_" + tag + "/rves.csv") ==
+                      frost_tests::read_file("two_" + tag + "/rves.csv");
+    const double d = deviation("one_" + tag + "/probes.csv", "two_" + tag + "/probes.csv");
     if (independent)
     {
       frost_tests::check(probes && rves && d == 0,
                          "rank-independent: probes.csv and rves.csv of 2 ranks and 1 rank are "
                          "byte-identical");
-      frost_tests::check(read("one_" + tag + "/probes.csv").size() > 1000,
+      frost_tests::check(frost_tests::read_file("one_" + tag + "/probes.csv").size() > 1000,
                          "rank-independent: the probe file holds the run");
     }
     else
