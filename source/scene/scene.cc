@@ -395,6 +395,43 @@ namespace frost
               "on every face the material touches; a sealed face that moves freely is not "
               "supported.");
       }
+      // The same holds for a free surface inside the grid (room for heave): it faces grid face f
+      // where a point's domain face carries the surface flag f but does not lie on that face.
+      using Layout = mpm::PropertyLayout<dim>;
+      std::vector<unsigned int> free_surface(2 * dim, 0);
+      for (const auto &particle : points.particle_handler)
+      {
+        const auto         props = particle.get_properties();
+        const unsigned int faces = static_cast<unsigned int>(props[Layout::boundary_faces]);
+        const auto         x     = particle.get_location();
+        for (unsigned int f = 0; f < 2 * dim; ++f)
+          if ((faces >> f) & 1)
+          {
+            const unsigned int d = f / 2;
+            const double       l = props[Layout::domain_half_length + d];
+            const double edge    = f % 2 == 0 ? x[d] - l - grid.lower[d] : grid.upper[d] - x[d] - l;
+            if (edge > 1e-9 * l)
+              free_surface[f] = 1;
+          }
+      }
+      bool node_set_drainage = false;
+      for (const auto &c : hydraulics.pore_pressure)
+        node_set_drainage |= !c.region.on_face();
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+      {
+        free_surface[f]  = dealii::Utilities::MPI::max(free_surface[f], comm);
+        bool constrained = false;
+        for (const auto &c : mechanics.solid_velocity)
+          constrained |= c.region.on_face() && c.region.boundary_id == f && c.component == f / 2;
+        const char *names[] = {"left", "right", "bottom", "top", "front", "back"};
+        if (free_surface[f] && !node_set_drainage && !constrained)
+          throw InputError(
+              std::string("The material has a free surface facing the grid's '") + names[f] +
+              "' face (room beyond 'Material points/Region'), and it is not drained: a sealed "
+              "surface that moves freely is not supported. Drain it through the nodes at and "
+              "beyond it, e.g. 'Hydraulics/Pore pressure = where(y > 9 - 1e-9): 0' for a "
+              "surface at y = 9.");
+      }
     }
     if (!restart)
       prepare_output_directory(output_parameters, comm);

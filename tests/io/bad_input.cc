@@ -86,6 +86,15 @@ main()
       frost + " " +
           write_file("b18w.prm",
                      "subsection Hydraulics\n  set Pore pressure = where(y >* 1): 0\nend\n"));
+  expect_refused("undrained free surface",
+                 frost + " " +
+                     write_file("b18f.prm",
+                                "subsection Material points\n  set Region = y < 0.5\nend\n"
+                                "subsection Mechanics\n  set Enabled = true\n"
+                                "  set Solid velocity = bottom: x = 0, y = 0; left: x = 0; "
+                                "right: x = 0\nend\n"
+                                "subsection Hydraulics\n  set Enabled = true\n"
+                                "  set Pore pressure = top: 0\nend\n"));
   expect_refused("traction on a segment",
                  frost + " " +
                      write_file("b19.prm",
