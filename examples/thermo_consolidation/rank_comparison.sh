@@ -35,3 +35,10 @@ for t0, t1 in [(0, 1e-4), (1e-4, 0.0201), (0.0201, 0.0501), (0.0501, 0.11)]:
                         worst, where = d, f
     print("t in [%g, %g): largest relative deviation %.2e (%s)" % (t0, t1, worst, where))
 PY
+for f in probes.csv rves.csv; do
+  if cmp -s "output-ranks/run1/$f" "output-ranks/run2/$f"; then
+    echo "$f: byte-identical on 1 and 2 ranks"
+  else
+    echo "$f: differs between 1 and 2 ranks"
+  fi
+done
