@@ -49,24 +49,6 @@ namespace frost
     }                                                             // namespace
 
 
-    RvePool::RvePool(const dem::RveState         &packing,
-                     const dem::IncrementControl &control,
-                     const double                 beta_s,
-                     const double                 p_wave_modulus,
-                     MPI_Comm                     comm,
-                     const dem::HealthLimits     &limits,
-                     const unsigned int           rebalance_interval)
-        : RvePool(std::vector<dem::RveState>{packing},
-                  control,
-                  beta_s,
-                  p_wave_modulus,
-                  comm,
-                  limits,
-                  rebalance_interval)
-    {
-    }
-
-
     RvePool::RvePool(const std::vector<dem::RveState> &packings,
                      const dem::IncrementControl      &control,
                      const double                      beta_s,
@@ -195,12 +177,7 @@ namespace frost
           ++it;
           continue;
         }
-        const std::string bytes = dem::serialize_state(it->second.rve->state());
-        put(send[o], it->first);
-        put(send[o], it->second.unsettled);
-        put(send[o], it->second.failed);
-        put(send[o], static_cast<std::uint64_t>(bytes.size()));
-        send[o] += bytes;
+        put_entry(send[o], it->first, it->second);
         it = rves.erase(it);
       }
       const auto received = exchange_bytes(comm, std::move(send));
@@ -208,18 +185,7 @@ namespace frost
       {
         std::size_t pos = 0;
         while (pos < buffer.size())
-        {
-          const auto id = get<unsigned long long>(buffer, pos);
-          Entry      e;
-          e.unsettled     = get<std::uint32_t>(buffer, pos);
-          e.failed        = get<std::uint32_t>(buffer, pos);
-          const auto size = get<std::uint64_t>(buffer, pos);
-          e.rve           = std::make_unique<dem::Rve>(
-              dem::deserialize_state(buffer.substr(pos, size), "an RVE moved between ranks"));
-          pos += size;
-          e.last = e.rve->result();
-          rves.emplace(id, std::move(e));
-        }
+          rves.insert(get_entry(buffer, pos, "an RVE moved between ranks"));
       }
     }
 
@@ -479,14 +445,7 @@ namespace frost
       put(out, calls);
       put(out, static_cast<std::uint64_t>(rves.size()));
       for (const auto &[id, e] : rves)
-      {
-        const std::string bytes = dem::serialize_state(e.rve->state());
-        put(out, id);
-        put(out, e.unsettled);
-        put(out, e.failed);
-        put(out, static_cast<std::uint64_t>(bytes.size()));
-        out += bytes;
-      }
+        put_entry(out, id, e);
       return out;
     }
 
@@ -514,22 +473,40 @@ namespace frost
       const auto count = get<std::uint64_t>(part, pos);
       rves.clear();
       for (std::uint64_t k = 0; k < count; ++k)
-      {
-        need(24);
-        const auto id = get<unsigned long long>(part, pos);
-        Entry      e;
-        e.unsettled     = get<std::uint32_t>(part, pos);
-        e.failed        = get<std::uint32_t>(part, pos);
-        const auto size = get<std::uint64_t>(part, pos);
-        need(size);
-        e.rve = std::make_unique<dem::Rve>(
-            dem::deserialize_state(part.substr(pos, size), "checkpoint"));
-        e.last = e.rve->result();
-        pos += size;
-        rves.emplace(id, std::move(e));
-      }
+        rves.insert(get_entry(part, pos, "checkpoint"));
       if (pos != part.size())
         throw std::runtime_error("the RVE data has trailing bytes");
+    }
+
+
+    void
+    RvePool::put_entry(std::string &out, const unsigned long long id, const Entry &e)
+    {
+      const std::string bytes = dem::serialize_state(e.rve->state());
+      put(out, id);
+      put(out, e.unsettled);
+      put(out, e.failed);
+      put(out, static_cast<std::uint64_t>(bytes.size()));
+      out += bytes;
+    }
+
+
+    std::pair<unsigned long long, RvePool::Entry>
+    RvePool::get_entry(const std::string &bytes, std::size_t &pos, const std::string &source)
+    {
+      if (pos + 24 > bytes.size())
+        throw std::runtime_error("the RVE data is truncated");
+      const auto id = get<unsigned long long>(bytes, pos);
+      Entry      e;
+      e.unsettled     = get<std::uint32_t>(bytes, pos);
+      e.failed        = get<std::uint32_t>(bytes, pos);
+      const auto size = get<std::uint64_t>(bytes, pos);
+      if (pos + size > bytes.size())
+        throw std::runtime_error("the RVE data is truncated");
+      e.rve  = std::make_unique<dem::Rve>(dem::deserialize_state(bytes.substr(pos, size), source));
+      e.last = e.rve->result();
+      pos += size;
+      return {id, std::move(e)};
     }
   } // namespace coupling
 } // namespace frost

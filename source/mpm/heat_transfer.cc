@@ -186,39 +186,38 @@ namespace frost
         v->reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm);
 
       // 1. Heat capacity and temperature to the grid.
-      unsigned int p = 0;
-      capacity_sums.sum(grid.comm,
-                        [&]()
-                        {
-                          capacity    = 0;
-                          temperature = 0;
-                          p           = 0;
-                          for (const auto &particle : points.particle_handler)
-                          {
-                            const auto   props = particle.get_properties();
-                            const double T     = props[Layout::temperature];
-                            const double VC =
-                                props[Layout::volume] *
-                                material.apparent_heat_capacity(T, props[Layout::porosity]);
-                            // APIC: the point's temperature field T_p + grad T_p . (x - x_p),
-                            // sampled at the node. sum_I S_I (x_I - x_p) = 0, so the heat content
-                            // is transferred exactly.
-                            dealii::Tensor<1, dim> grad_T;
-                            if (apic)
-                              for (unsigned int d = 0; d < dim; ++d)
-                                grad_T[d] = props[Layout::temperature_gradient + d];
-                            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                            {
-                              const auto   i   = weights.node[e];
-                              const double T_i = apic ? T + grad_T * weights.offset[e] : T;
-                              capacity(i) += capacity_sums(0, weights.value[e] * VC);
-                              temperature(i) += capacity_sums(1, weights.value[e] * VC * T_i);
-                            }
-                            ++p;
-                          }
-                          capacity.compress(dealii::VectorOperation::add);
-                          temperature.compress(dealii::VectorOperation::add);
-                        });
+      unsigned int p             = 0;
+      const auto   capacity_pass = [&]()
+      {
+        capacity    = 0;
+        temperature = 0;
+        p           = 0;
+        for (const auto &particle : points.particle_handler)
+        {
+          const auto   props = particle.get_properties();
+          const double T     = props[Layout::temperature];
+          const double VC =
+              props[Layout::volume] * material.apparent_heat_capacity(T, props[Layout::porosity]);
+          // APIC: the point's temperature field T_p + grad T_p . (x - x_p),
+          // sampled at the node. sum_I S_I (x_I - x_p) = 0, so the heat content
+          // is transferred exactly.
+          dealii::Tensor<1, dim> grad_T;
+          if (apic)
+            for (unsigned int d = 0; d < dim; ++d)
+              grad_T[d] = props[Layout::temperature_gradient + d];
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto   i   = weights.node[e];
+            const double T_i = apic ? T + grad_T * weights.offset[e] : T;
+            capacity(i) += capacity_sums(0, weights.value[e] * VC);
+            temperature(i) += capacity_sums(1, weights.value[e] * VC * T_i);
+          }
+          ++p;
+        }
+        capacity.compress(dealii::VectorOperation::add);
+        temperature.compress(dealii::VectorOperation::add);
+      };
+      capacity_sums.sum(grid.comm, capacity_pass);
       for (const auto i : grid.locally_owned_dofs)
         temperature[i] = capacity[i] > 0 ? temperature[i] / capacity[i] : 0.0;
       temperature.update_ghost_values();
@@ -231,74 +230,71 @@ namespace frost
 
       // 2. Conduction through the points (Eq. 24), convection by the relative liquid flow when
       //    the hydraulics give it, and the boundary heat flux.
-      flow_sums.sum(
-          grid.comm,
-          [&]()
-          {
-            heat_flow = 0;
-            p         = 0;
-            for (const auto &particle : points.particle_handler)
-            {
-              const auto             props = particle.get_properties();
-              const double           phi   = props[Layout::porosity];
-              const double           V     = props[Layout::volume];
-              const double           kappa = material.conductivity(props[Layout::temperature], phi);
-              dealii::Tensor<1, dim> grad_T;
-              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                grad_T += conduction_temperature(weights.node[e]) * weights.gradient[e];
-              double convection = 0;
-              if (relative_velocity != nullptr)
-                convection = phi * props[Layout::liquid_saturation] * material.phases.rho_l *
-                             material.phases.c_l * ((*relative_velocity)[p] * grad_T);
-              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                heat_flow(weights.node[e]) -= flow_sums(
-                    0,
-                    V * (kappa * (weights.gradient[e] * grad_T) + weights.value[e] * convection));
-              ++p;
-            }
-            if (!flux.empty())
-            {
-              const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
-              std::vector<dealii::types::global_dof_index> dofs(n_dofs);
-              dealii::Vector<double>                       cell_f(n_dofs);
-              const dealii::QGauss<dim - 1>                face_quadrature(2);
-              dealii::FEFaceValues<dim>                    face_values(grid.mapping,
-                                                    grid.fe,
-                                                    face_quadrature,
-                                                    dealii::update_values |
-                                                        dealii::update_quadrature_points |
-                                                        dealii::update_JxW_values);
-              for_each_cell_with_points(
-                  grid,
-                  points,
-                  [&](const auto &cell, auto &)
-                  {
-                    cell_f   = 0;
-                    bool any = false;
-                    for (const auto &[region, q_hat] : flux)
-                      for (const unsigned int f : cell->face_indices())
-                        if (cell->face(f)->at_boundary() &&
-                            cell->face(f)->boundary_id() == region.boundary_id)
-                        {
-                          any = true;
-                          face_values.reinit(cell, f);
-                          for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-                          {
-                            const double value =
-                                q_hat->value(face_values.quadrature_point(q), time + 0.5 * dt);
-                            for (unsigned int i = 0; i < n_dofs; ++i)
-                              cell_f(i) +=
-                                  face_values.shape_value(i, q) * value * face_values.JxW(q);
-                          }
-                        }
-                    if (!any)
-                      return;
-                    cell->get_dof_indices(dofs);
-                    add_exactly(grid.constraints, dofs, cell_f, heat_flow, flow_sums, 0);
-                  });
-            }
-            heat_flow.compress(dealii::VectorOperation::add);
-          });
+      const auto flow_pass = [&]()
+      {
+        heat_flow = 0;
+        p         = 0;
+        for (const auto &particle : points.particle_handler)
+        {
+          const auto             props = particle.get_properties();
+          const double           phi   = props[Layout::porosity];
+          const double           V     = props[Layout::volume];
+          const double           kappa = material.conductivity(props[Layout::temperature], phi);
+          dealii::Tensor<1, dim> grad_T;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            grad_T += conduction_temperature(weights.node[e]) * weights.gradient[e];
+          double convection = 0;
+          if (relative_velocity != nullptr)
+            convection = phi * props[Layout::liquid_saturation] * material.phases.rho_l *
+                         material.phases.c_l * ((*relative_velocity)[p] * grad_T);
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            heat_flow(weights.node[e]) -= flow_sums(
+                0,
+                V * (kappa * (weights.gradient[e] * grad_T) + weights.value[e] * convection));
+          ++p;
+        }
+        if (!flux.empty())
+        {
+          const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
+          std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+          dealii::Vector<double>                       cell_f(n_dofs);
+          const dealii::QGauss<dim - 1>                face_quadrature(2);
+          dealii::FEFaceValues<dim>                    face_values(
+              grid.mapping,
+              grid.fe,
+              face_quadrature,
+              dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
+          for_each_cell_with_points(
+              grid,
+              points,
+              [&](const auto &cell, auto &)
+              {
+                cell_f   = 0;
+                bool any = false;
+                for (const auto &[region, q_hat] : flux)
+                  for (const unsigned int f : cell->face_indices())
+                    if (cell->face(f)->at_boundary() &&
+                        cell->face(f)->boundary_id() == region.boundary_id)
+                    {
+                      any = true;
+                      face_values.reinit(cell, f);
+                      for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                      {
+                        const double value =
+                            q_hat->value(face_values.quadrature_point(q), time + 0.5 * dt);
+                        for (unsigned int i = 0; i < n_dofs; ++i)
+                          cell_f(i) += face_values.shape_value(i, q) * value * face_values.JxW(q);
+                      }
+                    }
+                if (!any)
+                  return;
+                cell->get_dof_indices(dofs);
+                add_exactly(grid.constraints, dofs, cell_f, heat_flow, flow_sums, 0);
+              });
+        }
+        heat_flow.compress(dealii::VectorOperation::add);
+      };
+      flow_sums.sum(grid.comm, flow_pass);
 
       // 3. Explicit update; fixed temperatures on their boundary nodes.
       for (const auto i : grid.locally_owned_dofs)

@@ -297,73 +297,72 @@ namespace frost
         for (auto *a : {&p_s, &p_l, &f_1, &f_2, &v_s_old, &v_l_old, &v_s, &v_l, &g_s, &g_l})
           for (auto &v : *a)
             reinit(v);
-        auto &sum = transfer_sums;
-        transfer_sums.sum(
-            grid.comm,
-            [&]()
+        auto      &sum           = transfer_sums;
+        const auto transfer_pass = [&]()
+        {
+          for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
+            *v = 0;
+          for (auto *a : {&p_s, &p_l, &f_1})
+            for (auto &v : *a)
+              v = 0;
+          unsigned int p = 0;
+          for (const auto &particle : points.particle_handler)
+          {
+            const auto   props = particle.get_properties();
+            const double V     = props[Layout::volume];
+            const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                        props[Layout::liquid_saturation]);
+            const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
+            const double pressure_p = props[Layout::pore_pressure];
+            dealii::Tensor<1, dim> grad_p;
+            for (unsigned int d = 0; d < dim; ++d)
+              grad_p[d] = props[Layout::pressure_gradient + d];
+            dealii::SymmetricTensor<2, dim> sigma;
+            for (unsigned int c = 0; c < Layout::n_sym; ++c)
+              sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
+            for (unsigned int d = 0; d < dim; ++d)
+              sigma[d][d] -= pressure_p; // total stress (Eq. 4)
+            const double k_r = std::max(
+                material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
+                1e-30);
+            const double drag_p =
+                hyd ? V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r)
+                    : 0.0;
+            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
             {
-              for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
-                *v = 0;
-              for (auto *a : {&p_s, &p_l, &f_1})
-                for (auto &v : *a)
-                  v = 0;
-              unsigned int p = 0;
-              for (const auto &particle : points.particle_handler)
+              const auto                    i = weights.node[e];
+              const double                  S = weights.value[e];
+              const dealii::Tensor<1, dim> &G = weights.gradient[e];
+              m_s(i) += sum(0, S * m_sp);
+              m_l(i) += sum(1, S * m_lp);
+              // APIC: the point's pressure field sampled at the node.
+              const double p_at_node =
+                  hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
+              nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
+              nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
+              const dealii::Tensor<1, dim> sigma_G = sigma * G;
+              for (unsigned int d = 0; d < dim; ++d)
               {
-                const auto   props = particle.get_properties();
-                const double V     = props[Layout::volume];
-                const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                            props[Layout::liquid_saturation]);
-                const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
-                const double pressure_p = props[Layout::pore_pressure];
-                dealii::Tensor<1, dim> grad_p;
-                for (unsigned int d = 0; d < dim; ++d)
-                  grad_p[d] = props[Layout::pressure_gradient + d];
-                dealii::SymmetricTensor<2, dim> sigma;
-                for (unsigned int c = 0; c < Layout::n_sym; ++c)
-                  sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
-                for (unsigned int d = 0; d < dim; ++d)
-                  sigma[d][d] -= pressure_p; // total stress (Eq. 4)
-                const double k_r = std::max(
-                    material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
-                    1e-30);
-                const double drag_p = hyd ? V * n.n_l * n.n_l * phases.rho_l *
-                                                material.conductivity_gravity / (k_a * k_r)
-                                          : 0.0;
-                for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                {
-                  const auto                    i = weights.node[e];
-                  const double                  S = weights.value[e];
-                  const dealii::Tensor<1, dim> &G = weights.gradient[e];
-                  m_s(i) += sum(0, S * m_sp);
-                  m_l(i) += sum(1, S * m_lp);
-                  // APIC: the point's pressure field sampled at the node.
-                  const double p_at_node =
-                      hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
-                  nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
-                  nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
-                  const dealii::Tensor<1, dim> sigma_G = sigma * G;
-                  for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
-                    p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
-                    if (mech)
-                      f_1[d](i) += sum(5 + 2 * dim + d,
-                                       -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
-                  }
-                  if (hyd)
-                    drag(i) += sum(4, S * drag_p);
-                }
-                ++p;
+                p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
+                p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
+                if (mech)
+                  f_1[d](i) += sum(5 + 2 * dim + d,
+                                   -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
               }
-              if (mech)
-                add_point_tractions(points, weights, time);
-              for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
-                v->compress(dealii::VectorOperation::add);
-              for (auto *a : {&p_s, &p_l, &f_1})
-                for (auto &v : *a)
-                  v.compress(dealii::VectorOperation::add);
-            });
+              if (hyd)
+                drag(i) += sum(4, S * drag_p);
+            }
+            ++p;
+          }
+          if (mech)
+            add_point_tractions(points, weights, time);
+          for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
+            v->compress(dealii::VectorOperation::add);
+          for (auto *a : {&p_s, &p_l, &f_1})
+            for (auto &v : *a)
+              v.compress(dealii::VectorOperation::add);
+        };
+        transfer_sums.sum(grid.comm, transfer_pass);
         for (const auto i : grid.locally_owned_dofs)
           if (m_s[i] + m_l[i] > 0)
           {
@@ -378,37 +377,37 @@ namespace frost
         // a sealed face holds the liquid whatever its pressure, and a drained one (p = 0) draws
         // it out.
         if (hyd)
-          liquid_sums.sum(grid.comm,
-                          [&]()
-                          {
-                            for (auto &v : f_2)
-                              v = 0;
-                            unsigned int q = 0;
-                            for (const auto &particle : points.particle_handler)
-                            {
-                              const auto   props = particle.get_properties();
-                              const double V     = props[Layout::volume];
-                              const double n_l =
-                                  props[Layout::porosity] * props[Layout::liquid_saturation];
-                              dealii::Tensor<1, dim> grad_p;
-                              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-                                grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
-                              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-                              {
-                                const auto   i = weights.node[e];
-                                const double S = weights.value[e];
-                                for (unsigned int d = 0; d < dim; ++d)
-                                  f_2[d](i) += liquid_sums(
-                                      d,
-                                      S * (-V * n_l * grad_p[d] +
-                                           props[Layout::liquid_mass] * mechanics.gravity[d]));
-                              }
-                              ++q;
-                            }
-                            add_liquid_tractions(points, time);
-                            for (auto &v : f_2)
-                              v.compress(dealii::VectorOperation::add);
-                          });
+        {
+          const auto liquid_pass = [&]()
+          {
+            for (auto &v : f_2)
+              v = 0;
+            unsigned int q = 0;
+            for (const auto &particle : points.particle_handler)
+            {
+              const auto   props = particle.get_properties();
+              const double V     = props[Layout::volume];
+              const double n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
+              dealii::Tensor<1, dim> grad_p;
+              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+                grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
+              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+              {
+                const auto   i = weights.node[e];
+                const double S = weights.value[e];
+                for (unsigned int d = 0; d < dim; ++d)
+                  f_2[d](i) += liquid_sums(d,
+                                           S * (-V * n_l * grad_p[d] +
+                                                props[Layout::liquid_mass] * mechanics.gravity[d]));
+              }
+              ++q;
+            }
+            add_liquid_tractions(points, time);
+            for (auto &v : f_2)
+              v.compress(dealii::VectorOperation::add);
+          };
+          liquid_sums.sum(grid.comm, liquid_pass);
+        }
 
         // 2. Predictor (Eqs. 15-16): per node and direction
         //    m_s a + m_l b = P_s + P_l + dt f_1,  -dt D a + (m_l + dt D) b = P_l + dt f_2.
@@ -531,40 +530,38 @@ namespace frost
 
         // 4. Corrector (Eqs. 18-19): m_s dv_s = -dt K_13 dp, m_l dv_l = -dt K_23 dp.
         dealii::TimerOutput::Scope t(timer, "transfers");
-        corrector_sums.sum(grid.comm,
-                           [&]()
-                           {
-                             for (auto *a : {&g_s, &g_l})
-                               for (auto &v : *a)
-                                 v = 0;
-                             unsigned int p = 0;
-                             for (const auto &particle : points.particle_handler)
-                             {
-                               const auto props = particle.get_properties();
-                               const auto n =
-                                   physics::VolumeFractions::of(props[Layout::porosity],
-                                                                props[Layout::liquid_saturation]);
-                               const double           V = props[Layout::volume];
-                               dealii::Tensor<1, dim> grad_dp;
-                               for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                                 grad_dp += dp(weights.node[e]) * weights.gradient[e];
-                               for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                               {
-                                 const auto   i = weights.node[e];
-                                 const double S = weights.value[e];
-                                 for (unsigned int d = 0; d < dim; ++d)
-                                 {
-                                   g_s[d](i) +=
-                                       corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
-                                   g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
-                                 }
-                               }
-                               ++p;
-                             }
-                             for (auto *a : {&g_s, &g_l})
-                               for (auto &v : *a)
-                                 v.compress(dealii::VectorOperation::add);
-                           });
+        const auto                 corrector_pass = [&]()
+        {
+          for (auto *a : {&g_s, &g_l})
+            for (auto &v : *a)
+              v = 0;
+          unsigned int p = 0;
+          for (const auto &particle : points.particle_handler)
+          {
+            const auto             props = particle.get_properties();
+            const auto             n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                        props[Layout::liquid_saturation]);
+            const double           V     = props[Layout::volume];
+            dealii::Tensor<1, dim> grad_dp;
+            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+              grad_dp += dp(weights.node[e]) * weights.gradient[e];
+            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            {
+              const auto   i = weights.node[e];
+              const double S = weights.value[e];
+              for (unsigned int d = 0; d < dim; ++d)
+              {
+                g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
+                g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
+              }
+            }
+            ++p;
+          }
+          for (auto *a : {&g_s, &g_l})
+            for (auto &v : *a)
+              v.compress(dealii::VectorOperation::add);
+        };
+        corrector_sums.sum(grid.comm, corrector_pass);
         for (const auto i : grid.locally_owned_dofs)
           for (unsigned int d = 0; d < dim; ++d)
           {

@@ -99,9 +99,10 @@ namespace frost
         double *values;
         int    *columns;
         A.ExtractMyRowView(row, length, values, columns);
-        AssertThrow(dealii::TrilinosWrappers::global_row_index(A, row) ==
-                        grid.locally_owned_dofs.nth_index_in_set(row),
-                    dealii::ExcInternalError());
+        AssertThrow(
+            static_cast<global_dof_index>(dealii::TrilinosWrappers::global_row_index(A, row)) ==
+                grid.locally_owned_dofs.nth_index_in_set(row),
+            dealii::ExcInternalError());
         structure.push_back(dealii::TrilinosWrappers::global_row_index(A, row));
         structure.push_back(length);
         for (int e = 0; e < length; ++e)
@@ -213,7 +214,8 @@ namespace frost
         AssertThrow(length == static_cast<int>(row_start[r + 1] - row_start[r]),
                     dealii::ExcInternalError());
         for (int e = 0; e < length; ++e)
-          AssertThrow(dealii::TrilinosWrappers::global_column_index(S, columns[e]) ==
+          AssertThrow(static_cast<global_dof_index>(
+                          dealii::TrilinosWrappers::global_column_index(S, columns[e])) ==
                           column[row_start[r] + e],
                       dealii::ExcInternalError());
       }
@@ -299,8 +301,10 @@ namespace frost
       broadcast.assign(4 + n, 0.0);
       if (rank == 0)
       {
-        std::vector<double> b(n, 0.0), fixed(n, 0.0);
-        std::size_t         k = 0, e = 0;
+        std::vector<double> &b = gathered_rhs, &fixed = gathered_fixed;
+        b.assign(n, 0.0);
+        fixed.assign(n, 0.0);
+        std::size_t k = 0, e = 0;
         for (std::size_t row = 0; row < gathered_row.size(); ++row)
         {
           const unsigned int r = gathered_row[row];
@@ -418,46 +422,42 @@ namespace frost
         dealii::FullMatrix<double>                   local_matrix;
         dealii::Vector<double>                       local_rhs;
         std::vector<dealii::types::global_dof_index> dofs;
-        sums.sum(grid.comm,
-                 [&]()
-                 {
-                   matrix = 0;
-                   rhs    = 0;
-                   for (unsigned int p = 0; p < points.size(); ++p)
-                   {
-                     const unsigned int b = weights.begin(p), n = weights.end(p) - b;
-                     const auto        &data = points[p];
-                     local_matrix.reinit(n, n);
-                     local_rhs.reinit(n);
-                     dofs.assign(weights.node.begin() + b, weights.node.begin() + b + n);
-                     for (unsigned int i = 0; i < n; ++i)
-                     {
-                       const double                  S_i = weights.value[b + i];
-                       const dealii::Tensor<1, dim> &G_i = weights.gradient[b + i];
-                       for (unsigned int j = 0; j < n; ++j)
-                         local_matrix(i, j) =
-                             sums(0,
-                                  data.volume * (data.diffusion * (G_i * weights.gradient[b + j]) +
-                                                 data.storage * S_i * weights.value[b + j]));
-                       local_rhs(i) = sums(1, data.volume * (S_i * data.source + G_i * data.flux));
-                     }
-                     // Exact sums are assembled as they are and the constraints eliminated on
-                     // rank 0; otherwise the constraints are applied here.
-                     if (gathered)
-                     {
-                       matrix.add(dofs, local_matrix, false);
-                       rhs.add(dofs, local_rhs);
-                     }
-                     else
-                       constraints.distribute_local_to_global(local_matrix,
-                                                              local_rhs,
-                                                              dofs,
-                                                              matrix,
-                                                              rhs);
-                   }
-                   matrix.compress(dealii::VectorOperation::add);
-                   rhs.compress(dealii::VectorOperation::add);
-                 });
+        const auto                                   assembly_pass = [&]()
+        {
+          matrix = 0;
+          rhs    = 0;
+          for (unsigned int p = 0; p < points.size(); ++p)
+          {
+            const unsigned int b = weights.begin(p), n = weights.end(p) - b;
+            const auto        &data = points[p];
+            local_matrix.reinit(n, n);
+            local_rhs.reinit(n);
+            dofs.assign(weights.node.begin() + b, weights.node.begin() + b + n);
+            for (unsigned int i = 0; i < n; ++i)
+            {
+              const double                  S_i = weights.value[b + i];
+              const dealii::Tensor<1, dim> &G_i = weights.gradient[b + i];
+              for (unsigned int j = 0; j < n; ++j)
+                local_matrix(i, j) =
+                    sums(0,
+                         data.volume * (data.diffusion * (G_i * weights.gradient[b + j]) +
+                                        data.storage * S_i * weights.value[b + j]));
+              local_rhs(i) = sums(1, data.volume * (S_i * data.source + G_i * data.flux));
+            }
+            // Exact sums are assembled as they are and the constraints eliminated on
+            // rank 0; otherwise the constraints are applied here.
+            if (gathered)
+            {
+              matrix.add(dofs, local_matrix, false);
+              rhs.add(dofs, local_rhs);
+            }
+            else
+              constraints.distribute_local_to_global(local_matrix, local_rhs, dofs, matrix, rhs);
+          }
+          matrix.compress(dealii::VectorOperation::add);
+          rhs.compress(dealii::VectorOperation::add);
+        };
+        sums.sum(grid.comm, assembly_pass);
         if (!gathered)
         {
           // Rows that no point reached: identity, so that the system stays regular.

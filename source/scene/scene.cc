@@ -370,35 +370,15 @@ namespace frost
       // pressure is not prescribed, which is consistent only where the corrector does not change
       // the normal velocity: every face the material touches must be drained or have its normal
       // solid velocity prescribed (doc/mpm.md).
-      std::vector<unsigned int> touched(2 * dim, 0);
+      // The same holds for a free surface inside the grid (room for heave): it faces grid face f
+      // where a point's domain face carries the surface flag f but does not lie on that face.
+      std::vector<unsigned int> touched(2 * dim, 0), free_surface(2 * dim, 0);
       for (const auto &cell : grid.triangulation.active_cell_iterators())
         if (cell->is_locally_owned() && points.particle_handler.n_particles_in_cell(cell) > 0)
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary())
               touched[cell->face(f)->boundary_id()] = 1;
-      for (unsigned int f = 0; f < 2 * dim; ++f)
-      {
-        touched[f]   = dealii::Utilities::MPI::max(touched[f], comm);
-        bool drained = false, constrained = false;
-        for (const auto &c : hydraulics.pore_pressure)
-          drained |= c.region.on_face() && c.region.boundary_id == f;
-        for (const auto &c : mechanics.solid_velocity)
-          constrained |= c.region.on_face() && c.region.boundary_id == f && c.component == f / 2;
-        const char *names[] = {"left", "right", "bottom", "top", "front", "back"};
-        if (touched[f] && !drained && !constrained)
-          throw InputError(
-              std::string("Boundary '") + names[f] +
-              "' carries material but is neither drained ('Hydraulics/Pore pressure') nor held "
-              "in its normal direction ('Mechanics/Solid velocity', component " +
-              "xyz"[f / 2] +
-              "). The pressure Poisson equation of the semi-implicit scheme needs one of the two "
-              "on every face the material touches; a sealed face that moves freely is not "
-              "supported.");
-      }
-      // The same holds for a free surface inside the grid (room for heave): it faces grid face f
-      // where a point's domain face carries the surface flag f but does not lie on that face.
       using Layout = mpm::PropertyLayout<dim>;
-      std::vector<unsigned int> free_surface(2 * dim, 0);
       for (const auto &particle : points.particle_handler)
       {
         const auto         props = particle.get_properties();
@@ -417,13 +397,25 @@ namespace frost
       bool node_set_drainage = false;
       for (const auto &c : hydraulics.pore_pressure)
         node_set_drainage |= !c.region.on_face();
+      const char *names[] = {"left", "right", "bottom", "top", "front", "back"};
       for (unsigned int f = 0; f < 2 * dim; ++f)
       {
-        free_surface[f]  = dealii::Utilities::MPI::max(free_surface[f], comm);
-        bool constrained = false;
+        touched[f]      = dealii::Utilities::MPI::max(touched[f], comm);
+        free_surface[f] = dealii::Utilities::MPI::max(free_surface[f], comm);
+        bool drained = false, constrained = false;
+        for (const auto &c : hydraulics.pore_pressure)
+          drained |= c.region.on_face() && c.region.boundary_id == f;
         for (const auto &c : mechanics.solid_velocity)
           constrained |= c.region.on_face() && c.region.boundary_id == f && c.component == f / 2;
-        const char *names[] = {"left", "right", "bottom", "top", "front", "back"};
+        if (touched[f] && !drained && !constrained)
+          throw InputError(
+              std::string("Boundary '") + names[f] +
+              "' carries material but is neither drained ('Hydraulics/Pore pressure') nor held "
+              "in its normal direction ('Mechanics/Solid velocity', component " +
+              "xyz"[f / 2] +
+              "). The pressure Poisson equation of the semi-implicit scheme needs one of the two "
+              "on every face the material touches; a sealed face that moves freely is not "
+              "supported.");
         if (free_surface[f] && !node_set_drainage && !constrained)
           throw InputError(
               std::string("The material has a free surface facing the grid's '") + names[f] +

@@ -110,7 +110,7 @@ namespace
   pool_stresses(const frost::dem::RveState &packing, MPI_Comm comm)
   {
     using namespace frost;
-    coupling::RvePool   pool(packing, {1, 0}, 1.5e-5, 23.53e6, comm);
+    coupling::RvePool   pool({packing}, {1, 0}, 1.5e-5, 23.53e6, comm);
     const unsigned int  rank = dealii::Utilities::MPI::this_mpi_process(comm);
     const unsigned int  n    = dealii::Utilities::MPI::n_mpi_processes(comm);
     std::vector<double> all(8 * 3, 0.0);

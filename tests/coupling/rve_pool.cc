@@ -20,7 +20,7 @@ namespace
   std::vector<dealii::SymmetricTensor<2, 2>>
   run_pool(const dem::RveState &packing, const double beta_s, dem::IncrementControl control)
   {
-    coupling::RvePool                     pool(packing, control, beta_s, 23.53e6, MPI_COMM_SELF);
+    coupling::RvePool                     pool({packing}, control, beta_s, 23.53e6, MPI_COMM_SELF);
     const std::vector<unsigned long long> ids = {3, 8};
     std::vector<dealii::SymmetricTensor<2, 2>> stresses(2), history;
     pool.initial_stresses(ids, stresses);
@@ -77,7 +77,7 @@ main(int argc, char **argv)
                      "two points with different histories have different stresses");
 
   {
-    coupling::RvePool pool(packing, control, beta_s, 23.53e6, MPI_COMM_SELF);
+    coupling::RvePool pool({packing}, control, beta_s, 23.53e6, MPI_COMM_SELF);
     std::vector<dealii::SymmetricTensor<2, 2>> s;
     pool.initial_stresses({1}, s);
     const dem::Mat2 expected = dem::Rve(packing).stress();

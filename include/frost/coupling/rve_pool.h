@@ -59,18 +59,11 @@ namespace frost
     {
     public:
       /**
-       * @p packing is the prepared packing every RVE starts from; @p beta_s the grains' linear
-       * expansivity (Eq. 51); @p p_wave_modulus the modulus the critical time step uses.
+       * The RVE of point id starts from @p packings[id % packings.size()] (one packing:
+       * '{packing}');
+       * @p beta_s is the grains' linear expansivity (Eq. 51), @p p_wave_modulus the modulus the
+       * critical time step uses.
        */
-      RvePool(const dem::RveState         &packing,
-              const dem::IncrementControl &control,
-              double                       beta_s,
-              double                       p_wave_modulus,
-              MPI_Comm                     comm,
-              const dem::HealthLimits     &limits             = {},
-              unsigned int                 rebalance_interval = 100);
-
-      /// Several packings: the RVE of point id starts from packings[id % packings.size()].
       RvePool(const std::vector<dem::RveState> &packings,
               const dem::IncrementControl      &control,
               double                            beta_s,
@@ -209,6 +202,16 @@ namespace frost
       assign_owners(const std::vector<IdCost> &local_costs);
       Entry &
       entry(unsigned long long id);
+
+      /// Appends RVE @p id as [id, unsettled, failed, size, state]: the layout of rebalancing and
+      /// of checkpoints.
+      static void
+      put_entry(std::string &out, unsigned long long id, const Entry &e);
+
+      /// Reads an entry put_entry() wrote at @p pos; throws std::runtime_error if @p bytes end
+      /// early. @p source names the bytes in messages.
+      static std::pair<unsigned long long, Entry>
+      get_entry(const std::string &bytes, std::size_t &pos, const std::string &source);
       double
       cost(const Entry &e) const;
 

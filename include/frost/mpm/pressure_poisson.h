@@ -118,9 +118,9 @@ namespace frost
       std::vector<unsigned int>                    gathered_row, gathered_length;
       std::vector<dealii::types::global_dof_index> column;
       std::vector<int>                             counts, offsets;
-      std::vector<double>                          value, send, received, broadcast;
-      dealii::TrilinosWrappers::SparseMatrix       serial_matrix;
-      dealii::TrilinosWrappers::MPI::Vector        serial_rhs, serial_solution;
+      std::vector<double> value, send, received, broadcast, gathered_rhs, gathered_fixed;
+      dealii::TrilinosWrappers::SparseMatrix serial_matrix;
+      dealii::TrilinosWrappers::MPI::Vector  serial_rhs, serial_solution;
     };
   } // namespace mpm
 } // namespace frost
