@@ -55,7 +55,8 @@ namespace frost
                      const double                      p_wave_modulus,
                      MPI_Comm                          comm,
                      const dem::HealthLimits          &limits,
-                     const unsigned int                rebalance_interval)
+                     const unsigned int                rebalance_interval,
+                     const bool                        may_freeze)
         : packings(packings)
         , control(control)
         , beta_s(beta_s)
@@ -67,19 +68,32 @@ namespace frost
       AssertThrow(control.steps > 0, dealii::ExcMessage("An RVE needs at least one DEM step."));
       AssertThrow(!packings.empty(), dealii::ExcMessage("The RVE pool needs a packing."));
       for (const auto &p : packings)
-        increment_modulus = std::max(increment_modulus, measure_increment_modulus(p, 1e-6));
+      {
+        increment_modulus = std::max(increment_modulus, measure_increment_modulus(p, 1e-6, false));
+        if (may_freeze)
+          increment_modulus = std::max(increment_modulus, measure_increment_modulus(p, 1e-6, true));
+      }
     }
 
 
     double
-    RvePool::measure_increment_modulus(const dem::RveState &packing, const double strain) const
+    RvePool::measure_increment_modulus(const dem::RveState &packing,
+                                       const double         strain,
+                                       const bool           frozen) const
     {
       // The stiffness an RVE shows within one increment of this control: the response to a
       // uniaxial compression increment minus its drift under a zero increment (a prepared packing
-      // is in equilibrium only to a tolerance).
-      dem::Rve   loaded(packing), idle(packing);
-      const auto a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, packing.ice_saturation, control);
-      const auto b = idle.apply(dem::Mat2{}, packing.ice_saturation, control);
+      // is in equilibrium only to a tolerance, and a frozen one forms its bonds in it).
+      dem::RveState state = packing;
+      double        S_c   = packing.ice_saturation;
+      if (frozen)
+      {
+        state.parameters.ice_volume_factor = 0;
+        S_c                                = 1;
+      }
+      dem::Rve   loaded(state), idle(state);
+      const auto a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, S_c, control);
+      const auto b = idle.apply(dem::Mat2{}, S_c, control);
       return std::abs(a.stress.yy - b.stress.yy) / strain;
     }
 

@@ -190,7 +190,11 @@ namespace frost
       const double eps_v = std::abs(s.cell.determinant() / s.reference_cell.determinant()) - 1.0;
       Grains      &g     = s.grains;
       for (std::size_t k = 0; k < g.size(); ++k)
-        g.r[k] = equivalent_radius(g.r0[k], s.initial_porosity, eps_v, S_c);
+        g.r[k] = equivalent_radius(g.r0[k],
+                                   s.initial_porosity,
+                                   eps_v,
+                                   S_c,
+                                   s.parameters.ice_volume_factor);
     }
 
 

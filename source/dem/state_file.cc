@@ -108,7 +108,8 @@ namespace frost
                           &p.formation_saturation,
                           &p.melting_saturation,
                           &p.time_step_safety,
-                          &p.verlet_skin})
+                          &p.verlet_skin,
+                          &p.ice_volume_factor})
           ar(*v);
         Grains &g = state.grains;
         for (auto *v : {&g.sx,

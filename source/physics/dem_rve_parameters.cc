@@ -92,6 +92,14 @@ namespace frost
                           "0.4",
                           Double(0),
                           "Verlet skin as a fraction of the smallest grain radius.");
+        prm.declare_entry(
+            "Ice volume in the grains",
+            "1",
+            Double(0, 1),
+            "Fraction f of the pore ice volume that enlarges the grains (Eq. 45 with f (phi_0 + "
+            "eps_v) S_c): 1 as printed, the grains take all the ice; 1 - rho_c / rho_l (0.083 "
+            "with Table 2's densities) lets only the expansion of the water that froze push the "
+            "grains apart (doc/design_decisions.md, 'Ice in the grains').");
         prm.leave_subsection();
       }
       {
@@ -233,6 +241,7 @@ namespace frost
         c.melting_saturation   = prm.get_double("Bond melting saturation");
         c.time_step_safety     = prm.get_double("Time step safety factor");
         c.verlet_skin          = prm.get_double("Verlet skin");
+        c.ice_volume_factor    = prm.get_double("Ice volume in the grains");
         prm.leave_subsection();
       }
       {

@@ -242,13 +242,16 @@ namespace frost
                                                       thermal_beta,
                                                       material.rve_p_wave_modulus,
                                                       comm,
-                                                      rve_parameters.health);
+                                                      rve_parameters.health,
+                                                      100,
+                                                      material.phase_change);
       char line[200];
       std::snprintf(
           line,
           sizeof(line),
-          "RVE stiffness within one increment of %u DEM steps: %.4e Pa (given: %.4e Pa)\n",
+          "RVE stiffness within one increment of %u DEM steps%s: %.4e Pa (given: %.4e Pa)\n",
           rve_parameters.increment.steps,
+          material.phase_change ? ", unfrozen and frozen" : "",
           pool->measured_increment_modulus(),
           material.rve_p_wave_modulus);
       pcout << line;

@@ -37,6 +37,12 @@ main()
                            equivalent_radius(2e-3, 0.2, 0.1, 0.5),
                            2e-3 * std::sqrt(0.95 / 0.8),
                            1e-14);
+  // Only the expansion of the frozen water in the grains (f = 1 - 917 / 1000): the grain area
+  // grows by f times the ice volume, f (phi_0 + eps_v) S_c / (1 - phi_0) of the dry area.
+  frost_tests::check_close("Eq. 45, S_c = 0.5, f = 0.083",
+                           std::pow(equivalent_radius(2e-3, 0.2, 0.1, 0.5, 0.083) / 2e-3, 2) - 1,
+                           0.083 * 0.3 * 0.5 / 0.8,
+                           1e-12);
 
   // Two bonded discs in tension.
   ContactParameters p = dem_test::plain_parameters();

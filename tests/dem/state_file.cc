@@ -31,6 +31,25 @@ main()
   frost_tests::check(serialize_state(restarted.state()) == serialize_state(original.state()),
                      "a reloaded RVE continues bitwise identically (400 further steps)");
 
+  // The fraction of the ice volume in the grains travels with the state: a frozen RVE with
+  // f = 0.083 continues bitwise, with grains grown by f of the ice.
+  {
+    Rve               frozen(state);
+    ContactParameters p = state.parameters;
+    p.ice_volume_factor = 0.083;
+    frozen.set_parameters(p);
+    for (int k = 0; k < 3; ++k)
+      frozen.apply(Mat2{}, 0.2 * (k + 1), {50, 0});
+    save_state(frozen.state(), "frozen.state");
+    Rve reloaded(load_state("frozen.state"));
+    frost_tests::check(reloaded.state().parameters.ice_volume_factor == 0.083,
+                       "the ice volume factor is saved");
+    frozen.apply(Mat2{}, 0.8, {50, 0});
+    reloaded.apply(Mat2{}, 0.8, {50, 0});
+    frost_tests::check(serialize_state(reloaded.state()) == serialize_state(frozen.state()),
+                       "a reloaded frozen RVE with f = 0.083 continues bitwise identically");
+  }
+
   const std::string bytes   = serialize_state(original.state());
   auto              refused = [](const std::string &data, const std::string &label)
   {

@@ -62,7 +62,9 @@ namespace frost
        * The RVE of point id starts from @p packings[id % packings.size()] (one packing:
        * '{packing}');
        * @p beta_s is the grains' linear expansivity (Eq. 51), @p p_wave_modulus the modulus the
-       * critical time step uses.
+       * critical time step uses. If @p may_freeze, the stiffness within one increment is also
+       * measured frozen (S_c = 1: the frozen contact modulus of Eq. 49, with bonds), since a
+       * scene with phase change must stay stable where its soil freezes.
        */
       RvePool(const std::vector<dem::RveState> &packings,
               const dem::IncrementControl      &control,
@@ -70,7 +72,8 @@ namespace frost
               double                            p_wave_modulus,
               MPI_Comm                          comm,
               const dem::HealthLimits          &limits             = {},
-              unsigned int                      rebalance_interval = 100);
+              unsigned int                      rebalance_interval = 100,
+              bool                              may_freeze         = false);
 
       /// Collective. An RVE that fails returns the point's previous stress and is no longer run;
       /// new_failures() lists it on every rank.
@@ -188,9 +191,10 @@ namespace frost
       };
 
       /// Stiffness within one increment of @p packing: d sigma_yy / d eps_yy of a uniaxial
-      /// increment @p strain.
+      /// increment @p strain, at the packing's ice saturation or, if @p frozen, at S_c = 1 with
+      /// the grains kept at their size (the stiffness, not the heave of Eq. 45).
       double
-      measure_increment_modulus(const dem::RveState &packing, double strain) const;
+      measure_increment_modulus(const dem::RveState &packing, double strain, bool frozen) const;
       /// The packing the RVE of @p id starts from.
       const dem::RveState &
       packing_of(unsigned long long id) const

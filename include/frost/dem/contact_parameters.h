@@ -33,6 +33,8 @@ namespace frost
       double time_step_safety = 0.2;
       /// Verlet skin as a fraction of the smallest dry radius.
       double verlet_skin = 0.4;
+      /// Fraction f of the ice volume that enlarges the grains in Eq. 45 (1: as printed).
+      double ice_volume_factor = 1.0;
     };
   } // namespace dem
 } // namespace frost

@@ -45,11 +45,13 @@ namespace frost
     };
 
     /**
-     * Equivalent radius of a soil-ice grain (Eq. 45): r_eq = r_0 sqrt((1 - phi_0 + (phi_0 + eps_v)
-     * S_c) / (1 - phi_0)), with phi_0 the initial porosity and eps_v = V / V_0 - 1 the volumetric
-     * strain of the RVE (expansion positive).
+     * Equivalent radius of a soil-ice grain (Eq. 45): r_eq = r_0 sqrt((1 - phi_0 + f (phi_0 +
+     * eps_v) S_c) / (1 - phi_0)), with phi_0 the initial porosity and eps_v = V / V_0 - 1 the
+     * volumetric strain of the RVE (expansion positive). f = 1 is Eq. 45 as printed: the grains
+     * take the whole ice volume. f = 1 - rho_c / rho_l lets them take only the expansion of the
+     * water that froze (doc/design_decisions.md, "Ice in the grains").
      */
     double
-    equivalent_radius(double r_0, double porosity_0, double eps_v, double S_c);
+    equivalent_radius(double r_0, double porosity_0, double eps_v, double S_c, double f = 1.0);
   } // namespace dem
 } // namespace frost

@@ -18,7 +18,7 @@ namespace frost
     };
 
     /// Version of the binary RVE state format written by save_state().
-    constexpr std::uint32_t state_file_version = 2;
+    constexpr std::uint32_t state_file_version = 3;
 
     /// 64-bit FNV-1a hash of @p n bytes: the checksum of Frost's binary files.
     std::uint64_t
