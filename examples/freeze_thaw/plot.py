@@ -11,7 +11,8 @@ strong.prm (or of their reduced versions):
   freeze_thaw_bonds.png  intact, broken and melted bonds of all RVEs, all cases
 
 usage: plot.py [PREFIX=output-] [FIGURE_DIRECTORY=.] [RESULTS_DIRECTORY=.]
-Reads RESULTS_DIRECTORY/PREFIX{weak,medium,strong}; a missing case is left out. Strains and
+Reads RESULTS_DIRECTORY/PREFIX{weak,medium,strong}; a missing case is left out. With another
+prefix than output- the names carry it: output-reduced_ writes freeze_thaw_reduced_fig13.png, ... Strains and
 stresses: expansion and tension positive, eps_v = tr(eps), sigma_v = tr(sigma) / 2 and the
 deviatoric invariants as frost writes them (doc/mpm.md).
 """
@@ -39,11 +40,15 @@ color = {"weak": "tab:orange", "medium": "tab:blue", "strong": "tab:green"}
 probes = {c: np.genfromtxt(os.path.join(results, prefix + c, "probes.csv"), delimiter=",",
                            names=True, deletechars="") for c in cases}
 main = "medium" if "medium" in cases else cases[0]
-tag = "" if prefix == "output-" else " (%s)" % prefix.strip("-_")
+variant = prefix[len("output-"):].strip("_") if prefix.startswith("output-") else prefix.strip("-_")
+tag = " (%s)" % variant if variant else ""
 
 
 def save(fig, name):
+    """Writes NAME, or freeze_thaw_VARIANT_... for another prefix (output-reduced_: reduced)."""
     fig.tight_layout()
+    if variant:
+        name = name.replace("freeze_thaw_", "freeze_thaw_%s_" % variant)
     path = os.path.join(figures, name)
     fig.savefig(path, dpi=100)
     plt.close(fig)

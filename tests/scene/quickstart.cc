@@ -8,7 +8,7 @@
 // - a frozen point under the constant surcharge heaves by the expansion of its ice: eps_v at M0
 //   and M1 within 10% of f phi_0 S_c (the volume the grains gain in Eq. 45 with f = 0.083);
 // - the grain mass is conserved exactly.
-// It prints the key numbers (M0's Stage I peak and frozen pore pressure, S0's heave, the bonds),
+// It prints the key numbers (M0's largest and frozen pore pressure, S0's heave, the bonds),
 // which the output file locks.
 #include <frost/scene/scene.h>
 
@@ -104,7 +104,7 @@ main(int argc, char **argv)
   const auto &time    = probes.at("time");
   for (std::size_t k = 0; k < time.size() && time[k] <= 0.1; ++k)
     stage_1 = std::max(stage_1, probes.at("M0:p")[k]);
-  std::printf("M0: Stage I peak pore pressure %.1f kPa (t <= 0.1 s), %.1f kPa at t = 0.25 s\n",
+  std::printf("M0: largest pore pressure %.1f kPa (t <= 0.1 s), %.1f kPa at t = 0.25 s\n",
               stage_1 / 1e3,
               at(probes, "M0:p", 0.25) / 1e3);
   std::printf("S0: heave %.2f mm at t = 0.05 s, %.2f mm at t = 0.25 s\n",
