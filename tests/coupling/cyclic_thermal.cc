@@ -20,6 +20,8 @@
 
 #include "consolidation_tools.h"
 
+using consolidation::value_at;
+
 namespace
 {
   std::map<std::string, std::vector<double>>
@@ -45,17 +47,6 @@ namespace
   }
 
   double
-  at(const std::map<std::string, std::vector<double>> &csv, const std::string &field, double t)
-  {
-    const auto &time = csv.at("time");
-    std::size_t best = 0;
-    for (std::size_t k = 0; k < time.size(); ++k)
-      if (std::abs(time[k] - t) < std::abs(time[best] - t))
-        best = k;
-    return csv.at(field)[best];
-  }
-
-  double
   peak(const std::map<std::string, std::vector<double>> &csv, const std::string &field)
   {
     double m = 0;
@@ -78,18 +69,18 @@ main(int argc, char **argv)
 
   double dT = 0;
   for (const double t : {0.25, 0.5, 0.75, 1.0})
-    dT = std::max(dT, std::abs(at(mpm, "M0:T", t) - at(dem, "M0:T", t)));
+    dT = std::max(dT, std::abs(value_at(mpm, "M0:T", t) - value_at(dem, "M0:T", t)));
   frost_tests::check(dT <= 1e-2,
                      "the temperature at M0 is the same in MPM and MPM-DEM to 0.1% of the source "
                      "amplitude (the stress model enters only through porosity and convection)");
-  frost_tests::check(at(mpm, "M0:T", 0.25) < 1 && at(mpm, "M0:T", 0.75) > 9,
+  frost_tests::check(value_at(mpm, "M0:T", 0.25) < 1 && value_at(mpm, "M0:T", 0.75) > 9,
                      "M0 follows the source: below 1 C at t = 0.25 s, above 9 C at t = 0.75 s");
   for (const auto *r : {&mpm, &dem})
   {
     const std::string name = r == &mpm ? "MPM" : "MPM-DEM";
-    frost_tests::check(at(*r, "M0:p", 0.25) < 0 && at(*r, "M0:uy", 0.25) < 0,
+    frost_tests::check(value_at(*r, "M0:p", 0.25) < 0 && value_at(*r, "M0:uy", 0.25) < 0,
                        name + ": cooling contracts the soil at M0 (p < 0, settlement) at 0.25 s");
-    frost_tests::check(at(*r, "M0:p", 0.75) > 0 && at(*r, "M0:uy", 0.75) > 0,
+    frost_tests::check(value_at(*r, "M0:p", 0.75) > 0 && value_at(*r, "M0:uy", 0.75) > 0,
                        name + ": heating expands it (p > 0, heave) at 0.75 s");
     frost_tests::check(peak(*r, "B6:p") < peak(*r, "M0:p"),
                        name + ": the far point B6 responds more weakly than M0");
@@ -98,8 +89,8 @@ main(int argc, char **argv)
   const auto &time = mpm.at("time");
   for (std::size_t k = 0; k < time.size(); ++k)
   {
-    e_p = std::max(e_p, std::abs(mpm.at("M0:p")[k] - at(dem, "M0:p", time[k])));
-    e_u = std::max(e_u, std::abs(mpm.at("M0:uy")[k] - at(dem, "M0:uy", time[k])));
+    e_p = std::max(e_p, std::abs(mpm.at("M0:p")[k] - value_at(dem, "M0:p", time[k])));
+    e_u = std::max(e_u, std::abs(mpm.at("M0:uy")[k] - value_at(dem, "M0:uy", time[k])));
   }
   std::printf("M0: largest difference MPM-DEM - MPM: p %.1f%% and uy %.1f%% of MPM's peak\n",
               100 * e_p / peak(mpm, "M0:p"),

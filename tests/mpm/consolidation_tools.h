@@ -1,6 +1,6 @@
 // Shared by the consolidation tests: the analytical solution of the 1D non-isothermal
-// consolidation (paper Eqs. 58-60, PAPER_NOTES), a parameter file of the column, and a reader of
-// particles_t=TIME.csv.
+// consolidation (paper Eqs. 58-60, PAPER_NOTES), a parameter file of the column, and readers of
+// Frost's CSV files.
 #pragma once
 
 #include <cmath>
@@ -73,6 +73,20 @@ namespace consolidation
       }
     }
     return columns;
+  }
+
+  /// The value of @p field in the row of @p csv whose time is nearest to @p t.
+  inline double
+  value_at(const std::map<std::string, std::vector<double>> &csv,
+           const std::string                                &field,
+           const double                                      t)
+  {
+    const auto &time = csv.at("time");
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < time.size(); ++k)
+      if (std::abs(time[k] - t) < std::abs(time[best] - t))
+        best = k;
+    return csv.at(field)[best];
   }
 
   /**

@@ -24,21 +24,9 @@
 
 #include "../mpm/consolidation_tools.h"
 
-namespace
-{
-  using Csv = std::map<std::string, std::vector<double>>;
+using consolidation::value_at;
 
-  double
-  at(const Csv &csv, const std::string &field, const double t)
-  {
-    const auto &time = csv.at("time");
-    std::size_t best = 0;
-    for (std::size_t k = 0; k < time.size(); ++k)
-      if (std::abs(time[k] - t) < std::abs(time[best] - t))
-        best = k;
-    return csv.at(field)[best];
-  }
-} // namespace
+using Csv = std::map<std::string, std::vector<double>>;
 
 
 int
@@ -70,19 +58,21 @@ main(int argc, char **argv)
   prm.leave_subsection();
   prm.leave_subsection();
 
-  const double T_M0 = at(probes, "M0:T", 0.25), S_c_M0 = 1 - at(probes, "M0:Sl", 0.25);
+  const double T_M0 = value_at(probes, "M0:T", 0.25), S_c_M0 = 1 - value_at(probes, "M0:Sl", 0.25);
   frost_tests::check(T_M0 < -4 && S_c_M0 > 0.9,
                      "freezing first: M0 is below -4 C with S_c > 0.9 at t = 0.25 s");
-  const double bonds_early = at(rves, "intact_bonds", 0.05), bonds = at(rves, "intact_bonds", 0.25);
+  const double bonds_early = value_at(rves, "intact_bonds", 0.05),
+               bonds       = value_at(rves, "intact_bonds", 0.25);
   frost_tests::check(bonds_early > 0 && bonds > bonds_early,
                      "ice bonds form as S_c rises (intact bonds at 0.05 s and more at 0.25 s)");
-  const double heave_early = at(probes, "S0:uy", 0.05), heave = at(probes, "S0:uy", 0.25);
+  const double heave_early = value_at(probes, "S0:uy", 0.05),
+               heave       = value_at(probes, "S0:uy", 0.25);
   frost_tests::check(heave_early > 0 && heave > heave_early,
                      "the ground heaves, and keeps heaving while the soil freezes (S0)");
   for (const std::string point : {"M0", "M1"})
   {
-    const double S_c   = 1 - at(probes, point + ":Sl", 0.25);
-    const double ratio = at(probes, point + ":eps_v", 0.25) / (f * phi_0 * S_c);
+    const double S_c   = 1 - value_at(probes, point + ":Sl", 0.25);
+    const double ratio = value_at(probes, point + ":eps_v", 0.25) / (f * phi_0 * S_c);
     std::printf("%s at t = 0.25 s: S_c = %.3f, eps_v / (f phi_0 S_c) = %.3f\n",
                 point.c_str(),
                 S_c,
@@ -106,7 +96,7 @@ main(int argc, char **argv)
     stage_1 = std::max(stage_1, probes.at("M0:p")[k]);
   std::printf("M0: largest pore pressure %.1f kPa (t <= 0.1 s), %.1f kPa at t = 0.25 s\n",
               stage_1 / 1e3,
-              at(probes, "M0:p", 0.25) / 1e3);
+              value_at(probes, "M0:p", 0.25) / 1e3);
   std::printf("S0: heave %.2f mm at t = 0.05 s, %.2f mm at t = 0.25 s\n",
               1e3 * heave_early,
               1e3 * heave);
