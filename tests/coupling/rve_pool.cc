@@ -7,6 +7,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cstdio>
 #include <dem_test_tools.h>
 #include <frost_tests.h>
 #include <tbb/global_control.h>
@@ -99,6 +100,26 @@ main(int argc, char **argv)
     const dem::Mat2 a = dem::Rve(packing).stress(), b = dem::Rve(other).stress();
     frost_tests::check(s[0][0][0] == a.xx && s[1][0][0] == b.xx && a.xx != b.xx,
                        "with two packings, even ids start from the first, odd ids from the second");
+  }
+
+  {
+    // With phase change the p-wave modulus includes the frozen RVE. Eq. 49 with Phi(1) = 1 raises
+    // every contact stiffness from E_c0 to E_c0 + Delta E_c^max, so the stiffness within one
+    // increment grows by that ratio; the bonds add only the pairs within the gap tolerance.
+    dem::RveState table_3                = packing; // Table 3: Delta E_c^max = 3 GPa
+    table_3.parameters.bond_law.dE_c_max = 3e9;
+    const dem::IncrementControl one_step{1, 0};
+    coupling::RvePool           unfrozen({table_3}, one_step, beta_s, 0, MPI_COMM_SELF);
+    coupling::RvePool frozen({table_3}, one_step, beta_s, 0, MPI_COMM_SELF, {}, 100, true);
+    const auto       &law      = table_3.parameters.bond_law;
+    const double      expected = (law.E_c0 + law.dE_c_max) / law.E_c0;
+    const double      ratio =
+        frozen.measured_increment_modulus() / unfrozen.measured_increment_modulus();
+    std::printf("frozen / unfrozen stiffness within one increment: %.3f (E_c ratio %.3f)\n",
+                ratio,
+                expected);
+    frost_tests::check(std::abs(ratio / expected - 1) <= 0.02,
+                       "the frozen RVE is stiffer by the ratio of the contact moduli (2%)");
   }
 
   {
