@@ -2,13 +2,15 @@
 # Speed against accuracy for the freeze-thaw scene (medium bonds), over the freezing half of the
 # first cycle (t <= END, default 0.5 s): each variant changes one setting of medium.prm, and its
 # S0 heave and M0 pore pressure are compared with the reference run (medium.prm itself, whose
-# output-medium/ must exist: run it first). Prints a markdown table: wall time, and the largest
-# deviation from the reference over 0 <= t <= END of S0's heave (over its largest heave) and of
-# M0's pore pressure (over its largest |p|).
-#   ./study.sh [END]
+# output-medium/ must exist: run it first). Prints a markdown table: wall time, and the deviation
+# from the reference over 0 <= t <= END of S0's heave (largest, over the largest heave) and of
+# M0's pore pressure (mean and largest, in kPa: the reference has a single spike of 17.5 MPa, so
+# a relative measure would hide everything else).
+#   ./study.sh [END [VARIANT ...]]     (default: all variants below)
 set -euo pipefail
 cd "$(dirname "$0")"
 end=${1:-0.5}
+shift || true
 frost=../../build/frost
 mkdir -p output-study
 rm -f output-study/wall.txt
@@ -19,13 +21,16 @@ declare -A variants=(
   [cells_0.5]="subsection Grid\n  set Upper corner = 12, 9.5\n  set Cells = 24, 19\nend\nsubsection Simulation control\n  set Time step = 5e-4\nend"
   [dem_steps_2]="subsection DEM RVE\n  subsection Increment\n    set DEM steps per increment = 2\n  end\nend"
 )
-for name in grains_100 grains_200 points_1 cells_0.5 dem_steps_2; do
+names=("$@")
+[ ${#names[@]} -gt 0 ] || names=(grains_100 grains_200 points_1 cells_0.5 dem_steps_2)
+for name in "${names[@]}"; do
   prm=output-study/$name.prm
   printf 'include medium.prm\n%b\nsubsection Simulation control\n  set End time = %s\nend\nsubsection Checkpoint\n  set Interval = 0\nend\nsubsection Output\n  set Directory = output-study/%s\n  set Progress = false\nend\n' \
     "${variants[$name]}" "$end" "$name" > "$prm"
   start=$(date +%s.%N)
-  $frost "$prm" > "output-study/$name.log"
-  echo "$name $(echo "$(date +%s.%N) - $start" | bc)" >> output-study/wall.txt
+  status=completed
+  $frost "$prm" > "output-study/$name.log" 2>&1 || status=stopped
+  echo "$name $(echo "$(date +%s.%N) - $start" | bc) $status" >> output-study/wall.txt
 done
 /usr/bin/python3 - "$end" <<'PY'
 import sys
@@ -35,14 +40,16 @@ def load(d):
     p = np.genfromtxt(d + "/probes.csv", delimiter=",", names=True, deletechars="")
     return p[p["time"] <= end + 1e-9]
 ref = load("output-medium")
-walls = dict(line.split() for line in open("output-study/wall.txt"))
-print("| variant | wall time (s) | S0 heave deviation | M0 pore-pressure deviation |")
-print("|---|---|---|---|")
-for name, wall in walls.items():
+print("| variant | wall time (s) | run | S0 heave: largest deviation / largest heave | M0 pore pressure: mean and largest deviation (kPa) |")
+print("|---|---|---|---|---|")
+for line in open("output-study/wall.txt"):
+    name, wall, status = line.split()
     run = load("output-study/" + name)
-    u = np.interp(ref["time"], run["time"], run["S0:uy"])
-    p = np.interp(ref["time"], run["time"], run["M0:p"])
-    du = np.max(np.abs(u - ref["S0:uy"])) / np.max(np.abs(ref["S0:uy"]))
-    dp = np.max(np.abs(p - ref["M0:p"])) / np.max(np.abs(ref["M0:p"]))
-    print(f"| {name} | {float(wall):.0f} | {100 * du:.1f}% | {100 * dp:.1f}% |")
+    r = ref[ref["time"] <= run["time"][-1] + 1e-9]  # a stopped run: up to where it got
+    u = np.interp(r["time"], run["time"], run["S0:uy"])
+    p = np.interp(r["time"], run["time"], run["M0:p"])
+    du = np.max(np.abs(u - r["S0:uy"])) / np.max(np.abs(ref["S0:uy"]))
+    dp = np.abs(p - r["M0:p"]) / 1e3
+    what = status if status == "completed" else "stopped at t = %g s" % run["time"][-1]
+    print(f"| {name} | {float(wall):.0f} | {what} | {100 * du:.1f}% | {dp.mean():.0f} / {dp.max():.0f} |")
 PY
