@@ -243,7 +243,7 @@ namespace frost
                                                       material.rve_p_wave_modulus,
                                                       comm,
                                                       rve_parameters.health,
-                                                      100,
+                                                      coupling::RvePool::default_rebalance_interval,
                                                       material.phase_change);
       char line[200];
       std::snprintf(

@@ -110,10 +110,17 @@ main(int argc, char **argv)
     table_3.parameters.bond_law.dE_c_max = 3e9;
     const dem::IncrementControl one_step{1, 0};
     coupling::RvePool           unfrozen({table_3}, one_step, beta_s, 0, MPI_COMM_SELF);
-    coupling::RvePool frozen({table_3}, one_step, beta_s, 0, MPI_COMM_SELF, {}, 100, true);
-    const auto       &law      = table_3.parameters.bond_law;
-    const double      expected = (law.E_c0 + law.dE_c_max) / law.E_c0;
-    const double      ratio =
+    coupling::RvePool           frozen({table_3},
+                             one_step,
+                             beta_s,
+                             0,
+                             MPI_COMM_SELF,
+                             {},
+                             coupling::RvePool::default_rebalance_interval,
+                             true);
+    const auto                 &law      = table_3.parameters.bond_law;
+    const double                expected = (law.E_c0 + law.dE_c_max) / law.E_c0;
+    const double                ratio =
         frozen.measured_increment_modulus() / unfrozen.measured_increment_modulus();
     std::printf("frozen / unfrozen stiffness within one increment: %.3f (E_c ratio %.3f)\n",
                 ratio,

@@ -58,6 +58,9 @@ namespace frost
     class RvePool final : public physics::EffectiveStressModel<2>
     {
     public:
+      /// Steps between two rebalancings of the RVEs over the ranks, unless the caller says.
+      static constexpr unsigned int default_rebalance_interval = 100;
+
       /**
        * The RVE of point id starts from @p packings[id % packings.size()] (one packing:
        * '{packing}');
@@ -72,7 +75,7 @@ namespace frost
               double                            p_wave_modulus,
               MPI_Comm                          comm,
               const dem::HealthLimits          &limits             = {},
-              unsigned int                      rebalance_interval = 100,
+              unsigned int                      rebalance_interval = default_rebalance_interval,
               bool                              may_freeze         = false);
 
       /// Collective. An RVE that fails returns the point's previous stress and is no longer run;
