@@ -473,15 +473,20 @@ namespace frost
           unsigned int p = 0;
           for (const auto &particle : points.particle_handler)
           {
-            const auto   props            = particle.get_properties();
-            const double T                = props[Layout::temperature];
-            const auto   n                = physics::VolumeFractions::of(props[Layout::porosity],
+            const auto   props  = particle.get_properties();
+            const double T      = props[Layout::temperature];
+            const auto   n      = physics::VolumeFractions::of(props[Layout::porosity],
                                                         props[Layout::liquid_saturation]);
-            const double rho_sc           = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
-            auto        &data             = ppe_points[p];
-            data.volume                   = props[Layout::volume];
-            data.diffusion                = dt * (n.n_l / phases.rho_l +
-                                   (n.n_s + n.n_c - zeta * n.n_c) * (n.n_s + n.n_c) / rho_sc);
+            const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
+            auto        &data   = ppe_points[p];
+            data.volume         = props[Layout::volume];
+            // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less
+            // n_l (n_s + n_c - zeta n_c as printed).
+            const double solid_factor =
+                material.solid_divergence_factor(props[Layout::porosity],
+                                                 props[Layout::liquid_saturation]);
+            data.diffusion =
+                dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
             data.storage                  = n.n_l / (phases.K_l * dt);
             double                 div_vs = 0;
             dealii::Tensor<1, dim> relative;
@@ -494,15 +499,18 @@ namespace frost
                 relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
               }
             }
-            data.source = -(1 - zeta * n.n_c) * div_vs;
+            data.source = -solid_factor * div_vs;
             if (thermal)
             {
-              const double dS  = material.phase_change
-                                     ? material.freezing_curve.liquid_saturation_derivative(T)
-                                     : 0.0;
+              // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
+              // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
+              // water would not get back the volume it gave up on freezing (freeze_thaw_mass).
+              const double dT = temperature_increment[p];
+              const double dS_l =
+                  material.liquid_saturation(T) - material.liquid_saturation(T - dT);
               const double phi = props[Layout::porosity];
-              data.source -= (zeta * phi * dS - physics::mixture_expansivity(phases, n)) *
-                             temperature_increment[p] / dt;
+              data.source -=
+                  (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
             }
             data.flux = n.n_l * relative;
             ++p;

@@ -45,6 +45,13 @@ namespace frost
                         Double(0),
                         "Factor on beta_m in the mass balance: 1 as printed (Eq. 2), 3 as in the "
                         "authors' public code (PAPER_NOTES).");
+      prm.declare_entry("Ice term of the mass balance",
+                        "H2O conserving",
+                        dealii::Patterns::Selection("H2O conserving|as printed"),
+                        "Factor on div v_s in the mass balance (Eq. 2): 'H2O conserving' 1 - "
+                        "zeta S_c, exact for incompressible grains with the ice moving with "
+                        "them; 'as printed' 1 - zeta n_c, which loses H2O mass where frozen soil "
+                        "deforms (doc/design_decisions.md).");
       prm.declare_entry("Hydraulic conductivity",
                         "1e-3",
                         Double(0),
@@ -109,6 +116,9 @@ namespace frost
       phases.beta_c              = prm.get_double("Ice expansivity");
       phases.K_l                 = prm.get_double("Water bulk modulus");
       phases.expansivity_factor  = prm.get_double("Expansivity factor");
+      ice_volume_term            = prm.get("Ice term of the mass balance") == "as printed"
+                                       ? IceVolumeTerm::as_printed
+                                       : IceVolumeTerm::h2o_conserving;
       hydraulic_conductivity     = prm.get_double("Hydraulic conductivity");
       conductivity_gravity       = prm.get_double("Conductivity gravity");
       lame_lambda                = prm.get_double("Lame lambda");

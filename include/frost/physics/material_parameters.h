@@ -33,6 +33,24 @@ namespace frost
       };
       StressModel stress_model       = StressModel::linear_thermo_elastic;
       double      rve_p_wave_modulus = 23.53e6;
+      /// The factor on div v_s in the mass balance (Eq. 2). Exact for incompressible grains and
+      /// ice that moves with them is 1 - zeta S_c; Eq. 2 prints 1 - zeta n_c, which drops the
+      /// term zeta S_c n_s div v_s and so loses H2O mass where frozen soil deforms
+      /// (doc/design_decisions.md, tests/mpm/freeze_thaw_mass).
+      enum class IceVolumeTerm
+      {
+        h2o_conserving,
+        as_printed
+      };
+      IceVolumeTerm ice_volume_term = IceVolumeTerm::h2o_conserving;
+
+      /// 1 - zeta S_c or 1 - zeta n_c (Eq. 2) at porosity phi and liquid saturation S_l.
+      double
+      solid_divergence_factor(const double phi, const double S_l) const
+      {
+        const double S_c = 1 - S_l;
+        return 1 - phases.zeta() * (ice_volume_term == IceVolumeTerm::as_printed ? phi * S_c : S_c);
+      }
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
