@@ -1,15 +1,17 @@
 #!/bin/bash
-# Speed against accuracy for the freeze-thaw scene (medium bonds), over the freezing half of the
-# first cycle (t <= END, default 0.5 s): each variant changes one setting of medium.prm, and its
-# S0 heave and M0 pore pressure are compared with the reference run (medium.prm itself, whose
-# output-medium/ must exist: run it first). Prints a markdown table: wall time, and the deviation
+# Speed against accuracy for the freeze-thaw scene, over the freezing half of the first cycle
+# (t <= END, default 0.5 s): each variant changes one setting of CASE.prm (CASE = medium unless
+# set in the environment), and its S0 heave and M0 pore pressure are compared with the reference
+# run (CASE.prm itself, whose output-CASE/ must exist and reach END: run it first). Prints a markdown table: wall time, and the deviation
 # from the reference over 0 <= t <= END of S0's heave (largest, over the largest heave) and of
 # M0's pore pressure (mean and largest, in kPa: the reference has a single spike of 17.5 MPa, so
 # a relative measure would hide everything else).
-#   ./study.sh [END [VARIANT ...]]     (default: all variants below)
+#   [CASE=weak] ./study.sh [END [VARIANT ...]]     (default: all variants below)
 set -euo pipefail
 cd "$(dirname "$0")"
 end=${1:-0.5}
+case=${CASE:-medium}
+[ -f "$case.prm" ] || { echo "study.sh: no parameter file $case.prm (CASE is weak, medium or strong)" >&2; exit 1; }
 shift || true
 frost=../../build/frost
 mkdir -p output-study
@@ -19,27 +21,28 @@ declare -A variants=(
   [grains_200]="subsection DEM RVE\n  subsection Packing\n    set Number of grains = 200\n  end\nend"
   [points_1]="subsection Material points\n  set Points per cell direction = 1\nend"
   [cells_0.5]="subsection Grid\n  set Upper corner = 12, 9.5\n  set Cells = 24, 19\nend\nsubsection Simulation control\n  set Time step = 5e-4\nend"
+  [dt_4e-4]="subsection Simulation control\n  set Time step = 4e-4\nend"
   [dem_steps_2]="subsection DEM RVE\n  subsection Increment\n    set DEM steps per increment = 2\n  end\nend"
 )
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(grains_100 grains_200 points_1 cells_0.5 dem_steps_2)
+[ ${#names[@]} -gt 0 ] || names=(grains_100 grains_200 points_1 cells_0.5 dt_4e-4 dem_steps_2)
 for name in "${names[@]}"; do
   prm=output-study/$name.prm
-  printf 'include medium.prm\n%b\nsubsection Simulation control\n  set End time = %s\nend\nsubsection Checkpoint\n  set Interval = 0\nend\nsubsection Output\n  set Directory = output-study/%s\n  set Progress = false\nend\n' \
-    "${variants[$name]}" "$end" "$name" > "$prm"
+  printf 'include %s.prm\n%b\nsubsection Simulation control\n  set End time = %s\nend\nsubsection Checkpoint\n  set Interval = 0\nend\nsubsection Output\n  set Directory = output-study/%s\n  set Progress = false\nend\n' \
+    "$case" "${variants[$name]}" "$end" "$name" > "$prm"
   start=$(date +%s.%N)
   status=completed
   $frost "$prm" > "output-study/$name.log" 2>&1 || status=stopped
   echo "$name $(echo "$(date +%s.%N) - $start" | bc) $status" >> output-study/wall.txt
 done
-/usr/bin/python3 - "$end" <<'PY'
+/usr/bin/python3 - "$end" "$case" <<'PY'
 import sys
 import numpy as np
 end = float(sys.argv[1])
 def load(d):
     p = np.genfromtxt(d + "/probes.csv", delimiter=",", names=True, deletechars="")
     return p[p["time"] <= end + 1e-9]
-ref = load("output-medium")
+ref = load("output-" + sys.argv[2])
 print("| variant | wall time (s) | run | S0 heave: largest deviation / largest heave | M0 pore pressure: mean and largest deviation (kPa) |")
 print("|---|---|---|---|---|")
 for line in open("output-study/wall.txt"):
