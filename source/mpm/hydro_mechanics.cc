@@ -505,9 +505,10 @@ namespace frost
               // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
               // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
               // water would not get back the volume it gave up on freezing (freeze_thaw_mass).
+              // The heat step has already set S_l(T^{k+1}).
               const double dT = temperature_increment[p];
               const double dS_l =
-                  material.liquid_saturation(T) - material.liquid_saturation(T - dT);
+                  props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
               const double phi = props[Layout::porosity];
               data.source -=
                   (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
