@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""The freezing front of the speed-against-accuracy study (study.sh): for the reference run
+output-CASE and every variant in output-study/, the freezing front (the outer edge of
+S_c >= 1/2) row by row at t = 0.25 s and 0.5 s. Prints its distance from the source at the depth
+of the M probes (y = 6 m) and in the top row, a markdown table, and writes
+freeze_thaw_study_front.png.
+
+usage: plot_front.py [CASE=weak] [FIGURE_DIRECTORY=.]
+S_c = 1 - S_l of the particle snapshots. A row without a frozen point is reported as 0.
+"""
+import glob
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "cyclic_thermal"))
+import vtu  # noqa: E402
+
+case = sys.argv[1] if len(sys.argv) > 1 else "weak"
+figures = sys.argv[2] if len(sys.argv) > 2 else "."
+times = (0.25, 0.5)
+os.chdir(here)
+runs = [("reference", "output-" + case)]
+runs += [(os.path.basename(d), d) for d in sorted(glob.glob("output-study/*"))
+         if os.path.isfile(os.path.join(d, "particles.pvd"))]
+if not os.path.isfile(os.path.join(runs[0][1], "particles.pvd")):
+    sys.exit(f"plot_front.py: no {runs[0][1]}/particles.pvd (run {case}.prm first)")
+
+
+def front_distance(x, s_c, row):
+    """Distance from the source (x = 0) of the freezing front along the points of @p row (a
+    boolean mask): where S_c falls through 1/2 beyond the outermost frozen point, interpolated
+    between it and the next point; 0 if no point of the row is frozen. Once the thaw starts at the
+    source the frozen zone detaches from it, so the front is the outer edge, not the first crossing.
+    """
+    order = np.argsort(x[row, 0])
+    xs, ss = x[row, 0][order], s_c[row][order]
+    frozen = np.nonzero(ss >= 0.5)[0]
+    if frozen.size == 0:
+        return 0.0
+    i = frozen[-1]
+    if i + 1 == xs.size:
+        return xs[-1]
+    return xs[i] + (ss[i] - 0.5) * (xs[i + 1] - xs[i]) / (ss[i] - ss[i + 1])
+
+
+fig, ax = plt.subplots(1, len(times), figsize=(6 * len(times), 5))
+print("| run | " + " | ".join(f"front at y = 6 m, t = {t:g} s (m) | top row (m)"
+                               for t in times) + " |")
+print("|---|" + "---|---|" * len(times))
+for name, directory in runs:
+    cells = []
+    for a, t in zip(ax, times):
+        t_out, x, f = vtu.read_particles(directory, t)
+        s_c = 1.0 - f["Sl"]
+        # Rows by the points' initial positions, x - u: the soil moves as it heaves.
+        y0 = np.round(x[:, 1] - f["u"][:, 1], 3)  # float32 positions
+        rows = np.unique(y0)
+        depth = y0 == rows[np.argmin(np.abs(rows - 6.0))]
+        top = y0 == rows[-1]
+        cells += [front_distance(x, s_c, depth), front_distance(x, s_c, top)]
+        # The front row by row: x of the front against the row's initial height.
+        front = [front_distance(x, s_c, y0 == r) for r in rows]
+        style = dict(color="k", lw=2.5) if name == "reference" else dict(lw=1.2)
+        a.plot(front, rows, label=name if name != "reference" else f"reference ({case})",
+               **style)
+        a.plot([0, 0], [3, 9], "k-", lw=4)
+        a.set(xlim=(0, 4), ylim=(0, 9), xlabel="front: distance from the source (m)",
+              ylabel="initial height of the row (m)", title=f"freezing front (S_c = 1/2), t = {t_out:g} s")
+    print(f"| {name} | " + " | ".join(f"{v:.2f}" for v in cells) + " |")
+for a in ax:
+    a.legend(fontsize=8, loc="lower right")
+fig.tight_layout()
+path = os.path.join(figures, "freeze_thaw_study_front.png")
+fig.savefig(path, dpi=100)
+print("wrote", path)
