@@ -6,7 +6,8 @@ of the M probes (y = 6 m) and in the top row, a markdown table, and writes
 freeze_thaw_study_front.png.
 
 usage: plot_front.py [CASE=weak] [FIGURE_DIRECTORY=.]
-S_c = 1 - S_l of the particle snapshots. A row without a frozen point is reported as 0.
+S_c = 1 - S_l of the particle snapshots. A row without a frozen point is reported as 0, a run
+without a snapshot at that time as -.
 """
 import glob
 import os
@@ -54,10 +55,13 @@ fig, ax = plt.subplots(1, len(times), figsize=(6 * len(times), 5))
 print("| run | " + " | ".join(f"front at y = 6 m, t = {t:g} s (m) | top row (m)"
                                for t in times) + " |")
 print("|---|" + "---|---|" * len(times))
-for name, directory in runs:
+for k, (name, directory) in enumerate(runs):
     cells = []
     for a, t in zip(ax, times):
         t_out, x, f = vtu.read_particles(directory, t)
+        if abs(t_out - t) > 1e-9:  # a run that stopped or ended earlier
+            cells += [np.nan, np.nan]
+            continue
         s_c = 1.0 - f["Sl"]
         # Rows by the points' initial positions, x - u: the soil moves as it heaves.
         y0 = np.round(x[:, 1] - f["u"][:, 1], 3)  # float32 positions
@@ -67,13 +71,14 @@ for name, directory in runs:
         cells += [front_distance(x, s_c, depth), front_distance(x, s_c, top)]
         # The front row by row: x of the front against the row's initial height.
         front = [front_distance(x, s_c, y0 == r) for r in rows]
-        style = dict(color="k", lw=2.5) if name == "reference" else dict(lw=1.2)
+        style = dict(color="k", lw=2.5) if k == 0 else dict(color=plt.cm.tab10(k - 1), lw=1.2)
         a.plot(front, rows, label=name if name != "reference" else f"reference ({case})",
                **style)
         a.plot([0, 0], [3, 9], "k-", lw=4)
         a.set(xlim=(0, 4), ylim=(0, 9), xlabel="front: distance from the source (m)",
-              ylabel="initial height of the row (m)", title=f"freezing front (S_c = 1/2), t = {t_out:g} s")
-    print(f"| {name} | " + " | ".join(f"{v:.2f}" for v in cells) + " |")
+              ylabel="initial height of the row (m)",
+              title=f"freezing front (S_c = 1/2), t = {t:g} s")
+    print(f"| {name} | " + " | ".join("-" if np.isnan(v) else f"{v:.2f}" for v in cells) + " |")
 for a in ax:
     a.legend(fontsize=8, loc="lower right")
 fig.tight_layout()
