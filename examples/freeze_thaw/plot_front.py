@@ -66,11 +66,9 @@ for k, (name, directory) in enumerate(runs):
         # Rows by the points' initial positions, x - u: the soil moves as it heaves.
         y0 = np.round(x[:, 1] - f["u"][:, 1], 3)  # float32 positions
         rows = np.unique(y0)
-        depth = y0 == rows[np.argmin(np.abs(rows - 6.0))]
-        top = y0 == rows[-1]
-        cells += [front_distance(x, s_c, depth), front_distance(x, s_c, top)]
         # The front row by row: x of the front against the row's initial height.
         front = [front_distance(x, s_c, y0 == r) for r in rows]
+        cells += [front[np.argmin(np.abs(rows - 6.0))], front[-1]]  # y = 6 m, and the top row
         style = dict(color="k", lw=2.5) if k == 0 else dict(color=plt.cm.tab10(k - 1), lw=1.2)
         a.plot(front, rows, label=name if name != "reference" else f"reference ({case})",
                **style)
