@@ -16,6 +16,27 @@ namespace frost
 
 
   void
+  ProgressReporter::start(const double time)
+  {
+    start_time = time;
+    last_print = -1e300;
+    wall.reset();
+    wall.start();
+  }
+
+
+  double
+  ProgressReporter::eta(const double time, const double elapsed) const
+  {
+    const double done = time - start_time;
+    if (!(done > 0))
+      return 0.0;
+    const double remaining = elapsed * (end_time - time) / done;
+    return remaining > 0 ? remaining : 0.0;
+  }
+
+
+  void
   ProgressReporter::update(const unsigned int step,
                            const double       time,
                            const double       dt,
@@ -24,9 +45,8 @@ namespace frost
     const double elapsed = wall.wall_time();
     if (!force && elapsed - last_print < min_seconds)
       return;
-    last_print       = elapsed;
-    const double eta = time > 0 ? elapsed * (end_time - time) / time : 0.0;
-    char         line[160];
+    last_print = elapsed;
+    char line[160];
     std::snprintf(line,
                   sizeof(line),
                   "step %8u  t = %.6e s  dt = %.3e s  wall %9.1f s  ETA %9.1f s\n",
@@ -34,7 +54,7 @@ namespace frost
                   time,
                   dt,
                   elapsed,
-                  eta > 0 ? eta : 0.0);
+                  eta(time, elapsed));
     out << line << std::flush;
   }
 } // namespace frost

@@ -713,6 +713,7 @@ namespace frost
       }
     }
     const double end = control.end_time;
+    progress.start(time);
 
     // SIGINT and SIGTERM end the run after the current step, with a checkpoint.
     static volatile std::sig_atomic_t received_signal = 0;
