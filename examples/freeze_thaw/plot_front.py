@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """The freezing front of the speed-against-accuracy study (study.sh): for the reference run
-output-CASE and every variant in output-study/, the freezing front (the outer edge of
+output-CASE and every variant in output-study-CASE/, the freezing front (the outer edge of
 S_c >= 1/2) row by row at t = 0.25 s and 0.5 s. Prints its distance from the source at the depth
 of the M probes (y = 6 m) and in the top row, a markdown table, and writes
-freeze_thaw_study_front.png.
+freeze_thaw_study_front_CASE.png.
 
 usage: plot_front.py [CASE=weak] [FIGURE_DIRECTORY=.]
 S_c = 1 - S_l of the particle snapshots. A row without a frozen point is reported as 0, a run
@@ -28,7 +28,7 @@ figures = sys.argv[2] if len(sys.argv) > 2 else "."
 times = (0.25, 0.5)
 os.chdir(here)
 runs = [("reference", "output-" + case)]
-runs += [(os.path.basename(d), d) for d in sorted(glob.glob("output-study/*"))
+runs += [(os.path.basename(d), d) for d in sorted(glob.glob(f"output-study-{case}/*"))
          if os.path.isfile(os.path.join(d, "particles.pvd"))]
 if not os.path.isfile(os.path.join(runs[0][1], "particles.pvd")):
     sys.exit(f"plot_front.py: no {runs[0][1]}/particles.pvd (run {case}.prm first)")
@@ -80,6 +80,6 @@ for k, (name, directory) in enumerate(runs):
 for a in ax:
     a.legend(fontsize=8, loc="lower right")
 fig.tight_layout()
-path = os.path.join(figures, "freeze_thaw_study_front.png")
+path = os.path.join(figures, f"freeze_thaw_study_front_{case}.png")
 fig.savefig(path, dpi=100)
 print("wrote", path)

@@ -1,11 +1,12 @@
 #!/bin/bash
 # Speed against accuracy for the freeze-thaw scene, over the freezing half of the first cycle
 # (t <= END, default 0.5 s): each variant changes one setting of CASE.prm (CASE = medium unless
-# set in the environment), and its S0 heave and M0 pore pressure are compared with the reference
-# run (CASE.prm itself, whose output-CASE/ must exist and reach END: run it first). Prints a markdown table: wall time, and the deviation
-# from the reference over 0 <= t <= END of S0's heave (largest, over the largest heave) and of
-# M0's pore pressure (mean and largest, in kPa: the reference has a single spike of 17.5 MPa, so
-# a relative measure would hide everything else).
+# set in the environment) and runs into output-study-CASE/VARIANT. Its S0 heave and M0 pore
+# pressure are compared with the reference run (CASE.prm itself, whose output-CASE/ must exist
+# and reach END: run it first). Prints a markdown table: wall time, and the deviation from the
+# reference over 0 <= t <= END of S0's heave (largest, over the largest heave) and of M0's pore
+# pressure (mean and largest, in kPa: the pressure swings by hundreds of kPa within a few probes,
+# so a relative measure would be set by the swings alone).
 #   [CASE=weak] ./study.sh [END [VARIANT ...]]     (default: all variants below)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,8 +15,9 @@ case=${CASE:-medium}
 [ -f "$case.prm" ] || { echo "study.sh: no parameter file $case.prm (CASE is weak, medium or strong)" >&2; exit 1; }
 shift || true
 frost=../../build/frost
-mkdir -p output-study
-rm -f output-study/wall.txt
+study=output-study-$case
+mkdir -p "$study"
+rm -f "$study/wall.txt"
 declare -A variants=(
   [grains_100]="subsection DEM RVE\n  subsection Packing\n    set Number of grains = 100\n  end\nend"
   [grains_200]="subsection DEM RVE\n  subsection Packing\n    set Number of grains = 200\n  end\nend"
@@ -27,15 +29,15 @@ declare -A variants=(
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(grains_100 grains_200 points_1 cells_0.5 dt_4e-4 dem_steps_2)
 for name in "${names[@]}"; do
-  prm=output-study/$name.prm
-  printf 'include %s.prm\n%b\nsubsection Simulation control\n  set End time = %s\nend\nsubsection Checkpoint\n  set Interval = 0\nend\nsubsection Output\n  set Directory = output-study/%s\n  set Progress = false\nend\n' \
-    "$case" "${variants[$name]}" "$end" "$name" > "$prm"
+  prm=$study/$name.prm
+  printf 'include %s.prm\n%b\nsubsection Simulation control\n  set End time = %s\nend\nsubsection Checkpoint\n  set Interval = 0\nend\nsubsection Output\n  set Directory = %s/%s\n  set Progress = false\nend\n' \
+    "$case" "${variants[$name]}" "$end" "$study" "$name" > "$prm"
   start=$(date +%s.%N)
   status=completed
-  $frost "$prm" > "output-study/$name.log" 2>&1 || status=stopped
-  echo "$name $(echo "$(date +%s.%N) - $start" | bc) $status" >> output-study/wall.txt
+  $frost "$prm" > "$study/$name.log" 2>&1 || status=stopped
+  echo "$name $(echo "$(date +%s.%N) - $start" | bc) $status" >> "$study/wall.txt"
 done
-/usr/bin/python3 - "$end" "$case" <<'PY'
+/usr/bin/python3 - "$end" "$case" "$study" <<'PY'
 import sys
 import numpy as np
 end = float(sys.argv[1])
@@ -45,9 +47,9 @@ def load(d):
 ref = load("output-" + sys.argv[2])
 print("| variant | wall time (s) | run | S0 heave: largest deviation / largest heave | M0 pore pressure: mean and largest deviation (kPa) |")
 print("|---|---|---|---|---|")
-for line in open("output-study/wall.txt"):
+for line in open(sys.argv[3] + "/wall.txt"):
     name, wall, status = line.split()
-    run = load("output-study/" + name)
+    run = load(sys.argv[3] + "/" + name)
     r = ref[ref["time"] <= run["time"][-1] + 1e-9]  # a stopped run: up to where it got
     u = np.interp(r["time"], run["time"], run["S0:uy"])
     p = np.interp(r["time"], run["time"], run["M0:p"])
