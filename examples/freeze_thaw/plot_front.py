@@ -5,7 +5,7 @@ S_c >= 1/2) row by row at t = 0.25 s and 0.5 s. Prints its distance from the sou
 of the M probes (y = 6 m) and in the top row, a markdown table, and writes
 freeze_thaw_study_front_CASE.png.
 
-usage: plot_front.py [CASE=weak] [FIGURE_DIRECTORY=.]
+usage: plot_front.py [CASE=medium] [FIGURE_DIRECTORY=.]
 S_c = 1 - S_l of the particle snapshots. A row without a frozen point is reported as 0, a run
 without a snapshot at that time as -.
 """
@@ -23,7 +23,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "cyclic_thermal"))
 import vtu  # noqa: E402
 
-case = sys.argv[1] if len(sys.argv) > 1 else "weak"
+case = sys.argv[1] if len(sys.argv) > 1 else "medium"
 figures = sys.argv[2] if len(sys.argv) > 2 else "."
 times = (0.25, 0.5)
 os.chdir(here)

@@ -458,8 +458,16 @@ namespace frost
         put(out, b);
       put(out, calls);
       put(out, static_cast<std::uint64_t>(rves.size()));
-      for (const auto &[id, e] : rves)
-        put_entry(out, id, e);
+      for (auto it = rves.begin(); it != rves.end(); ++it)
+      {
+        const std::size_t before = out.size();
+        put_entry(out, it->first, it->second);
+        // The first entry's size, with a quarter to spare, sizes the buffer for all of them: the
+        // RVEs of a paper case (1 GB) then do not pass through the string's doubling, which held
+        // up to 1.5 GB more while a checkpoint was written.
+        if (it == rves.begin())
+          out.reserve(out.size() + (rves.size() - 1) * (out.size() - before) * 5 / 4);
+      }
       return out;
     }
 

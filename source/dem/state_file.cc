@@ -153,9 +153,9 @@ namespace frost
 
 
     std::uint64_t
-    fnv1a(const char *data, const std::size_t n)
+    fnv1a(const char *data, const std::size_t n, const std::uint64_t hash)
     {
-      std::uint64_t h = 1469598103934665603ull;
+      std::uint64_t h = hash;
       for (std::size_t k = 0; k < n; ++k)
       {
         h ^= static_cast<unsigned char>(data[k]);

@@ -9,7 +9,6 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 namespace frost
@@ -57,31 +56,35 @@ namespace frost
 
       using dem::fnv1a;
 
-      /// magic | version | n_ranks | rank | step | payload length | payload | checksum
-      std::string
-      frame(const std::string  &payload,
-            const std::uint32_t n_ranks,
-            const std::uint32_t rank,
-            const std::uint64_t step)
+      /// Writes one file, magic | version | n_ranks | rank | step | payload length | payload |
+      /// checksum, with the payload given in @p pieces, and syncs it to disk.
+      void
+      write_framed(const fs::path                      &file,
+                   const std::vector<std::string_view> &pieces,
+                   const std::uint32_t                  n_ranks,
+                   const std::uint32_t                  rank,
+                   const std::uint64_t                  step)
       {
-        std::string out(magic, sizeof(magic));
-        auto put = [&](const auto v) { out.append(reinterpret_cast<const char *>(&v), sizeof(v)); };
+        std::string head(magic, sizeof(magic));
+        auto        put = [&](const auto v)
+        { head.append(reinterpret_cast<const char *>(&v), sizeof(v)); };
+        std::uint64_t length = 0;
+        for (const auto &p : pieces)
+          length += p.size();
         put(format_version);
         put(n_ranks);
         put(rank);
         put(step);
-        put(static_cast<std::uint64_t>(payload.size()));
-        out += payload;
-        put(fnv1a(out.data(), out.size()));
-        return out;
-      }
-
-      void
-      write_synced(const fs::path &file, const std::string &bytes)
-      {
+        put(length);
+        std::uint64_t checksum = fnv1a(head.data(), head.size());
+        for (const auto &p : pieces)
+          checksum = fnv1a(p.data(), p.size(), checksum);
         {
           std::ofstream out(file, std::ios::binary | std::ios::trunc);
-          out.write(bytes.data(), bytes.size());
+          out.write(head.data(), head.size());
+          for (const auto &p : pieces)
+            out.write(p.data(), p.size());
+          out.write(reinterpret_cast<const char *>(&checksum), sizeof(checksum));
           out.flush();
           if (!out)
             throw std::runtime_error("cannot write checkpoint file '" + file.string() + "'");
@@ -105,13 +108,16 @@ namespace frost
       std::string
       read_frame(const fs::path &file, Frame &f)
       {
-        std::ifstream in(file, std::ios::binary);
+        std::ifstream in(file, std::ios::binary | std::ios::ate);
         if (!in)
           return "file '" + file.string() + "' is missing or unreadable";
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        const std::string bytes = buffer.str();
-        const std::size_t head  = sizeof(magic) + 3 * 4 + 2 * 8;
+        // One buffer of the file's size, which becomes the payload in place.
+        const std::streamoff size = in.tellg();
+        in.seekg(0);
+        std::string bytes(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+        if (size < 0 || !in.read(bytes.data(), bytes.size()))
+          return "file '" + file.string() + "' is unreadable";
+        const std::size_t head = sizeof(magic) + 3 * 4 + 2 * 8;
         if (bytes.size() < sizeof(magic) || std::memcmp(bytes.data(), magic, sizeof(magic)) != 0)
           return "file '" + file.string() + "' is not a Frost checkpoint file (wrong signature)";
         if (bytes.size() < head + 8)
@@ -139,7 +145,9 @@ namespace frost
         std::memcpy(&stored, bytes.data() + head + length, sizeof(stored));
         if (stored != fnv1a(bytes.data(), head + length))
           return "file '" + file.string() + "' is corrupted (checksum mismatch)";
-        f.payload = bytes.substr(head, length);
+        bytes.resize(head + length);
+        bytes.erase(0, head);
+        f.payload = std::move(bytes);
         return "";
       }
 
@@ -154,11 +162,11 @@ namespace frost
 
 
     void
-    write(const std::string  &directory,
-          MPI_Comm            comm,
-          const std::uint64_t step,
-          const std::string  &header,
-          const std::string  &part)
+    write(const std::string                   &directory,
+          MPI_Comm                             comm,
+          const std::uint64_t                  step,
+          const std::string                   &header,
+          const std::vector<std::string_view> &part_pieces)
     {
       const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
       const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
@@ -177,7 +185,7 @@ namespace frost
       int ok = 1;
       try
       {
-        write_synced(tmp / rank_file(rank), frame(part, n_ranks, rank, step));
+        write_framed(tmp / rank_file(rank), part_pieces, n_ranks, rank, step);
       }
       catch (const std::exception &e)
       {
@@ -188,7 +196,7 @@ namespace frost
       ok = dealii::Utilities::MPI::min(ok, comm);
       if (ok && rank == 0)
       {
-        write_synced(tmp / "header.bin", frame(header, n_ranks, 0, step));
+        write_framed(tmp / "header.bin", {header}, n_ranks, 0, step);
         std::error_code ec;
         fs::remove_all(old, ec);
         if (fs::exists(final_dir))

@@ -597,8 +597,10 @@ namespace frost
           coupling::put(part, props[c]);
       }
       put_string(part, hydro_mechanics ? hydro_mechanics->serialize() : std::string());
-      put_string(part, pool ? pool->serialize() : std::string());
-      checkpoint::write(directory, comm, step, header, part);
+      // The RVEs (about 1 GB for a paper case) are written as a piece of their own, not appended.
+      const std::string rves = pool ? pool->serialize() : std::string();
+      coupling::put(part, static_cast<std::uint64_t>(rves.size()));
+      checkpoint::write(directory, comm, step, header, {part, rves});
       // The restarted run builds its AMG hierarchy afresh; so does this one.
       if (hydro_mechanics)
         hydro_mechanics->reset_preconditioner();
@@ -659,11 +661,18 @@ namespace frost
           hydro_mechanics->deserialize(get_string(q, pos));
         else
           get_string(q, pos);
-        const std::string rves = get_string(q, pos);
-        if (pool)
-          pool->deserialize(rves);
-        if (pos != q.size())
+        // The RVEs come last: they take over the part's buffer in place of a copy of a gigabyte.
+        const auto n_rves = coupling::get<std::uint64_t>(q, pos);
+        if (pos + n_rves < pos || pos + n_rves > q.size())
+          throw InputError("Checkpoint/Restart from: the checkpoint's contents are malformed.");
+        if (pos + n_rves != q.size())
           throw InputError("Checkpoint/Restart from: the checkpoint has trailing data.");
+        {
+          std::string rves = std::move(restored.part);
+          rves.erase(0, pos);
+          if (pool)
+            pool->deserialize(rves);
+        }
         if (time >= 0)
         {
           if (!probes.empty())
@@ -683,6 +692,7 @@ namespace frost
                                      "malformed (") +
                          e.what() + ").");
       }
+      restored = checkpoint::Contents();
       pcout << "Restarted from '" << checkpoint_parameters.restart_from << "' at step " << step
             << ", t = " << time << " s" << std::endl;
     }

@@ -20,9 +20,10 @@ namespace frost
     /// Version of the binary RVE state format written by save_state().
     constexpr std::uint32_t state_file_version = 3;
 
-    /// 64-bit FNV-1a hash of @p n bytes: the checksum of Frost's binary files.
+    /// 64-bit FNV-1a hash of @p n bytes: the checksum of Frost's binary files. Passing the hash
+    /// of earlier bytes as @p hash continues it, so that data in pieces hashes as if contiguous.
     std::uint64_t
-    fnv1a(const char *data, std::size_t n);
+    fnv1a(const char *data, std::size_t n, std::uint64_t hash = 1469598103934665603ull);
 
     /// The complete state in Frost's versioned binary format (with a checksum).
     std::string

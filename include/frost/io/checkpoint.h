@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <mpi.h>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace dealii
 {
@@ -39,14 +41,16 @@ namespace frost
   {
     constexpr std::uint32_t format_version = 1;
 
-    /// Writes @p header (rank 0's; ignored elsewhere) and this rank's @p part to @p directory
-    /// (collective). @p step stamps every file.
+    /// Writes @p header (rank 0's; ignored elsewhere) and this rank's part to @p directory
+    /// (collective). @p step stamps every file. The part is the concatenation of @p part_pieces,
+    /// written one after the other: a part of a gigabyte (the RVEs of a paper case) is never
+    /// copied into one buffer.
     void
-    write(const std::string &directory,
-          MPI_Comm           comm,
-          std::uint64_t      step,
-          const std::string &header,
-          const std::string &part);
+    write(const std::string                   &directory,
+          MPI_Comm                             comm,
+          std::uint64_t                        step,
+          const std::string                   &header,
+          const std::vector<std::string_view> &part_pieces);
 
     struct Contents
     {
@@ -58,7 +62,7 @@ namespace frost
      * Reads and verifies the checkpoint in @p directory (collective): the header on every rank
      * and this rank's part. Throws frost::InputError naming the file and the reason if anything
      * is missing, truncated, corrupted, of another format version, from another step, or written
-     * by another number of ranks.
+     * by another number of ranks. Each file is read into one buffer, which becomes the part.
      */
     Contents
     read(const std::string &directory, MPI_Comm comm);
