@@ -108,6 +108,9 @@ namespace frost
       std::string
       read_frame(const fs::path &file, Frame &f)
       {
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec))
+          return "file '" + file.string() + "' is missing or unreadable";
         std::ifstream in(file, std::ios::binary | std::ios::ate);
         if (!in)
           return "file '" + file.string() + "' is missing or unreadable";

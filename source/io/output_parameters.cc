@@ -29,10 +29,12 @@ namespace frost
                       dealii::Patterns::Double(0.0),
                       "Simulated time between two field outputs (s); 0 writes only the initial and "
                       "the final state.");
-    prm.declare_entry("Progress",
-                      "true",
-                      dealii::Patterns::Bool(),
-                      "Print a progress line (step, time, dt, wall time, ETA) during the run.");
+    prm.declare_entry(
+        "Progress",
+        "true",
+        dealii::Patterns::Bool(),
+        "Print a progress line (step, time, dt, wall time since the time loop began, ETA) "
+        "during the run.");
     prm.declare_entry("Probes",
                       "",
                       dealii::Patterns::Anything(),
