@@ -5,22 +5,14 @@
 namespace frost
 {
   ProgressReporter::ProgressReporter(dealii::ConditionalOStream &out,
+                                     const double                start_time,
                                      const double                end_time,
                                      const double                min_seconds)
       : out(out)
+      , start_time(start_time)
       , end_time(end_time)
       , min_seconds(min_seconds)
   {
-    wall.start();
-  }
-
-
-  void
-  ProgressReporter::start(const double time)
-  {
-    start_time = time;
-    last_print = -1e300;
-    wall.reset();
     wall.start();
   }
 

@@ -528,7 +528,6 @@ namespace frost
     std::vector<double>                 temperature_increment;
     std::vector<dealii::Tensor<1, dim>> relative_velocity;
 
-    ProgressReporter    progress(pcout, control.end_time);
     double              time          = control.start_time;
     unsigned int        step          = 0;
     double              next_output   = 0;
@@ -722,8 +721,8 @@ namespace frost
         ++next_snapshot;
       }
     }
-    const double end = control.end_time;
-    progress.start(time);
+    const double     end = control.end_time;
+    ProgressReporter progress(pcout, time, end);
 
     // SIGINT and SIGTERM end the run after the current step, with a checkpoint.
     static volatile std::sig_atomic_t received_signal = 0;

@@ -10,34 +10,33 @@ namespace frost
    * mean wall time per simulated second so far. Printed on rank 0 at most every
    * @p min_seconds of wall time (and always for the last step), so that it never dominates a run.
    *
-   * The rate counts from the time given to start(): a restarted run, or one with a preparation
-   * stage before t = 0, would otherwise divide the wall time since it began by the whole simulated
-   * time since t = 0 and report an ETA far too short.
+   * Wall time and the rate count from the reporter's construction at simulated time
+   * @p start_time: a restarted run, or one with a preparation stage before t = 0, would otherwise
+   * divide its wall time by the whole simulated time since t = 0 and report an ETA far too short.
    */
   class ProgressReporter
   {
   public:
-    ProgressReporter(dealii::ConditionalOStream &out, double end_time, double min_seconds = 2.0);
-
-    /// Count wall time and simulated time from here, at simulated time @p time.
-    void
-    start(double time);
+    ProgressReporter(dealii::ConditionalOStream &out,
+                     double                      start_time,
+                     double                      end_time,
+                     double                      min_seconds = 2.0);
 
     void
     update(unsigned int step, double time, double dt, bool force = false);
 
     /// The ETA in seconds for the run at simulated time @p time after @p elapsed seconds of wall
-    /// time since start(): the remaining simulated time at the mean rate so far, 0 before any
+    /// time since construction: the remaining simulated time at the mean rate so far, 0 before any
     /// simulated time has passed.
     double
     eta(double time, double elapsed) const;
 
   private:
     dealii::ConditionalOStream &out;
+    double                      start_time;
     double                      end_time;
     double                      min_seconds;
     dealii::Timer               wall;
-    double                      start_time = 0;
     double                      last_print = -1e300;
   };
 } // namespace frost
