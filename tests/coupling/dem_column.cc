@@ -6,8 +6,8 @@
 //   bitwise the stresses of the same RVEs on one rank;
 // - a run restarted from its checkpoint at step 5200 writes bitwise the same probes.csv and
 //   rves.csv as the uninterrupted run;
-// - a corrupted, a truncated and a mismatched checkpoint are refused with a message that names
-//   the file and the reason, before anything is written.
+// - a corrupted, a truncated and a mismatched checkpoint, and one whose part is a directory, are
+//   refused with a message that names the file and the reason, before anything is written.
 #include <frost/base/input_error.h>
 #include <frost/coupling/rve_pool.h>
 #include <frost/scene/scene.h>
@@ -153,7 +153,7 @@ main(int argc, char **argv)
   const unsigned int                       ranks = dealii::Utilities::MPI::n_mpi_processes(world);
 
   if (rank == 0)
-    for (const char *dir : {"saved", "corrupted", "truncated", "bad", "restarted"})
+    for (const char *dir : {"saved", "corrupted", "truncated", "hollow", "bad", "restarted"})
       std::filesystem::remove_all(dir);
   MPI_Barrier(world);
   {
@@ -228,6 +228,12 @@ main(int argc, char **argv)
     f.close();
     std::filesystem::copy("saved", "truncated");
     std::filesystem::resize_file("truncated/header.bin", 100);
+    // The last rank's part replaced by a directory: only that rank sees it, all must stop.
+    const std::string last_part =
+        "hollow/rank-" + std::string(ranks > 1 ? "0001" : "0000") + ".bin";
+    std::filesystem::copy("saved", "hollow");
+    std::filesystem::remove(last_part);
+    std::filesystem::create_directory(last_part);
   }
   MPI_Barrier(world);
   refused(scene_text("bad", "  set Restart from = corrupted\n"),
@@ -237,6 +243,10 @@ main(int argc, char **argv)
   refused(scene_text("bad", "  set Restart from = truncated\n"),
           "header.bin' is truncated",
           "a truncated checkpoint",
+          world);
+  refused(scene_text("bad", "  set Restart from = hollow\n"),
+          ".bin' is missing or unreadable",
+          "a checkpoint whose part is not a file",
           world);
   refused(scene_text("bad", "  set Restart from = saved\n", 25),
           "was written for another scene: it has 'Grid/Cells = 1, 50' where this file has "
