@@ -89,3 +89,12 @@ target_link_libraries(dem_throughput frost-dem)
 target_compile_options(dem_throughput PRIVATE $<$<CONFIG:Release>:-O3>)
 add_executable(rve_oedometer ${CMAKE_SOURCE_DIR}/contrib/benchmarks/rve_oedometer.cc)
 target_link_libraries(rve_oedometer frost-dem)
+# The phase-change verification against the independent reference (doc/mpm.md), and the
+# reference's own driver.
+add_executable(freezing_verification ${CMAKE_SOURCE_DIR}/contrib/benchmarks/freezing_verification.cc)
+target_include_directories(freezing_verification PRIVATE ${CMAKE_SOURCE_DIR}/contrib/reference
+  ${CMAKE_SOURCE_DIR}/tests/mpm)
+deal_ii_setup_target(freezing_verification)
+target_link_libraries(freezing_verification frost-lib)
+add_executable(freezing_reference ${CMAKE_SOURCE_DIR}/contrib/reference/freezing_reference.cc)
+target_compile_options(freezing_reference PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -46,12 +46,26 @@ namespace frost
                         dealii::Patterns::Selection("APIC|FLIP"),
                         "Grid-to-point transfer of temperature: APIC (each point carries a "
                         "temperature gradient; accurate and free of the noise FLIP leaves within "
-                        "cells) or FLIP blended with PIC by 'FLIP fraction'. Both conserve heat.");
+                        "cells) or FLIP blended with PIC by 'FLIP fraction'. Both conserve heat. "
+                        "Only APIC keeps a step-cooled column within 0.15 C of the exact "
+                        "solution at 0.2 m cells: FLIP and PIC are off by 0.5-4 C, with or "
+                        "without phase change (doc/mpm.md).");
       prm.declare_entry("FLIP fraction",
                         "1",
                         dealii::Patterns::Double(0, 1),
                         "Blend of the grid-to-point temperature transfer: 1 FLIP (increments; "
                         "conserves heat exactly), 0 PIC (interpolated values; smoother).");
+      prm.declare_entry(
+          "Latent heat form",
+          "enthalpy",
+          dealii::Patterns::Selection("enthalpy|apparent capacity"),
+          "How the nodal update takes the latent heat (Eq. 7 with Eq. 3): 'enthalpy' advances "
+          "the node's energy e(T), latent heat included, and takes the temperature of the new "
+          "energy, so that a step takes the latent heat in full however far it moves T; "
+          "'apparent capacity' divides the heat by C_m + rho_c L_f phi dS_l/dT at the start of "
+          "the step, which steps over the latent heat where T moves far in a step (from 0 C, "
+          "where dS_l/dT = 0) and is kept for comparison (doc/mpm.md). Without phase change "
+          "both are the same.");
       prm.declare_entry("Allow unstable time step",
                         "false",
                         dealii::Patterns::Bool(),
@@ -68,6 +82,9 @@ namespace frost
       flip_fraction = prm.get_double("FLIP fraction");
       transfer      = prm.get("Temperature transfer") == "APIC" ? Transfer::apic : Transfer::flip;
       allow_unstable_step = prm.get_bool("Allow unstable time step");
+      latent_heat_form    = prm.get("Latent heat form") == "enthalpy"
+                                ? LatentHeatForm::enthalpy
+                                : LatentHeatForm::apparent_capacity;
       fixed_temperature   = prm.get("Fixed temperature");
       heat_flux           = prm.get("Heat flux");
       prm.leave_subsection();
@@ -90,8 +107,11 @@ namespace frost
         : grid(grid)
         , material(material)
         , parameters(parameters)
+        , enthalpy(material)
         , h_min(smallest_cell_size(grid))
-        , capacity_sums(2, grid.rank_independent)
+        , enthalpy_form(material.phase_change &&
+                        parameters.latent_heat_form == ThermalParameters::LatentHeatForm::enthalpy)
+        , capacity_sums(enthalpy_form ? 3 : 2, grid.rank_independent)
         , flow_sums(1, grid.rank_independent)
     {
       fixed = parse_scalar_conditions<dim>(parameters.fixed_temperature,
@@ -150,8 +170,11 @@ namespace frost
       using Layout = PropertyLayout<dim>;
       double local = 0;
       for (const auto &p : points.particle_handler)
-        local += p.get_properties()[Layout::volume] *
-                 material.energy_density(p.get_properties()[Layout::temperature]);
+      {
+        const auto props = p.get_properties();
+        local += props[Layout::volume] *
+                 enthalpy.energy(props[Layout::temperature], props[Layout::porosity]);
+      }
       return dealii::Utilities::MPI::sum(local, grid.comm);
     }
 
@@ -175,32 +198,83 @@ namespace frost
                             const double                               dt,
                             const std::vector<dealii::Tensor<1, dim>> *relative_velocity)
     {
-      using Layout    = PropertyLayout<dim>;
-      const bool apic = parameters.transfer == ThermalParameters::Transfer::apic;
       for (NodalVector *v : {&capacity,
                              &temperature,
                              &conduction_temperature,
                              &heat_flow,
                              &new_temperature,
-                             &fixed_marker})
+                             &fixed_marker,
+                             &nodal_porosity})
         v->reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm);
 
-      // 1. Heat capacity and temperature to the grid.
-      unsigned int p             = 0;
-      const auto   capacity_pass = [&]()
+      // 1. Heat capacity (or, with phase change, volume and porosity) and temperature to the
+      //    grid.
+      temperature_to_grid(points, weights);
+      // The conduction sees the fixed temperatures from the start of the step; the increments
+      // handed back to the points are taken from the transferred field, so that the points next
+      // to such a boundary are drawn to its temperature.
+      conduction_temperature = temperature;
+      impose_fixed_temperatures(conduction_temperature, time);
+      conduction_temperature.update_ghost_values();
+
+      // 2. Conduction through the points (Eq. 24), convection by the relative liquid flow when
+      //    the hydraulics give it, and the boundary heat flux.
+      compute_heat_flow(points, weights, time, dt, relative_velocity);
+
+      // 3. Explicit update; fixed temperatures on their boundary nodes. With phase change in
+      //    enthalpy form: the node's energy e(T_I; phi_I) grows by dt F_I / V_I and its new
+      //    temperature is the one of that energy, so that however far a step moves T the latent
+      //    heat is taken in full (the tangent capacity of the apparent-capacity form steps over
+      //    it from 0 C, where dS_l/dT = 0).
+      for (const auto i : grid.locally_owned_dofs)
       {
-        capacity    = 0;
-        temperature = 0;
-        p           = 0;
+        const double T = conduction_temperature[i];
+        if (!(capacity[i] > 0))
+          new_temperature[i] = T;
+        else if (enthalpy_form)
+          new_temperature[i] = enthalpy.temperature(enthalpy.energy(T, nodal_porosity[i]) +
+                                                        dt * heat_flow[i] / capacity[i],
+                                                    nodal_porosity[i],
+                                                    T);
+        else
+          new_temperature[i] = T + dt * heat_flow[i] / capacity[i];
+      }
+      impose_fixed_temperatures(new_temperature, time + dt, &fixed_marker);
+      fixed_marker.update_ghost_values();
+      new_temperature.update_ghost_values();
+
+      // 4. Back to the points: APIC (field and gradient) or FLIP increments blended with PIC
+      //    values; liquid saturation.
+      temperature_to_points(points, weights);
+      temperature.swap(new_temperature);
+    }
+
+
+    template <int dim>
+    void
+    HeatTransfer<dim>::temperature_to_grid(const MaterialPoints<dim>      &points,
+                                           const ParticleGridWeights<dim> &weights)
+    {
+      using Layout            = PropertyLayout<dim>;
+      const bool apic         = parameters.transfer == ThermalParameters::Transfer::apic;
+      const bool phase_change = enthalpy_form;
+      const auto transfer     = [&]()
+      {
+        capacity       = 0;
+        temperature    = 0;
+        nodal_porosity = 0;
+        unsigned int p = 0;
         for (const auto &particle : points.particle_handler)
         {
           const auto   props = particle.get_properties();
-          const double T     = props[Layout::temperature];
-          const double VC =
-              props[Layout::volume] * material.apparent_heat_capacity(T, props[Layout::porosity]);
-          // APIC: the point's temperature field T_p + grad T_p . (x - x_p),
-          // sampled at the node. sum_I S_I (x_I - x_p) = 0, so the heat content
-          // is transferred exactly.
+          const double T = props[Layout::temperature], phi = props[Layout::porosity];
+          // Weights: the heat capacity, so that the heat content is transferred exactly; with
+          // phase change the volume, so that T_I is the mean temperature of the node's soil and
+          // V_I e(T_I; phi_I) its energy (e is affine in phi).
+          const double V  = props[Layout::volume];
+          const double VC = phase_change ? V : V * material.apparent_heat_capacity(T, phi);
+          // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the node.
+          // sum_I S_I (x_I - x_p) = 0, so the weighted sum of T is transferred exactly.
           dealii::Tensor<1, dim> grad_T;
           if (apic)
             for (unsigned int d = 0; d < dim; ++d)
@@ -211,29 +285,39 @@ namespace frost
             const double T_i = apic ? T + grad_T * weights.offset[e] : T;
             capacity(i) += capacity_sums(0, weights.value[e] * VC);
             temperature(i) += capacity_sums(1, weights.value[e] * VC * T_i);
+            if (phase_change)
+              nodal_porosity(i) += capacity_sums(2, weights.value[e] * V * phi);
           }
           ++p;
         }
         capacity.compress(dealii::VectorOperation::add);
         temperature.compress(dealii::VectorOperation::add);
+        nodal_porosity.compress(dealii::VectorOperation::add);
       };
-      capacity_sums.sum(grid.comm, capacity_pass);
+      capacity_sums.sum(grid.comm, transfer);
       for (const auto i : grid.locally_owned_dofs)
-        temperature[i] = capacity[i] > 0 ? temperature[i] / capacity[i] : 0.0;
+      {
+        temperature[i]    = capacity[i] > 0 ? temperature[i] / capacity[i] : 0.0;
+        nodal_porosity[i] = capacity[i] > 0 ? nodal_porosity[i] / capacity[i] : 0.0;
+      }
       temperature.update_ghost_values();
-      // The conduction sees the fixed temperatures from the start of the step; the increments
-      // handed back to the points are taken from the transferred field, so that the points next
-      // to such a boundary are drawn to its temperature.
-      conduction_temperature = temperature;
-      impose_fixed_temperatures(conduction_temperature, time);
-      conduction_temperature.update_ghost_values();
+    }
 
-      // 2. Conduction through the points (Eq. 24), convection by the relative liquid flow when
-      //    the hydraulics give it, and the boundary heat flux.
+
+    template <int dim>
+    void
+    HeatTransfer<dim>::compute_heat_flow(
+        const MaterialPoints<dim>                 &points,
+        const ParticleGridWeights<dim>            &weights,
+        const double                               time,
+        const double                               dt,
+        const std::vector<dealii::Tensor<1, dim>> *relative_velocity)
+    {
+      using Layout         = PropertyLayout<dim>;
       const auto flow_pass = [&]()
       {
-        heat_flow = 0;
-        p         = 0;
+        heat_flow      = 0;
+        unsigned int p = 0;
         for (const auto &particle : points.particle_handler)
         {
           const auto             props = particle.get_properties();
@@ -295,20 +379,19 @@ namespace frost
         heat_flow.compress(dealii::VectorOperation::add);
       };
       flow_sums.sum(grid.comm, flow_pass);
+    }
 
-      // 3. Explicit update; fixed temperatures on their boundary nodes.
-      for (const auto i : grid.locally_owned_dofs)
-        new_temperature[i] = capacity[i] > 0
-                                 ? conduction_temperature[i] + dt * heat_flow[i] / capacity[i]
-                                 : conduction_temperature[i];
-      impose_fixed_temperatures(new_temperature, time + dt, &fixed_marker);
-      fixed_marker.update_ghost_values();
-      new_temperature.update_ghost_values();
 
-      // 4. Back to the points: APIC (field and gradient) or FLIP increments blended with PIC
-      //    values; liquid saturation.
+    template <int dim>
+    void
+    HeatTransfer<dim>::temperature_to_points(MaterialPoints<dim>            &points,
+                                             const ParticleGridWeights<dim> &weights) const
+    {
+      // APIC (field and gradient) or FLIP increments blended with PIC values; liquid saturation.
+      using Layout      = PropertyLayout<dim>;
+      const bool   apic = parameters.transfer == ThermalParameters::Transfer::apic;
       const double flip = parameters.flip_fraction;
-      p                 = 0;
+      unsigned int p    = 0;
       for (auto &particle : points.particle_handler)
       {
         auto   props = particle.get_properties();
@@ -343,8 +426,8 @@ namespace frost
         props[Layout::liquid_saturation] = material.liquid_saturation(T);
         ++p;
       }
-      temperature.swap(new_temperature);
     }
+
 
     template <int dim>
     void

@@ -136,6 +136,16 @@ namespace frost
         throw InputError("Subsection 'Material': the densities must be positive.");
       if (!(freezing_curve.lambda > 0 && freezing_curve.lambda < 1) || !(freezing_curve.P0 > 0))
         throw InputError("Subsection 'Material': need 0 < 'SFCC lambda' < 1 and 'SFCC P0' > 0.");
+      // The mass balance and the drag divide by these; the pattern Double(0) admits 0.
+      if (!(porosity < 1))
+        throw InputError("Subsection 'Material': 'Porosity' must be below 1 (a soil has grains).");
+      if (!(hydraulic_conductivity > 0) || !(phases.K_l > 0) || !(conductivity_gravity > 0))
+        throw InputError("Subsection 'Material': 'Hydraulic conductivity', 'Water bulk modulus' "
+                         "and 'Conductivity gravity' must be positive (an impermeable soil is "
+                         "'Hydraulics/Enabled = false').");
+      if (!(rve_p_wave_modulus > 0))
+        throw InputError("Subsection 'Material': 'RVE p-wave modulus' must be positive (it sets "
+                         "the time-step limit of DEM RVE materials).");
       if (!(lame_lambda + 2 * shear_modulus > 0) || !(shear_modulus > 0))
         throw InputError("Subsection 'Material': the linear thermo-elastic model needs "
                          "'Shear modulus' > 0 and 'Lame lambda' + 2 'Shear modulus' > 0.");

@@ -11,6 +11,7 @@
 #include <frost/mpm/hydro_mechanics.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/shape_functions.h>
+#include <frost/mpm/state_check.h>
 #include <frost/scene/scene.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -276,6 +277,14 @@ namespace frost
     mpm::MaterialPoints<dim> points(grid);
     grid.create(grid_parameters);
     points.generate(point_parameters, material);
+    {
+      const std::string what = mpm::find_non_finite<dim>(points, {}, nullptr, comm);
+      if (!what.empty())
+        throw InputError("The initial state is not finite: " + what +
+                         ". Check the expressions of subsection 'Material points' (e.g. "
+                         "'Initial temperature') for division by zero or the root or logarithm "
+                         "of a negative number.");
+    }
     Probes<dim> probes(output_parameters.probes, "Output/Probes");
 
     // A restart reads and checks its checkpoint before anything is written or
@@ -810,6 +819,34 @@ namespace frost
       if (std::abs(time - end) <= 1e-6 * control.time_step)
         time = end;
       ++step;
+      // Nothing that is not finite reaches an output, a probe or a checkpoint.
+      std::string non_finite;
+      {
+        dealii::TimerOutput::Scope t(timer, "state check");
+        const mpm::NodalVector    *nodal_T = heat ? &heat->nodal_temperature() : nullptr;
+        const mpm::NodalVector    *nodal_p =
+            hydro_mechanics ? &hydro_mechanics->nodal_pressure() : nullptr;
+        non_finite =
+            mpm::find_non_finite<dim>(points,
+                                      {{"temperature", nodal_T}, {"pore pressure", nodal_p}},
+                                      &weights,
+                                      comm);
+      }
+      if (!non_finite.empty())
+      {
+        if (pool)
+          pool->set_timer(nullptr);
+        timer_holder.reset(); // no summary for a stopped run
+        std::snprintf(line, sizeof(line), "t = %.9g s (step %u)", time, step);
+        throw RunStopped(
+            "The state is not finite: " + non_finite + " at the end of the step to " + line +
+                ". Nothing of that step was written; the output up to the step before stands. "
+                "Usual causes: a time step above the stability limit ('Allow unstable time "
+                "step'), a boundary or initial expression that is not finite (the root or "
+                "logarithm of a negative number, a division by zero) or material parameters at "
+                "the edge of their range.",
+            4);
+      }
       if (previous < 0 && time >= 0)
       {
         // End of the preparation stage: displacements and strains count from here.

@@ -114,6 +114,18 @@ main()
                                 "subsection Mechanics\n  set Enabled = true\n  set Solid velocity "
                                 "= bottom: y = 0; left: x = 0; right: x = 0\nend\nsubsection "
                                 "Hydraulics\n  set Enabled = true\nend\n"));
+  expect_refused("initial temperature that is not finite",
+                 frost + " " +
+                     write_file("b23.prm",
+                                "subsection Material points\n  set Initial temperature = "
+                                "sqrt(x - 1)\nend\n"));
+  expect_refused("porosity of 1",
+                 frost + " " +
+                     write_file("b24.prm", "subsection Material\n  set Porosity = 1\nend\n"));
+  expect_refused(
+      "zero water bulk modulus",
+      frost + " " +
+          write_file("b25.prm", "subsection Material\n  set Water bulk modulus = 0\nend\n"));
   expect_refused("unknown scene", frost + " " + write_file("b11.prm", "set Scene = lab\n"));
 
   // RVE packing files: missing, corrupted, and a freezing target the packing cannot reach.

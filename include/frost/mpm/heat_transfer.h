@@ -7,6 +7,7 @@
 #include <frost/mpm/material_points.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/shape_functions.h>
+#include <frost/physics/enthalpy.h>
 #include <frost/physics/material_parameters.h>
 
 #include <memory>
@@ -37,9 +38,17 @@ namespace frost
         apic,
         flip
       };
-      Transfer transfer            = Transfer::apic;
-      double   flip_fraction       = 1.0;
-      bool     allow_unstable_step = false;
+      Transfer transfer = Transfer::apic;
+      /// How the nodal update takes the latent heat: the energy with its inverse (robust), or
+      /// the apparent heat capacity at the start of the step (the tangent form, for comparison).
+      enum class LatentHeatForm
+      {
+        enthalpy,
+        apparent_capacity
+      };
+      LatentHeatForm latent_heat_form    = LatentHeatForm::enthalpy;
+      double         flip_fraction       = 1.0;
+      bool           allow_unstable_step = false;
       /// 'REGION: EXPRESSION; ...' as given; checked by parse_parameters.
       std::string fixed_temperature, heat_flux;
 
@@ -54,15 +63,24 @@ namespace frost
 
     /**
      * Explicit heat conduction on the background grid with the material points as quadrature
-     * points (Eq. 7 without convection; paper Eq. 14):
-     * - nodal heat capacity C_I = sum_p N_I(x_p) V_p C_p, with the apparent capacity
-     *   C_p = C_m + rho_c L_f phi dS_l/dT that carries the latent heat, and nodal temperature
-     *   T_I = sum_p N_I V_p C_p T_p / C_I;
+     * points (Eq. 7; paper Eq. 14):
+     * - without phase change, nodal heat capacity C_I = sum_p N_I(x_p) V_p C_p and nodal
+     *   temperature T_I = sum_p N_I V_p C_p T_p / C_I; T_I += dt F_I / C_I;
+     * - with phase change, in enthalpy form (default): nodal volume V_I = sum_p N_I V_p, T_I the
+     *   volume-weighted mean and phi_I likewise; the node's energy e(T_I; phi_I) (latent heat
+     *   included, physics::Enthalpy) grows by dt F_I / V_I and T_I becomes the temperature of the
+     *   new energy. The apparent-capacity form (C_p = C_m + rho_c L_f phi dS_l/dT in C_I) is kept
+     *   for comparison: it steps over the latent heat where a step moves T far from 0 C;
      * - nodal heat flow F_I = -sum_p V_p kappa_p grad N_I . grad T(x_p) plus the boundary flux;
-     * - T_I += dt F_I / C_I, fixed temperatures imposed on their boundary nodes;
-     * - back to the points by FLIP (increments) blended with PIC (values), then S_l = SFCC(T).
-     * With FLIP the points' heat content changes exactly by the heat that crosses the boundary.
-     * Cells must be axis-parallel boxes (the gradients use the cell extents).
+     *   fixed temperatures imposed on their boundary nodes;
+     * - back to the points by APIC (value and gradient) or FLIP (increments) blended with PIC,
+     *   then S_l = SFCC(T).
+     * Without phase change FLIP changes the points' heat content exactly by the heat that
+     * crosses the boundary. With phase change the energy is kept to about 3e-3 of the heat
+     * exchanged over a freeze-thaw cycle (tests/mpm/freeze_thaw_energy): the nodes' energies
+     * are those of their mean temperatures. doc/mpm.md has the verification against an
+     * independent solution. Cells must be axis-parallel boxes (the gradients use the cell
+     * extents).
      */
     template <int dim>
     class HeatTransfer
@@ -109,6 +127,25 @@ namespace frost
       }
 
     private:
+      /// Step 1: C_I = sum_p S_I V_p C_p and T_I = sum_p S_I V_p C_p T_p / C_I; with phase change
+      /// the volume V_I = sum_p S_I V_p instead of C_I, and phi_I = sum_p S_I V_p phi_p / V_I.
+      void
+      temperature_to_grid(const MaterialPoints<dim>      &points,
+                          const ParticleGridWeights<dim> &weights);
+
+      /// Step 2: the nodal heat flow F_I.
+      void
+      compute_heat_flow(const MaterialPoints<dim>                 &points,
+                        const ParticleGridWeights<dim>            &weights,
+                        double                                     time,
+                        double                                     dt,
+                        const std::vector<dealii::Tensor<1, dim>> *relative_velocity);
+
+      /// Step 4: the points' temperatures from the nodal ones.
+      void
+      temperature_to_points(MaterialPoints<dim>            &points,
+                            const ParticleGridWeights<dim> &weights) const;
+
       /// Sets the fixed temperatures of @p time on the owned boundary nodes that carry material.
       void
       impose_fixed_temperatures(NodalVector &T, double time, NodalVector *marker = nullptr) const;
@@ -116,15 +153,19 @@ namespace frost
       const BackgroundGrid<dim>         &grid;
       const physics::MaterialParameters &material;
       const ThermalParameters           &parameters;
+      physics::Enthalpy                  enthalpy;
       std::vector<ScalarCondition<dim>>  fixed, flux;
       double                             h_min;
+      /// Phase change in enthalpy form: volume weights and the nodal energy update.
+      bool enthalpy_form;
       std::vector<std::vector<std::pair<dealii::types::global_dof_index, dealii::Point<dim>>>>
                                                 fixed_nodes;
       std::unique_ptr<ParticleGridWeights<dim>> own_weights;
       /// Exact sums (ExactSums) of the capacity and temperature transfer and of the heat flow.
-      ExactSums   capacity_sums, flow_sums;
+      ExactSums capacity_sums, flow_sums;
+      /// capacity holds C_I, or V_I in enthalpy form; nodal_porosity phi_I (enthalpy form only).
       NodalVector capacity, temperature, conduction_temperature, heat_flow, new_temperature,
-          fixed_marker;
+          fixed_marker, nodal_porosity;
     };
   } // namespace mpm
 } // namespace frost

@@ -1,0 +1,162 @@
+// Verification of Frost's heat step with phase change against the independent enthalpy
+// reference (contrib/reference/freezing_reference.h): a soil column frozen or thawed from its top
+// (tests/mpm/freezing_column.h). Prints, per sample time, the largest temperature error over the
+// points and the freezing front (S_l = 1/2) of both.
+//
+//   freezing_verification [key=value ...]
+//     h=0.2 columns=1 ppc=2 T0=0 top=-5 sine=0 transfer=APIC|FLIP|PIC shape=GIMP|standard
+//     form=enthalpy|apparent (the latent heat form)
+//     dt=1e-4 times=0.05,0.1,0.2,0.5 P0=1e5 lambda=0.4 latent=334e3 reference_cells=450 H=9
+//     neumann=0|1 (the Neumann solution next to both)
+//     phase_change=1 flip=F (FLIP fraction, for transfer=FLIP)
+//     profile=FILE (the points of the first column against the reference, at every time)
+//
+// It asserts nothing (a benchmark); the tests in tests/mpm check the bounds.
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "../../tests/mpm/freezing_column.h"
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::map<std::string, std::string>       args;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a  = argv[i];
+    const auto        eq = a.find('=');
+    if (eq == std::string::npos)
+    {
+      std::fprintf(stderr, "freezing_verification: '%s' is not key=value\n", a.c_str());
+      return 2;
+    }
+    args[a.substr(0, eq)] = a.substr(eq + 1);
+  }
+  const auto get = [&](const std::string &k, const std::string &d)
+  { return args.count(k) ? args[k] : d; };
+
+  freezing_column::Case c;
+  c.H                        = std::stod(get("H", "9"));
+  c.h                        = std::stod(get("h", "0.2"));
+  c.columns                  = std::stoul(get("columns", "1"));
+  c.points_per_direction     = std::stoul(get("ppc", "2"));
+  c.initial_temperature      = get("T0", "0");
+  c.reference_T0             = std::stod(c.initial_temperature);
+  const double top           = std::stod(get("top", "-5"));
+  const bool   sine          = get("sine", "0") == "1";
+  c.top                      = sine ? get("top", "-5") + " * sin(2 * pi * t)" : get("top", "-5");
+  c.top_value                = [=](double t) { return sine ? top * std::sin(2 * M_PI * t) : top; };
+  const std::string transfer = get("transfer", "APIC");
+  if (transfer == "APIC")
+    c.transfer = frost::mpm::ThermalParameters::Transfer::apic;
+  else if (transfer == "FLIP" || transfer == "PIC")
+  {
+    c.transfer      = frost::mpm::ThermalParameters::Transfer::flip;
+    c.flip_fraction = transfer == "FLIP" ? 1.0 : 0.0;
+  }
+  else
+  {
+    std::fprintf(stderr, "freezing_verification: transfer=APIC, FLIP or PIC\n");
+    return 2;
+  }
+  c.shape           = get("shape", "GIMP") == "GIMP" ? frost::mpm::ShapeFunctionType::gimp
+                                                     : frost::mpm::ShapeFunctionType::standard;
+  c.dt              = std::stod(get("dt", "1e-4"));
+  c.form            = get("form", "enthalpy") == "enthalpy"
+                          ? frost::mpm::ThermalParameters::LatentHeatForm::enthalpy
+                          : frost::mpm::ThermalParameters::LatentHeatForm::apparent_capacity;
+  c.P0              = std::stod(get("P0", "1e5"));
+  c.lambda          = std::stod(get("lambda", "0.4"));
+  c.latent_heat     = std::stod(get("latent", "334e3"));
+  c.reference_cells = std::stoul(get("reference_cells", "450"));
+  c.phase_change    = get("phase_change", "1") == "1";
+  if (args.count("flip"))
+    c.flip_fraction = std::stod(args["flip"]);
+  std::vector<double> times;
+  {
+    std::stringstream in(get("times", "0.05,0.1,0.2,0.5"));
+    std::string       item;
+    while (std::getline(in, item, ','))
+      times.push_back(std::stod(item));
+  }
+  std::printf(
+      "# h = %g m, %u column(s), %u^2 points per cell, T0 = %s, top %s, %s, %s, %s, dt = %g s\n",
+      c.h,
+      c.columns,
+      c.points_per_direction,
+      c.initial_temperature.c_str(),
+      c.top.c_str(),
+      transfer.c_str(),
+      get("shape", "GIMP").c_str(),
+      get("form", "enthalpy").c_str(),
+      c.dt);
+  std::printf("# t (s)   max |T - T_ref| (C)   front (m)   reference front (m)\n");
+  // profile=FILE: every point's height, temperature and liquid saturation and the reference's
+  // temperature there, at every sample time.
+  std::ofstream profile;
+  if (args.count("profile"))
+  {
+    profile.open(args["profile"]);
+    profile << "t,y,T,S_l,T_ref\n";
+  }
+  const auto observe = [&](const double                         t,
+                           const frost::mpm::MaterialPoints<2> &points,
+                           const frost_reference::Solver       &reference)
+  {
+    if (!profile.is_open())
+      return;
+    using Layout = frost::mpm::PropertyLayout<2>;
+    for (const auto &p : points.particle_handler)
+      if (p.get_location()[0] < c.h / 2) // the first column of points
+        profile << t << ',' << p.get_location()[1] << ',' << p.get_properties()[Layout::temperature]
+                << ',' << p.get_properties()[Layout::liquid_saturation] << ','
+                << reference.temperature_at(p.get_location()[1]) << '\n';
+  };
+  // neumann=1: the Neumann similarity solution of the two-phase Stefan problem (top and T0 as
+  // T_s and T_i; meaningful for a steep SFCC, e.g. P0=1e3 lambda=0.9, while the column is
+  // deep enough to be a half-space) next to both.
+  const bool                           neumann = get("neumann", "0") == "1";
+  const frost_reference::NeumannStefan stefan(freezing_column::reference_material(c),
+                                              top,
+                                              c.reference_T0);
+  std::vector<std::array<double, 2>>   neumann_errors;
+  const auto                           observe_all = [&](const double                         t,
+                               const frost::mpm::MaterialPoints<2> &points,
+                               const frost_reference::Solver       &reference)
+  {
+    observe(t, points, reference);
+    if (!neumann)
+      return;
+    using Layout   = frost::mpm::PropertyLayout<2>;
+    double e_frost = 0, e_reference = 0;
+    for (const auto &p : points.particle_handler)
+    {
+      const double z = c.H - p.get_location()[1], T_N = stefan.temperature(z, t);
+      e_frost = std::max(e_frost, std::abs(p.get_properties()[Layout::temperature] - T_N));
+      e_reference =
+          std::max(e_reference, std::abs(reference.temperature_at(p.get_location()[1]) - T_N));
+    }
+    neumann_errors.push_back({{e_frost, e_reference}});
+  };
+  unsigned int k = 0;
+  if (neumann)
+    std::printf("# Neumann: Lambda = %.6f; columns 5-7: its front (m), the largest |T - T_N| of "
+                "Frost and of the reference at the points (C)\n",
+                stefan.Lambda);
+  for (const auto &s : freezing_column::run(c, times, observe_all))
+  {
+    std::printf("%8.4f %10.4f %10.4f %10.4f", s.time, s.max_error, s.front, s.front_ref);
+    if (neumann)
+      std::printf(" %10.4f %10.4f %10.4f",
+                  stefan.front(s.time),
+                  neumann_errors[k][0],
+                  neumann_errors[k][1]);
+    std::printf("\n");
+    ++k;
+  }
+  return 0;
+}

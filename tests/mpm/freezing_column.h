@@ -1,0 +1,184 @@
+// A soil column frozen or thawed from its top by Frost's heat step, next to the independent
+// enthalpy reference of contrib/reference (converged finite volumes of Eq. 7 with Eq. 3). Shared
+// by the phase-change tests and contrib/benchmarks/freezing_verification.
+//
+// The column is 0 <= y <= H, `columns` cells of size h wide, points_per_direction^2 points per
+// cell, mechanics and hydraulics off, the top held at `top` (an expression of t), the bottom
+// insulated; the conductivities are Table 2's scaled by `conductivity_scale` (one model second
+// for a year, as in the paper's Sec. 6-7), the heat capacities physical.
+#pragma once
+
+#include <frost/mpm/heat_transfer.h>
+#include <frost/mpm/shape_functions.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <freezing_reference.h>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace freezing_column
+{
+  using namespace frost;
+
+  struct Case
+  {
+    double                           H = 9, h = 0.2;
+    unsigned int                     columns = 1, points_per_direction = 2;
+    std::string                      initial_temperature = "0";
+    double                           reference_T0  = 0; ///< the same as a number, for the reference
+    std::string                      top           = "-5";
+    std::function<double(double)>    top_value     = [](double) { return -5.0; };
+    mpm::ThermalParameters::Transfer transfer      = mpm::ThermalParameters::Transfer::apic;
+    double                           flip_fraction = 1;
+    mpm::ThermalParameters::LatentHeatForm form  = mpm::ThermalParameters::LatentHeatForm::enthalpy;
+    mpm::ShapeFunctionType                 shape = mpm::ShapeFunctionType::gimp;
+    double                                 dt    = 1e-4;
+    double                                 porosity = 0.3;
+    double                                 P0 = 1e5, lambda = 0.4, latent_heat = 334e3;
+    double                                 conductivity_scale = 365 * 86400.0;
+    bool                                   phase_change       = true;
+    /// Reference resolution (cells over H).
+    unsigned int reference_cells = 450;
+  };
+
+  inline physics::MaterialParameters
+  frost_material(const Case &c)
+  {
+    physics::MaterialParameters m;
+    m.porosity                   = c.porosity;
+    m.phase_change               = c.phase_change;
+    m.phases.c_s                 = 800;
+    m.phases.c_l                 = 4200;
+    m.phases.c_c                 = 2060;
+    m.phases.kappa_s             = 2.4 * c.conductivity_scale;
+    m.phases.kappa_l             = 0.6 * c.conductivity_scale;
+    m.phases.kappa_c             = 2.2 * c.conductivity_scale;
+    m.freezing_curve.P0          = c.P0;
+    m.freezing_curve.lambda      = c.lambda;
+    m.freezing_curve.latent_heat = c.latent_heat;
+    m.freezing_curve.ice_density = m.phases.rho_c;
+    return m;
+  }
+
+  inline frost_reference::Material
+  reference_material(const Case &c)
+  {
+    frost_reference::Material m;
+    m.porosity     = c.porosity;
+    m.kappa_s      = 2.4 * c.conductivity_scale;
+    m.kappa_l      = 0.6 * c.conductivity_scale;
+    m.kappa_c      = 2.2 * c.conductivity_scale;
+    m.P0           = c.P0;
+    m.lambda       = c.lambda;
+    m.latent_heat  = c.latent_heat;
+    m.phase_change = c.phase_change;
+    return m;
+  }
+
+  /// What one sample time gives.
+  struct Sample
+  {
+    double time;
+    double max_error;        ///< largest |T_p - T_ref(y_p)| over the points (C)
+    double front, front_ref; ///< depth below the top where S_l = 1/2 (m), points and reference
+  };
+
+  /// Depth of the first S_l = 1/2 crossing from the top, linear between rows of points (the
+  /// rows' mean S_l); NaN if there is none.
+  inline double
+  points_front(const mpm::MaterialPoints<2> &points, const double H)
+  {
+    using Layout = mpm::PropertyLayout<2>;
+    std::map<long, std::pair<double, double>> rows; // key: y in 1e-9 m -> (sum S_l, count)
+    std::map<long, double>                    row_y;
+    for (const auto &p : points.particle_handler)
+    {
+      const long key = std::lround(p.get_location()[1] * 1e9);
+      rows[key].first += p.get_properties()[Layout::liquid_saturation];
+      rows[key].second += 1;
+      row_y[key] = p.get_location()[1];
+    }
+    std::vector<std::pair<double, double>> profile; // (depth, S_l) from the top down
+    for (auto it = rows.rbegin(); it != rows.rend(); ++it)
+      profile.emplace_back(H - row_y[it->first], it->second.first / it->second.second);
+    for (unsigned int k = 0; k + 1 < profile.size(); ++k)
+    {
+      const auto [z0, S0] = profile[k];
+      const auto [z1, S1] = profile[k + 1];
+      if ((S0 - 0.5) * (S1 - 0.5) <= 0 && S0 != S1)
+        return z0 + (0.5 - S0) / (S1 - S0) * (z1 - z0);
+    }
+    return std::nan("");
+  }
+
+  /**
+   * Runs @p c to each of @p times, comparing with the reference at the same times. The
+   * reference runs alongside (its own steps, below Frost's). @p observe, if given, sees the
+   * points and the reference at each sample time.
+   */
+  using Observer =
+      std::function<void(double, const mpm::MaterialPoints<2> &, const frost_reference::Solver &)>;
+
+  inline std::vector<Sample>
+  run(const Case &c, const std::vector<double> &times, const Observer &observe = nullptr)
+  {
+    mpm::BackgroundGrid<2> grid(MPI_COMM_WORLD);
+    mpm::GridParameters<2> g;
+    g.lower = dealii::Point<2>(0, 0);
+    g.upper = dealii::Point<2>(c.columns * c.h, c.H);
+    g.cells = {{c.columns, static_cast<unsigned int>(std::lround(c.H / c.h))}};
+    grid.create(g);
+    const auto                   material = frost_material(c);
+    mpm::MaterialPoints<2>       points(grid);
+    mpm::MaterialPointParameters pp;
+    pp.points_per_direction = c.points_per_direction;
+    pp.initial_temperature  = c.initial_temperature;
+    pp.gimp                 = c.shape == mpm::ShapeFunctionType::gimp;
+    points.generate(pp, material);
+    mpm::ThermalParameters thermal;
+    thermal.enabled           = true;
+    thermal.transfer          = c.transfer;
+    thermal.flip_fraction     = c.flip_fraction;
+    thermal.latent_heat_form  = c.form;
+    thermal.fixed_temperature = "top: " + c.top;
+    mpm::HeatTransfer<2>        heat(grid, material, thermal);
+    mpm::ParticleGridWeights<2> weights(grid);
+    weights.compute(points, c.shape);
+
+    frost_reference::Solver reference(reference_material(c),
+                                      c.H,
+                                      0,
+                                      c.reference_cells,
+                                      0,
+                                      [&](double, double) { return c.reference_T0; });
+    reference.add_fixed_temperature({{c.reference_cells}, c.top_value});
+
+    using Layout = mpm::PropertyLayout<2>;
+    std::vector<Sample> samples;
+    double              t = 0;
+    for (const double t_sample : times)
+    {
+      while (t < t_sample * (1 - 1e-12))
+      {
+        const double step = std::min(c.dt, t_sample - t);
+        heat.step(points, weights, t, step);
+        t += step;
+      }
+      reference.advance_to(t_sample);
+      Sample s{t_sample, 0, points_front(points, c.H), c.H - reference.front(0.5)};
+      for (const auto &p : points.particle_handler)
+        s.max_error = std::max(s.max_error,
+                               std::abs(p.get_properties()[Layout::temperature] -
+                                        reference.temperature_at(p.get_location()[1])));
+      samples.push_back(s);
+      if (observe)
+        observe(t_sample, points, reference);
+    }
+    return samples;
+  }
+} // namespace freezing_column
