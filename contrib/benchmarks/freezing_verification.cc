@@ -9,6 +9,7 @@
 //     dt=1e-4 times=0.05,0.1,0.2,0.5 P0=1e5 lambda=0.4 latent=334e3 reference_cells=450 H=9
 //     neumann=0|1 (the Neumann solution next to both)
 //     phase_change=1 flip=F (FLIP fraction, for transfer=FLIP)
+//     scene=line_source h_reference=0.1 (the thermal part of Sec. 7 in 2D; h, dt, times)
 //     profile=FILE (the points of the first column against the reference, at every time)
 //
 // It asserts nothing (a benchmark); the tests in tests/mpm check the bounds.
@@ -82,6 +83,25 @@ main(int argc, char **argv)
     std::string       item;
     while (std::getline(in, item, ','))
       times.push_back(std::stod(item));
+  }
+  if (get("scene", "column") == "line_source")
+  {
+    // The thermal part of Sec. 7 (freezing_column::run_line_source): h, dt, h_reference, times.
+    const double h_ref = std::stod(get("h_reference", "0.1"));
+    const double dt    = std::stod(get("dt", "2e-4"));
+    std::printf("# line source (Sec. 7, heat alone): h = %g m, dt = %g s, reference at %g m\n",
+                c.h,
+                dt,
+                h_ref);
+    std::printf("# t (s)   max |T - T_ref| (C)   front at y = 6 m (m)   reference front (m)\n");
+    std::vector<double> line_times;
+    std::stringstream   in(get("times", "0.1,0.25,0.4,0.5,0.75,1"));
+    std::string         item;
+    while (std::getline(in, item, ','))
+      line_times.push_back(std::stod(item));
+    for (const auto &s : freezing_column::run_line_source(c.h, dt, h_ref, line_times))
+      std::printf("%8.4f %10.4f %10.4f %10.4f\n", s.time, s.max_error, s.front, s.front_ref);
+    return 0;
   }
   std::printf(
       "# h = %g m, %u column(s), %u^2 points per cell, T0 = %s, top %s, %s, %s, %s, dt = %g s\n",

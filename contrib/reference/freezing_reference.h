@@ -53,8 +53,12 @@ namespace frost_reference
       const unsigned int K = 4000;
       grid.resize(K + 1);
       integral.resize(K + 1);
+      node_saturation.resize(K + 1);
       for (unsigned int k = 0; k <= K; ++k)
-        grid[k] = -T_span * std::pow(double(k) / K, 4);
+      {
+        grid[k]            = -T_span * std::pow(double(k) / K, 4);
+        node_saturation[k] = saturation(grid[k]);
+      }
       integral[0] = 0;
       // Five-point Gauss-Legendre on every panel.
       const double xg[5] = {-0.9061798459386640,
@@ -188,15 +192,15 @@ namespace frost_reference
       const double x0 = grid[k], x1 = grid[k + 1], h = x1 - x0, s = (T - x0) / h;
       const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s,
                    h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
-      return h00 * integral[k] + h10 * h * saturation(x0) + h01 * integral[k + 1] +
-             h11 * h * saturation(x1);
+      return h00 * integral[k] + h10 * h * node_saturation[k] + h01 * integral[k + 1] +
+             h11 * h * node_saturation[k + 1];
     }
 
     static constexpr double kelvin = 273.15;
     static constexpr double T_span = 200.0;
     Material                m;
     double                  a, n;
-    std::vector<double>     grid, integral;
+    std::vector<double>     grid, integral, node_saturation;
   };
 
 

@@ -182,3 +182,104 @@ namespace freezing_column
     return samples;
   }
 } // namespace freezing_column
+
+namespace freezing_column
+{
+  /**
+   * The thermal part of the paper's Sec. 7 scene (examples/freeze_thaw): 12 m x 9 m of soil at
+   * 0 C, porosity 0.1633, Table 2's heat capacities as printed (grains 4200, water 800, ice 2060
+   * J/kg/C) and conductivities times 365 x 86400, the line source x = 0, 3 <= y <= 9 m at
+   * -5 sin(2 pi t); heat alone, the other boundaries insulated. Frost at @p h (2 x 2 points,
+   * GIMP, APIC, dt) against the 2D reference at @p h_reference. A sample's front is the
+   * distance from the source where S_l = 1/2 on the row of points nearest y = 6 m.
+   */
+  inline std::vector<Sample>
+  run_line_source(const double               h,
+                  const double               dt,
+                  const double               h_reference,
+                  const std::vector<double> &times)
+  {
+    mpm::BackgroundGrid<2> grid(MPI_COMM_WORLD);
+    mpm::GridParameters<2> g;
+    g.lower = dealii::Point<2>(0, 0);
+    g.upper = dealii::Point<2>(12, 9);
+    g.cells = {{static_cast<unsigned int>(std::lround(12 / h)),
+                static_cast<unsigned int>(std::lround(9 / h))}};
+    grid.create(g);
+    Case c;
+    c.porosity      = 0.1633;
+    auto material   = frost_material(c);
+    material.phases = physics::PhaseProperties(); // Table 2 as printed
+    material.phases.kappa_s *= c.conductivity_scale;
+    material.phases.kappa_l *= c.conductivity_scale;
+    material.phases.kappa_c *= c.conductivity_scale;
+    mpm::MaterialPoints<2>       points(grid);
+    mpm::MaterialPointParameters pp;
+    points.generate(pp, material);
+    mpm::ThermalParameters thermal;
+    thermal.enabled           = true;
+    thermal.fixed_temperature = "segment(0, 3, 0, 9): -5 * sin(2 * pi * t)";
+    mpm::HeatTransfer<2>        heat(grid, material, thermal);
+    mpm::ParticleGridWeights<2> weights(grid);
+    weights.compute(points, mpm::ShapeFunctionType::gimp);
+
+    auto rm = reference_material(c);
+    rm.c_s  = 4200;
+    rm.c_l  = 800;
+    frost_reference::Solver reference(rm,
+                                      12,
+                                      9,
+                                      static_cast<unsigned int>(std::lround(12 / h_reference)),
+                                      static_cast<unsigned int>(std::lround(9 / h_reference)),
+                                      [](double, double) { return 0.0; });
+    reference.add_fixed_temperature({reference.nodes_on_line(0, 3, 9, false),
+                                     [](double t) { return -5 * std::sin(2 * M_PI * t); }});
+
+    using Layout              = mpm::PropertyLayout<2>;
+    const double        row_y = std::floor(6 / (h / 2)) * (h / 2) - h / 4; // the row just below 6 m
+    std::vector<Sample> samples;
+    double              t = 0;
+    for (const double t_sample : times)
+    {
+      while (t < t_sample * (1 - 1e-12))
+      {
+        const double step = std::min(dt, t_sample - t);
+        heat.step(points, weights, t, step);
+        t += step;
+      }
+      reference.advance_to(t_sample);
+      Sample                                 s{t_sample, 0, std::nan(""), std::nan("")};
+      std::vector<std::pair<double, double>> row; // (x, S_l)
+      for (const auto &p : points.particle_handler)
+      {
+        const auto x = p.get_location();
+        s.max_error  = std::max(s.max_error,
+                               std::abs(p.get_properties()[Layout::temperature] -
+                                        reference.temperature_at(x[0], x[1])));
+        if (std::abs(x[1] - row_y) < 1e-9)
+          row.emplace_back(x[0], p.get_properties()[Layout::liquid_saturation]);
+      }
+      std::sort(row.begin(), row.end());
+      for (unsigned int k = 0; k + 1 < row.size(); ++k)
+        if ((row[k].second - 0.5) * (row[k + 1].second - 0.5) <= 0 &&
+            row[k].second != row[k + 1].second)
+        {
+          s.front = row[k].first + (0.5 - row[k].second) / (row[k + 1].second - row[k].second) *
+                                       (row[k + 1].first - row[k].first);
+          break;
+        }
+      for (double x = 0; x < 12; x += h_reference / 4)
+      {
+        const double S0 = reference.saturation_at(x, row_y),
+                     S1 = reference.saturation_at(x + h_reference / 4, row_y);
+        if ((S0 - 0.5) * (S1 - 0.5) <= 0 && S0 != S1)
+        {
+          s.front_ref = x + (0.5 - S0) / (S1 - S0) * h_reference / 4;
+          break;
+        }
+      }
+      samples.push_back(s);
+    }
+    return samples;
+  }
+} // namespace freezing_column
