@@ -41,12 +41,23 @@ main(int argc, char **argv)
   { return args.count(k) ? args[k] : d; };
 
   freezing_column::Case c;
-  c.H                        = std::stod(get("H", "9"));
-  c.h                        = std::stod(get("h", "0.2"));
-  c.columns                  = std::stoul(get("columns", "1"));
-  c.points_per_direction     = std::stoul(get("ppc", "2"));
-  c.initial_temperature      = get("T0", "0");
-  c.reference_T0             = std::stod(c.initial_temperature);
+  c.H                    = std::stod(get("H", "9"));
+  c.h                    = std::stod(get("h", "0.2"));
+  c.columns              = std::stoul(get("columns", "1"));
+  c.points_per_direction = std::stoul(get("ppc", "2"));
+  c.initial_temperature  = get("T0", "0");
+  {
+    // The reference needs the initial temperature as a number: refuse an expression.
+    std::size_t used = 0;
+    c.reference_T0   = std::stod(c.initial_temperature, &used);
+    if (used != c.initial_temperature.size())
+    {
+      std::fprintf(stderr,
+                   "freezing_verification: T0 must be a number, not '%s'\n",
+                   c.initial_temperature.c_str());
+      return 2;
+    }
+  }
   const double top           = std::stod(get("top", "-5"));
   const bool   sine          = get("sine", "0") == "1";
   c.top                      = sine ? get("top", "-5") + " * sin(2 * pi * t)" : get("top", "-5");
@@ -156,9 +167,11 @@ main(int argc, char **argv)
     for (const auto &p : points.particle_handler)
     {
       const double z = c.H - p.get_location()[1], T_N = stefan.temperature(z, t);
-      e_frost = std::max(e_frost, std::abs(p.get_properties()[Layout::temperature] - T_N));
+      e_frost =
+          freezing_column::worst(e_frost, std::abs(p.get_properties()[Layout::temperature] - T_N));
       e_reference =
-          std::max(e_reference, std::abs(reference.temperature_at(p.get_location()[1]) - T_N));
+          freezing_column::worst(e_reference,
+                                 std::abs(reference.temperature_at(p.get_location()[1]) - T_N));
     }
     neumann_errors.push_back({{e_frost, e_reference}});
   };

@@ -248,8 +248,9 @@ namespace frost_reference
           volume[k]            = (i == 0 || i == nx ? 0.5 : 1.0) * dx *
                       (ny == 0 ? 1.0 : (j == 0 || j == ny ? 0.5 : 1.0) * dy);
         }
-      // Smallest capacity (fully frozen or unfrozen, whichever is smaller) and largest
-      // conductivity over the two pure states.
+      // Smallest capacity and largest conductivity: C and kappa are linear in S_l, so their
+      // extremes are at S_l = 1 (above 0 C) or at the smallest S_l reached (-150 C stands for
+      // it; the solver is meant for T >= -150 C).
       double       C_min = std::min(h.capacity(1.0), h.capacity(-150.0));
       double       k_max = std::max(h.conductivity(1.0), h.conductivity(-150.0));
       const double inv   = 1 / (dx * dx) + (ny > 0 ? 1 / (dy * dy) : 0.0);
@@ -369,8 +370,8 @@ namespace frost_reference
 
     /**
      * The freezing front along the grid line through (., y) (1D: the only line), searched from
-     * x = @p from towards x = @p to: the first place where S_l, interpolated linearly between
-     * nodes, falls to or rises to @p level; NaN if S_l does not cross it.
+     * x = Lx towards x = 0: the first place where S_l, interpolated linearly between nodes,
+     * crosses @p level; NaN if S_l does not cross it.
      */
     double
     front(const double level, const double y = 0) const

@@ -92,10 +92,15 @@ namespace frost
       if (!material.phase_change || !(e < 0))
         return e / ((1 - phi) * grains + phi * water_heat);
       // e(T) <= C_min T for T < 0 (the latent term only lowers it), so T = e / C_min lies at or
-      // below the solution, and e(0) = 0 > e above it.
+      // below the solution, and e(0) = 0 > e above it. The SFCC ends at absolute zero: an energy
+      // below e there has no temperature, and NaN says so to the state check (an iteration that ran
+      // into the NaN of log1p would have settled on -273.15 C).
       const double C_min = (1 - phi) * grains + phi * std::min(ice_heat, water_heat);
-      double       lo = e / C_min, hi = 0;
-      double       T = std::clamp(guess, lo, hi);
+      const double T_abs = -273.15 * (1 - 1e-12);
+      double       lo = std::max(e / C_min, T_abs), hi = 0;
+      if (lo == T_abs && !(energy(T_abs, phi) <= e))
+        return std::nan("");
+      double T = std::clamp(guess, lo, hi);
       for (unsigned int it = 0; it < 200; ++it)
       {
         const double f = energy(T, phi) - e;

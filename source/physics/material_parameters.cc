@@ -141,7 +141,8 @@ namespace frost
         throw InputError("Subsection 'Material': 'Porosity' must be below 1 (a soil has grains).");
       if (!(hydraulic_conductivity > 0) || !(phases.K_l > 0) || !(conductivity_gravity > 0))
         throw InputError("Subsection 'Material': 'Hydraulic conductivity', 'Water bulk modulus' "
-                         "and 'Conductivity gravity' must be positive (an impermeable soil is "
+                         "and 'Conductivity gravity' must be positive (the drag and the mass "
+                         "balance divide by them; for a soil without water flow keep them and set "
                          "'Hydraulics/Enabled = false').");
       if (!(rve_p_wave_modulus > 0))
         throw InputError("Subsection 'Material': 'RVE p-wave modulus' must be positive (it sets "

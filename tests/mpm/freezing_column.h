@@ -25,6 +25,14 @@ namespace freezing_column
 {
   using namespace frost;
 
+  /// The larger of @p a and @p b, NaN if either is: a NaN error must fail a bound, and
+  /// std::max(a, NaN) is a.
+  inline double
+  worst(const double a, const double b)
+  {
+    return std::isnan(a) || std::isnan(b) ? std::nan("") : std::max(a, b);
+  }
+
   struct Case
   {
     double                           H = 9, h = 0.2;
@@ -172,9 +180,9 @@ namespace freezing_column
       reference.advance_to(t_sample);
       Sample s{t_sample, 0, points_front(points, c.H), c.H - reference.front(0.5)};
       for (const auto &p : points.particle_handler)
-        s.max_error = std::max(s.max_error,
-                               std::abs(p.get_properties()[Layout::temperature] -
-                                        reference.temperature_at(p.get_location()[1])));
+        s.max_error = worst(s.max_error,
+                            std::abs(p.get_properties()[Layout::temperature] -
+                                     reference.temperature_at(p.get_location()[1])));
       samples.push_back(s);
       if (observe)
         observe(t_sample, points, reference);
@@ -253,9 +261,9 @@ namespace freezing_column
       for (const auto &p : points.particle_handler)
       {
         const auto x = p.get_location();
-        s.max_error  = std::max(s.max_error,
-                               std::abs(p.get_properties()[Layout::temperature] -
-                                        reference.temperature_at(x[0], x[1])));
+        s.max_error  = worst(s.max_error,
+                            std::abs(p.get_properties()[Layout::temperature] -
+                                     reference.temperature_at(x[0], x[1])));
         if (std::abs(x[1] - row_y) < 1e-9)
           row.emplace_back(x[0], p.get_properties()[Layout::liquid_saturation]);
       }

@@ -54,7 +54,9 @@ namespace
       for (const auto &p : points.particle_handler)
       {
         const double y = p.get_location()[1];
-        e = std::max(e, std::abs(coarse.temperature_at(y) - reference.temperature_at(y)));
+        e              = freezing_column::worst(
+            e,
+            std::abs(coarse.temperature_at(y) - reference.temperature_at(y)));
       }
       coarse_error.push_back(e);
     };
@@ -94,7 +96,7 @@ main(int argc, char **argv)
   check_against_reference("cooled from 1e-6 C", c, {0.05, 0.1, 0.2}, 0.05, false, &from_tiny);
   double largest = 0;
   for (const auto &[id, T] : from_zero)
-    largest = std::max(largest, std::abs(T - from_tiny.at(id)));
+    largest = freezing_column::worst(largest, std::abs(T - from_tiny.at(id)));
   frost_tests::check(largest < 1e-2,
                      "T0 = 0 and T0 = 1e-6 C: largest difference at t = 0.2 s below 0.01 C (" +
                          std::string(largest < 1e-3 ? "below 1e-3" : "above 1e-3") + ")");

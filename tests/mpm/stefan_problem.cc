@@ -34,8 +34,8 @@ main(int argc, char **argv)
     for (const auto &p : points.particle_handler)
     {
       const double y = p.get_location()[1], T_N = neumann.temperature(c.H - y, t);
-      e_f = std::max(e_f, std::abs(p.get_properties()[Layout::temperature] - T_N));
-      e_r = std::max(e_r, std::abs(reference.temperature_at(y) - T_N));
+      e_f = freezing_column::worst(e_f, std::abs(p.get_properties()[Layout::temperature] - T_N));
+      e_r = freezing_column::worst(e_r, std::abs(reference.temperature_at(y) - T_N));
     }
     error_frost.push_back(e_f);
     error_reference.push_back(e_r);

@@ -3,6 +3,7 @@
 // precision) from the printed formulas; the derivative against central differences.
 #include <frost/physics/freezing_curve.h>
 
+#include <cmath>
 #include <frost_tests.h>
 
 int
@@ -23,6 +24,26 @@ main()
                              c.liquid_saturation_derivative(T),
                              fd,
                              1e-6);
+  }
+  // The derivative is finite and continuous at the edges of the SFCC's domain: tiny negative T
+  // (the logarithm of (T + 273.15) / 273.15 rounds to 0; x^n / x was 0/0 there), a zero latent
+  // heat, and lambda near 1 (x^(n - 1) overflows).
+  for (const double T : {-1e-17, -1e-300})
+    frost_tests::check(std::abs(c.liquid_saturation_derivative(T)) < 1e-6 &&
+                           c.liquid_saturation(T) == 1.0,
+                       "|dS_l/dT| < 1e-6 and S_l = 1 at T = " + frost_tests::sig(T, 1) + " C");
+  {
+    frost::physics::FreezingCurve no_latent = c;
+    no_latent.latent_heat                   = 0;
+    frost_tests::check(no_latent.liquid_saturation_derivative(-5) == 0 &&
+                           no_latent.liquid_saturation(-5) == 1.0,
+                       "latent heat 0: S_l = 1 and dS_l/dT = 0 at -5 C");
+    frost::physics::FreezingCurve steep = c;
+    steep.lambda                        = 0.999;
+    bool finite                         = true;
+    for (double T = -200; T < 0; T += 0.37)
+      finite = finite && std::isfinite(steep.liquid_saturation_derivative(T));
+    frost_tests::check(finite, "lambda = 0.999: dS_l/dT finite on [-200, 0) C");
   }
   bool monotone = true;
   for (double T = -20; T < 0; T += 0.01)

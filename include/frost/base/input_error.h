@@ -23,9 +23,10 @@ namespace frost
 namespace frost
 {
   /**
-   * A run that stopped on purpose before its end (a signal, or an RVE failure with the action
-   * 'stop') after writing a checkpoint. The message says why and how to continue; the executable
-   * prints it once and exits with @p exit_code.
+   * A run that stopped on purpose before its end: a signal or an RVE failure with the action
+   * 'stop' (after writing a checkpoint), or a state that is not finite (no checkpoint: it would
+   * hold the NaN). The message says why and how to go on; the executable prints it once and
+   * exits with @p exit_code.
    */
   class RunStopped : public std::runtime_error
   {

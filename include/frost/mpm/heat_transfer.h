@@ -115,7 +115,8 @@ namespace frost
       double
       heat_content(const MaterialPoints<dim> &points) const;
 
-      /// sum_p V_p e(T_p) (J): the energy with latent heat (MaterialParameters::energy_density).
+      /// sum_p V_p e(T_p; phi_p) (J): the energy with latent heat, at each point's porosity
+      /// (physics::Enthalpy).
       double
       energy(const MaterialPoints<dim> &points) const;
 
