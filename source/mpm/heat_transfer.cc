@@ -255,10 +255,10 @@ namespace frost
     HeatTransfer<dim>::temperature_to_grid(const MaterialPoints<dim>      &points,
                                            const ParticleGridWeights<dim> &weights)
     {
-      using Layout            = PropertyLayout<dim>;
-      const bool apic         = parameters.transfer == ThermalParameters::Transfer::apic;
-      const bool phase_change = enthalpy_form;
-      const auto transfer     = [&]()
+      using Layout              = PropertyLayout<dim>;
+      const bool apic           = parameters.transfer == ThermalParameters::Transfer::apic;
+      const bool volume_weights = enthalpy_form;
+      const auto transfer       = [&]()
       {
         capacity       = 0;
         temperature    = 0;
@@ -272,7 +272,7 @@ namespace frost
           // phase change the volume, so that T_I is the mean temperature of the node's soil and
           // V_I e(T_I; phi_I) its energy (e is affine in phi).
           const double V  = props[Layout::volume];
-          const double VC = phase_change ? V : V * material.apparent_heat_capacity(T, phi);
+          const double VC = volume_weights ? V : V * material.apparent_heat_capacity(T, phi);
           // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled at the node.
           // sum_I S_I (x_I - x_p) = 0, so the weighted sum of T is transferred exactly.
           dealii::Tensor<1, dim> grad_T;
@@ -285,14 +285,15 @@ namespace frost
             const double T_i = apic ? T + grad_T * weights.offset[e] : T;
             capacity(i) += capacity_sums(0, weights.value[e] * VC);
             temperature(i) += capacity_sums(1, weights.value[e] * VC * T_i);
-            if (phase_change)
+            if (volume_weights)
               nodal_porosity(i) += capacity_sums(2, weights.value[e] * V * phi);
           }
           ++p;
         }
         capacity.compress(dealii::VectorOperation::add);
         temperature.compress(dealii::VectorOperation::add);
-        nodal_porosity.compress(dealii::VectorOperation::add);
+        if (volume_weights)
+          nodal_porosity.compress(dealii::VectorOperation::add);
       };
       capacity_sums.sum(grid.comm, transfer);
       for (const auto i : grid.locally_owned_dofs)

@@ -13,53 +13,42 @@ namespace frost
     std::string
     property_name(const unsigned int index)
     {
-      using L                   = PropertyLayout<dim>;
-      static const char *axis   = "xyz";
-      const auto         vector = [&](const char *name, const unsigned int first) -> std::string
-      { return std::string(name) + " " + axis[index - first]; };
-      const auto symmetric = [&](const char *name, const unsigned int first) -> std::string
-      {
-        // xx, yy, (zz,) xy (, xz, yz)
-        static const char *c2[] = {"xx", "yy", "xy"};
-        static const char *c3[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-        return std::string(name) + " " + (dim == 2 ? c2 : c3)[index - first];
-      };
-      if (index == L::material_id)
-        return "material id";
-      if (index == L::volume)
-        return "volume";
-      if (index == L::initial_volume)
-        return "initial volume";
-      if (index == L::solid_mass)
-        return "solid mass";
-      if (index == L::liquid_mass)
-        return "liquid mass";
-      if (index == L::temperature)
-        return "temperature";
-      if (index == L::pore_pressure)
-        return "pore pressure";
-      if (index == L::liquid_saturation)
-        return "liquid saturation";
-      if (index == L::porosity)
-        return "porosity";
-      if (index < L::liquid_velocity)
-        return vector("solid velocity", L::solid_velocity);
-      if (index < L::displacement)
-        return vector("liquid velocity", L::liquid_velocity);
-      if (index < L::effective_stress)
-        return vector("displacement", L::displacement);
-      if (index < L::domain_half_length)
-        return symmetric("effective stress", L::effective_stress);
-      if (index < L::temperature_gradient)
-        return vector("domain half length", L::domain_half_length);
-      if (index < L::strain)
-        return vector("temperature gradient", L::temperature_gradient);
-      if (index < L::pressure_gradient)
-        return symmetric("strain", L::strain);
-      if (index < L::boundary_faces)
-        return vector("pressure gradient", L::pressure_gradient);
-      if (index == L::boundary_faces)
-        return "boundary faces";
+      using L = PropertyLayout<dim>;
+      // The layout's fields in order: first index and name; a field's size is the distance to
+      // the next. Vectors take the suffixes x, y (, z), symmetric tensors xx, yy, (zz,) xy (, xz,
+      // yz).
+      static const std::pair<unsigned int, const char *> fields[] = {
+          {L::material_id, "material id"},
+          {L::volume, "volume"},
+          {L::initial_volume, "initial volume"},
+          {L::solid_mass, "solid mass"},
+          {L::liquid_mass, "liquid mass"},
+          {L::temperature, "temperature"},
+          {L::pore_pressure, "pore pressure"},
+          {L::liquid_saturation, "liquid saturation"},
+          {L::porosity, "porosity"},
+          {L::solid_velocity, "solid velocity"},
+          {L::liquid_velocity, "liquid velocity"},
+          {L::displacement, "displacement"},
+          {L::effective_stress, "effective stress"},
+          {L::domain_half_length, "domain half length"},
+          {L::temperature_gradient, "temperature gradient"},
+          {L::strain, "strain"},
+          {L::pressure_gradient, "pressure gradient"},
+          {L::boundary_faces, "boundary faces"},
+          {L::n_properties, ""}};
+      static const char *vector[]    = {"x", "y", "z"};
+      static const char *symmetric[] = {"xx", "yy", "xy", "xx", "yy", "zz", "xy", "xz", "yz"};
+      for (unsigned int f = 0; fields[f].first != L::n_properties; ++f)
+        if (index < fields[f + 1].first)
+        {
+          const unsigned int size = fields[f + 1].first - fields[f].first,
+                             k    = index - fields[f].first;
+          if (size == 1)
+            return fields[f].second;
+          return std::string(fields[f].second) + " " +
+                 (size == L::n_sym ? symmetric[(dim == 2 ? 0 : 3) + k] : vector[k]);
+        }
       return "property " + std::to_string(index);
     }
 
