@@ -72,7 +72,8 @@ main(int argc, char **argv)
   }
 
   {
-    // One DEM step per call, as the paper couples (PAPER_NOTES): the call overhead shows here.
+    // One DEM step per call, as the paper couples (doc/paper_notes.md): the call overhead shows
+    // here.
     Rve rve(prepared);
     t0 = Clock::now();
     for (unsigned long k = 0; k < steps; ++k)

@@ -1,5 +1,6 @@
-// Oedometer test of prepared RVEs (paper Fig. 6c), for the 2D convention study of PAPER_NOTES:
-// prints the constrained modulus M = d sigma_yy / d eps_yy and lambda = d sigma_xx / d eps_yy.
+// Oedometer test of prepared RVEs (paper Fig. 6c), for the 2D convention study of
+// doc/paper_notes.md: prints the constrained modulus M = d sigma_yy / d eps_yy and lambda = d
+// sigma_xx / d eps_yy.
 //
 //   build/rve_oedometer THICKNESS [n_grains=400] [seeds=3] [compaction_friction=0.08]
 //                       [strain=-4e-4] [equilibrated=0]

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Analytical solution of the 1D non-isothermal consolidation (paper Eqs. 58-60, PAPER_NOTES).
+"""Analytical solution of the 1D non-isothermal consolidation (paper Eqs. 58-60, doc/paper_notes.md).
 
 x is the depth below the drained, loaded, heated top of a column of height h; the series carries
 2/(xi h), which the paper's print drops because h = 1. Material values are Table 2 as printed with
-lambda = 4.41 MPa and G = 9.56 MPa (PAPER_NOTES).
+lambda = 4.41 MPa and G = 9.56 MPa (doc/paper_notes.md).
 """
 import math
 

@@ -71,9 +71,9 @@ namespace frost
         const auto n = physics::VolumeFractions::of(material.porosity, S_l);
         rho          = std::min(rho, n.n_s * material.phases.rho_s + n.n_c * material.phases.rho_c);
       }
-      // Eq. 20 is a scale (PAPER_NOTES). The scheme's measured onset of instability lies between
-      // 0.7 and 0.8 of it for a drained column and about 0.9 for a dry one (doc/mpm.md), so the
-      // limit carries a Courant factor below both.
+      // Eq. 20 is a scale (doc/paper_notes.md). The scheme's measured onset of instability lies
+      // between 0.7 and 0.8 of it for a drained column and about 0.9 for a dry one (doc/mpm.md), so
+      // the limit carries a Courant factor below both.
       return courant_factor * h_min * std::sqrt(rho / stress_model->p_wave_modulus());
     }
 

@@ -22,7 +22,7 @@ namespace frost
                         dim == 2 ? "0, 0" : "0, 0, 0",
                         dealii::Patterns::List(dealii::Patterns::Double(), dim, dim),
                         "Body force per unit mass b (m/s^2). The paper's examples neglect it "
-                        "(PAPER_NOTES).");
+                        "(doc/paper_notes.md).");
       prm.declare_entry("Solid velocity",
                         "",
                         dealii::Patterns::Anything(),

@@ -27,7 +27,7 @@ namespace frost
       prm.declare_entry("Grain specific heat",
                         "4200",
                         Double(0),
-                        "c_s (J/kg/C); Table 2 as printed (PAPER_NOTES).");
+                        "c_s (J/kg/C); Table 2 as printed (doc/paper_notes.md).");
       prm.declare_entry("Water specific heat",
                         "800",
                         Double(0),
@@ -44,7 +44,7 @@ namespace frost
                         "1",
                         Double(0),
                         "Factor on beta_m in the mass balance: 1 as printed (Eq. 2), 3 as in the "
-                        "authors' public code (PAPER_NOTES).");
+                        "authors' public code (doc/paper_notes.md).");
       prm.declare_entry("Ice term of the mass balance",
                         "H2O conserving",
                         dealii::Patterns::Selection("H2O conserving|as printed"),

@@ -1,6 +1,6 @@
 // Shared by the consolidation tests: the analytical solution of the 1D non-isothermal
-// consolidation (paper Eqs. 58-60, PAPER_NOTES), a parameter file of the column, and readers of
-// Frost's CSV files.
+// consolidation (paper Eqs. 58-60, doc/paper_notes.md), a parameter file of the column, and readers
+// of Frost's CSV files.
 #pragma once
 
 #include <cmath>
@@ -12,7 +12,7 @@
 
 namespace consolidation
 {
-  // Table 2 as printed, lambda = 4.41 MPa, G = 9.56 MPa, h = 1 m (PAPER_NOTES).
+  // Table 2 as printed, lambda = 4.41 MPa, G = 9.56 MPa, h = 1 m (doc/paper_notes.md).
   constexpr double h = 1, phi = 0.1647, rho_s = 2650, rho_l = 1000, c_s = 4200, c_l = 800;
   constexpr double kappa_s = 2.4e6, kappa_l = 0.6e6, beta_s = 1.5e-5, beta_l = 2.1e-4;
   constexpr double lambda = 4.41e6, G = 9.56e6, k_a = 1e-3, g = 9.81, K_l = 2.2e9;

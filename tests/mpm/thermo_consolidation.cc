@@ -1,4 +1,4 @@
-// The 1D non-isothermal consolidation of the paper's Sec. 6.1 (cases 1-3 of PAPER_NOTES),
+// The 1D non-isothermal consolidation of the paper's Sec. 6.1 (cases 1-3 of doc/paper_notes.md),
 // shortened to t = 0.1 s: Frost against the analytical solution (Eqs. 58-60) at the snapshots
 // 0.032 s and 0.1 s. Pore pressure within 2% of the load scale (q_s, or the peak pressure of
 // case 2), temperature within 0.5% of T_s, displacement of the top points within 2% (case 3,

@@ -1,8 +1,8 @@
-// Both sides of the p-wave limit of the explicit stress update (Eq. 20 with PAPER_NOTES):
+// Both sides of the p-wave limit of the explicit stress update (Eq. 20 with doc/paper_notes.md):
 // at 0.9 of the printed critical step the consolidating column stays bounded and accurate; a
 // step above it is refused with a clear message and nothing written; forced to run at twice the
 // limit ('Allow unstable time step') the same column blows up, so the limit is a real one. The
-// limit is 0.6 h sqrt(rho_sc / M): Eq. 20 with a Courant factor (PAPER_NOTES, doc/mpm.md).
+// limit is 0.6 h sqrt(rho_sc / M): Eq. 20 with a Courant factor (doc/paper_notes.md, doc/mpm.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

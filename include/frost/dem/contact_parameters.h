@@ -8,13 +8,13 @@ namespace frost
   {
     /**
      * Material and numerical parameters of an RVE (the paper's Tables 1 and 3, and the
-     * conventions PAPER_NOTES asks to expose).
+     * conventions doc/paper_notes.md asks to expose).
      */
     struct ContactParameters
     {
       /// Stiffness and strength as functions of ice saturation (Eqs. 48-50).
       IceBondLaw bond_law;
-      /// k_t / k_n (Table 1's "Poisson's ratio" nu_c, PAPER_NOTES).
+      /// k_t / k_n (Table 1's "Poisson's ratio" nu_c, doc/paper_notes.md).
       double stiffness_ratio = 0.8;
       /// Coulomb friction coefficient mu (Eq. 44).
       double friction = 0.5;

@@ -8,8 +8,8 @@ namespace frost
 {
   namespace dem
   {
-    /// How one macroscale increment is applied to the RVE (PAPER_NOTES: the main speed-accuracy
-    /// knob of the method).
+    /// How one macroscale increment is applied to the RVE (doc/paper_notes.md: the main
+    /// speed-accuracy knob of the method).
     struct IncrementControl
     {
       unsigned int steps            = 1; ///< DEM steps the increment is spread over evenly

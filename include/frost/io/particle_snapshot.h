@@ -7,7 +7,7 @@
 namespace frost
 {
   /**
-   * Writes OUTPUT/particles_t=TIME.csv (ARCHITECTURE, Outputs): one row per material point,
+   * Writes OUTPUT/particles_t=TIME.csv (doc/architecture.md, Outputs): one row per material point,
    * sorted by global id so the file does not depend on the partition, with the columns
    * x,y,ux,uy,T,p,Sl,sxx,syy,sxy,phi,V (m, C, Pa; effective stress tension positive; porosity and
    * volume, so that the masses of the phases follow from the file). Rank 0 writes a

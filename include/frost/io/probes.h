@@ -11,9 +11,9 @@
 namespace frost
 {
   /**
-   * Lagrangian probes (ARCHITECTURE, Outputs): named points, each following the material point
-   * nearest to it at the start, written to OUTPUT/probes.csv as 'time,NAME:FIELD,...' with the
-   * fields ux, uy, T, p, Sl, eps_v, eps_d, sigma_v, sigma_d (SI units; stresses are effective,
+   * Lagrangian probes (doc/architecture.md, Outputs): named points, each following the material
+   * point nearest to it at the start, written to OUTPUT/probes.csv as 'time,NAME:FIELD,...' with
+   * the fields ux, uy, T, p, Sl, eps_v, eps_d, sigma_v, sigma_d (SI units; stresses are effective,
    * tension positive; p compression positive; the invariants of Eqs. 54-57). The values do not
    * depend on the number of ranks: each point is found by its global id.
    */

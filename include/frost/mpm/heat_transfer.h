@@ -106,8 +106,9 @@ namespace frost
       void
       step(MaterialPoints<dim> &points, double time, double dt);
 
-      /// dt <= h_min^2 (C / kappa)_min / (2 dim), over frozen and unfrozen states (PAPER_NOTES on
-      /// Eq. 20: the explicit heat step is the binding one, not the scale the paper prints).
+      /// dt <= h_min^2 (C / kappa)_min / (2 dim), over frozen and unfrozen states
+      /// (doc/paper_notes.md on Eq. 20: the explicit heat step is the binding one, not the scale
+      /// the paper prints).
       double
       critical_time_step() const;
 

@@ -22,7 +22,7 @@ namespace frost
   {
     /**
      * The hydro-mechanical part of one semi-implicit MPM step (paper Sec. 3.1, steps 2-4 of its
-     * Fig. 5; ARCHITECTURE steps 1 and 3-8), after the temperature:
+     * Fig. 5; doc/architecture.md, "One step of the MPM scene", step 3), after the temperature:
      * 1. masses, momenta, drag and forces of solid (grains + ice) and liquid to the grid
      *    (lumped Eqs. 27-31);
      * 2. predictor (Eqs. 15-16, 25-26): per node and direction a 2 x 2 solve with the drag

@@ -10,7 +10,8 @@ namespace frost
 {
   namespace physics
   {
-    /// What a material point hands its effective-stress model each step (ARCHITECTURE step 7).
+    /// What a material point hands its effective-stress model each step (doc/architecture.md, "One
+    /// step of the MPM scene").
     template <int dim>
     struct StressIncrement
     {
@@ -67,7 +68,7 @@ namespace frost
      * sigma' += lambda tr(de) I + 2 G de - beta_s (3 lambda + 2 G) dT I + (W sigma' - sigma' W),
      * with de = sym(dt grad v), W = skew(dt grad v) (the Jaumann terms keep the update objective).
      * The thermal coefficient beta_s (3 lambda + 2 G) is that of the paper's analytical solution
-     * (PAPER_NOTES): plane strain with the out-of-plane thermal strain restrained.
+     * (doc/paper_notes.md): plane strain with the out-of-plane thermal strain restrained.
      */
     template <int dim>
     class LinearThermoElastic final : public EffectiveStressModel<dim>

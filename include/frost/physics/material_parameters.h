@@ -14,7 +14,7 @@ namespace frost
   {
     /**
      * Subsection "Material": the mixture of grains, pore water and ice (paper Sec. 2, Table 2) and
-     * its freezing curve. Defaults are Table 2 as printed (PAPER_NOTES).
+     * its freezing curve. Defaults are Table 2 as printed (doc/paper_notes.md).
      */
     struct MaterialParameters
     {

@@ -12,8 +12,8 @@ namespace frost
       double kappa_s = 2.4, kappa_l = 0.6, kappa_c = 2.2; ///< conductivities (W/m/C)
       double beta_s = 1.5e-5, beta_l = 2.1e-4, beta_c = 1.53e-4; ///< expansivities (1/C)
       double K_l = 2.2e9;                                        ///< liquid bulk modulus (Pa)
-      /// Factor on beta_m in the mass balance (PAPER_NOTES): 1 follows the printed Eq. 2 and the
-      /// analytical solution; 3 is the authors' public code.
+      /// Factor on beta_m in the mass balance (doc/paper_notes.md): 1 follows the printed Eq. 2 and
+      /// the analytical solution; 3 is the authors' public code.
       double expansivity_factor = 1.0;
 
       /// zeta = 1 - rho_c / rho_l, the volume expansion of water on freezing (Eq. 2).
