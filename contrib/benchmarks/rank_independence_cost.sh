@@ -2,7 +2,8 @@
 # Cost of 'Grid/Rank-independent results': the cyclic thermal MPM scene (examples/cyclic_thermal/
 # mpm.prm, 60 x 45 cells, 10,800 points, heat + Darcy + mechanics) for 0.5 s (1,100 steps), on
 # one and on two ranks, with the option on and off. Prints the wall time of each run, its
-# "transfers", "PPE assembly" and "PPE solve" sections, and the deviation of the probes between
+# "particle to grid", "grid to particles", "PPE assembly" and "PPE solve" sections (before
+# issue 17 the transfers were one section, "transfers"), and the deviation of the probes between
 # the rank counts (doc/design_decisions.md, "Rank-independent results").
 # usage: contrib/benchmarks/rank_independence_cost.sh [FROST_EXECUTABLE]  (from the source dir)
 set -e
@@ -32,7 +33,7 @@ PRM
     mpirun -np $n "$frost" "$dir.prm" > "$dir.log"
     end=$(date +%s.%N)
     printf "rank-independent %-5s ranks %d: wall %6.1f s;" $on $n "$(echo "$end - $start" | bc)"
-    grep -E "^\| (transfers|PPE assembly|PPE solve) " "$dir.log" |
+    grep -E "^\| (particle to grid|grid to particles|PPE assembly|PPE solve) " "$dir.log" |
       awk -F'|' '{gsub(/ +/," ",$2); gsub(/ /,"",$4); printf " %s %s", $2, $4}'
     grep -o "[0-9.]* CG iterations per solve" "$dir.log" | sed 's/^/;/' | tr -d '\n'
     echo

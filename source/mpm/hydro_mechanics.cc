@@ -26,12 +26,17 @@ namespace frost
         , mechanics(mechanics)
         , hydraulics(hydraulics)
         , stress_model(std::move(stress_model))
+        , scheme(!hydraulics.enabled  ? Scheme::mechanics
+                 : !mechanics.enabled ? Scheme::hydraulics
+                                      : Scheme::coupled)
         , pressure(grid, hydraulics)
         , h_min(smallest_cell_size(grid))
         , transfer_sums(transfer_fields, grid.rank_independent)
         , liquid_sums(dim, grid.rank_independent)
         , corrector_sums(2 * dim, grid.rank_independent)
     {
+      AssertThrow(mechanics.enabled || hydraulics.enabled,
+                  dealii::ExcMessage("HydroMechanics needs the mechanics or the hydraulics."));
     }
 
 
@@ -275,410 +280,518 @@ namespace frost
                               const std::vector<double>      &temperature_increment,
                               dealii::TimerOutput            &timer)
     {
-      using Layout                = PropertyLayout<dim>;
-      const bool         mech     = mechanics.enabled;
-      const bool         hyd      = hydraulics.enabled;
-      const auto        &phases   = material.phases;
-      const double       zeta     = phases.zeta();
-      const double       k_a      = material.hydraulic_conductivity;
-      const unsigned int n_points = weights.n_points();
-      const bool         thermal  = !temperature_increment.empty();
-      current_weights             = &weights;
+      switch (scheme)
+      {
+        case Scheme::mechanics:
+          advance<true, false>(points, weights, time, dt, temperature_increment, timer);
+          break;
+        case Scheme::hydraulics:
+          advance<false, true>(points, weights, time, dt, temperature_increment, timer);
+          break;
+        case Scheme::coupled:
+          advance<true, true>(points, weights, time, dt, temperature_increment, timer);
+          break;
+      }
+    }
+
+
+    template <int dim>
+    template <bool mech, bool hyd>
+    void
+    HydroMechanics<dim>::advance(MaterialPoints<dim>            &points,
+                                 const ParticleGridWeights<dim> &weights,
+                                 const double                    time,
+                                 const double                    dt,
+                                 const std::vector<double>      &temperature_increment,
+                                 dealii::TimerOutput            &timer)
+    {
+      current_weights = &weights;
       if (!boundary_nodes_found)
         find_boundary_nodes();
-      auto reinit = [&](NodalVector &v)
-      { v.reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm); };
-
-      // 1. Masses, momenta, drag and forces to the grid (Eqs. 27-31, lumped).
       {
-        dealii::TimerOutput::Scope t(timer, "transfers");
-        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
-          reinit(*v);
-        for (auto *a : {&p_s, &p_l, &f_1, &f_2, &v_s_old, &v_l_old, &v_s, &v_l, &g_s, &g_l})
-          for (auto &v : *a)
-            reinit(v);
-        auto      &sum           = transfer_sums;
-        const auto transfer_pass = [&]()
-        {
-          for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
-            *v = 0;
-          for (auto *a : {&p_s, &p_l, &f_1})
-            for (auto &v : *a)
-              v = 0;
-          unsigned int p = 0;
-          for (const auto &particle : points.particle_handler)
-          {
-            const auto   props = particle.get_properties();
-            const double V     = props[Layout::volume];
-            const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                        props[Layout::liquid_saturation]);
-            const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
-            const double pressure_p = props[Layout::pore_pressure];
-            dealii::Tensor<1, dim> grad_p;
-            for (unsigned int d = 0; d < dim; ++d)
-              grad_p[d] = props[Layout::pressure_gradient + d];
-            dealii::SymmetricTensor<2, dim> sigma;
-            for (unsigned int c = 0; c < Layout::n_sym; ++c)
-              sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
-            for (unsigned int d = 0; d < dim; ++d)
-              sigma[d][d] -= pressure_p; // total stress (Eq. 4)
-            const double k_r = std::max(
-                material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
-                1e-30);
-            const double drag_p =
-                hyd ? V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r)
-                    : 0.0;
-            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            {
-              const auto                    i = weights.node[e];
-              const double                  S = weights.value[e];
-              const dealii::Tensor<1, dim> &G = weights.gradient[e];
-              m_s(i) += sum(0, S * m_sp);
-              m_l(i) += sum(1, S * m_lp);
-              // APIC: the point's pressure field sampled at the node.
-              const double p_at_node =
-                  hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
-              nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
-              nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
-              const dealii::Tensor<1, dim> sigma_G = sigma * G;
-              for (unsigned int d = 0; d < dim; ++d)
-              {
-                p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
-                p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
-                if (mech)
-                  f_1[d](i) += sum(5 + 2 * dim + d,
-                                   -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
-              }
-              if (hyd)
-                drag(i) += sum(4, S * drag_p);
-            }
-            ++p;
-          }
-          if (mech)
-            add_point_tractions(points, weights, time);
-          for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
-            v->compress(dealii::VectorOperation::add);
-          for (auto *a : {&p_s, &p_l, &f_1})
-            for (auto &v : *a)
-              v.compress(dealii::VectorOperation::add);
-        };
-        transfer_sums.sum(grid.comm, transfer_pass);
-        for (const auto i : grid.locally_owned_dofs)
-          if (m_s[i] + m_l[i] > 0)
-          {
-            nodal_p[i] /= m_s[i] + m_l[i];
-            nodal_nl[i] /= m_s[i] + m_l[i];
-          }
-        nodal_p.update_ghost_values();
-        nodal_nl.update_ghost_values();
-
-        // The liquid's force in gradient form, -int S n_l grad p^k + int S n_l rho_l b (Eq. 31
-        // before integration by parts, as K_23 of the corrector): it needs no boundary term, so
-        // a sealed face holds the liquid whatever its pressure, and a drained one (p = 0) draws
-        // it out.
-        if (hyd)
-        {
-          const auto liquid_pass = [&]()
-          {
-            for (auto &v : f_2)
-              v = 0;
-            unsigned int q = 0;
-            for (const auto &particle : points.particle_handler)
-            {
-              const auto   props = particle.get_properties();
-              const double V     = props[Layout::volume];
-              const double n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
-              dealii::Tensor<1, dim> grad_p;
-              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-                grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
-              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-              {
-                const auto   i = weights.node[e];
-                const double S = weights.value[e];
-                for (unsigned int d = 0; d < dim; ++d)
-                  f_2[d](i) += liquid_sums(d,
-                                           S * (-V * n_l * grad_p[d] +
-                                                props[Layout::liquid_mass] * mechanics.gravity[d]));
-              }
-              ++q;
-            }
-            add_liquid_tractions(points, time);
-            for (auto &v : f_2)
-              v.compress(dealii::VectorOperation::add);
-          };
-          liquid_sums.sum(grid.comm, liquid_pass);
-        }
-
-        // 2. Predictor (Eqs. 15-16): per node and direction
-        //    m_s a + m_l b = P_s + P_l + dt f_1,  -dt D a + (m_l + dt D) b = P_l + dt f_2.
-        for (const auto i : grid.locally_owned_dofs)
-        {
-          const double M_s = m_s[i], M_l = m_l[i], M = M_s + M_l;
-          if (!(M > 0))
-            continue;
-          const double c = dt * drag[i];
-          for (unsigned int d = 0; d < dim; ++d)
-          {
-            const double vs0 = M_s > 0 ? p_s[d][i] / M_s : 0.0;
-            const double vl0 = M_l > 0 ? p_l[d][i] / M_l : vs0;
-            v_s_old[d][i]    = vs0;
-            v_l_old[d][i]    = vl0;
-            const double R1  = p_s[d][i] + p_l[d][i] + dt * f_1[d][i];
-            const double R2  = p_l[d][i] + dt * f_2[d][i];
-            double       a = 0, b = 0;
-            if (mech && !hyd)
-              a = b = R1 / M;
-            else if (!mech && hyd)
-              b = M_l > 0 ? R2 / (M_l + c) : 0.0;
-            else if (mech && hyd)
-            {
-              if (M_l <= 1e-14 * M)
-                a = b = R1 / M;
-              else if (M_s <= 1e-14 * M)
-                a = b = R1 / M;
-              else
-              {
-                const double det = M_s * (M_l + c) + M_l * c;
-                a                = (R1 * (M_l + c) - M_l * R2) / det;
-                b                = (M_s * R2 + c * R1) / det;
-              }
-            }
-            else
-              a = vs0, b = vl0;
-            v_s[d][i] = a;
-            v_l[d][i] = b;
-          }
-        }
-        for (NodalVector *v : {&m_s, &m_l})
-          v->update_ghost_values();
-        if (mech)
-          impose_velocities(mechanics.solid_velocity, solid_velocity_nodes, v_s, time + dt);
-        if (hyd)
-        {
-          impose_impermeability();
-          impose_impermeability();
-          impose_velocities(hydraulics.liquid_velocity, liquid_velocity_nodes, v_l, time + dt);
-        }
-        for (auto *a : {&v_s, &v_l, &v_s_old, &v_l_old})
-          for (auto &v : *a)
-            v.update_ghost_values();
+        dealii::TimerOutput::Scope t(timer, "particle to grid");
+        particle_to_grid<mech, hyd>(points, weights, time);
+        if constexpr (hyd)
+          liquid_force(points, weights, time);
       }
-
-      // 3. Pressure Poisson equation (Eq. 17) for the pressure increment.
-      if (hyd)
+      {
+        dealii::TimerOutput::Scope t(timer, "predictor");
+        predictor<mech, hyd>(time, dt);
+      }
+      if constexpr (hyd)
       {
         {
           dealii::TimerOutput::Scope t(timer, "PPE assembly");
-          ppe_points.resize(n_points);
-          unsigned int p = 0;
-          for (const auto &particle : points.particle_handler)
-          {
-            const auto   props  = particle.get_properties();
-            const double T      = props[Layout::temperature];
-            const auto   n      = physics::VolumeFractions::of(props[Layout::porosity],
-                                                        props[Layout::liquid_saturation]);
-            const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
-            auto        &data   = ppe_points[p];
-            data.volume         = props[Layout::volume];
-            // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less
-            // n_l (n_s + n_c - zeta n_c as printed).
-            const double solid_factor =
-                material.solid_divergence_factor(props[Layout::porosity],
-                                                 props[Layout::liquid_saturation]);
-            data.diffusion =
-                dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
-            data.storage                  = n.n_l / (phases.K_l * dt);
-            double                 div_vs = 0;
-            dealii::Tensor<1, dim> relative;
-            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            {
-              const auto i = weights.node[e];
-              for (unsigned int d = 0; d < dim; ++d)
-              {
-                div_vs += weights.gradient[e][d] * v_s[d](i);
-                relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
-              }
-            }
-            data.source = -solid_factor * div_vs;
-            if (thermal)
-            {
-              // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
-              // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
-              // water would not get back the volume it gave up on freezing (freeze_thaw_mass).
-              // The heat step has already set S_l(T^{k+1}).
-              const double dT = temperature_increment[p];
-              const double dS_l =
-                  props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
-              const double phi = props[Layout::porosity];
-              data.source -=
-                  (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
-            }
-            data.flux = n.n_l * relative;
-            ++p;
-          }
-          // A drained node gets p-hat minus the points' pressure projected to it. With FLIP the
-          // lumped projection of a field that varies within a cell is not its nodal value, and
-          // imposing p-hat on it every step would bend the pressure of the points next to the
-          // boundary: then a drained node takes the increment of p-hat once it is drained.
-          prescribed.clear();
-          std::map<dealii::types::global_dof_index, double> imposed;
-          for (unsigned int k = 0; k < hydraulics.pore_pressure.size(); ++k)
-            for (const auto i : drained_nodes[k])
-              if (m_s[i] > 0)
-              {
-                const auto  &c        = hydraulics.pore_pressure[k];
-                const double value    = c.value->value(weights.position(i), time + dt);
-                const auto   previous = drained_pressure.find(i);
-                const bool   memory   = !hydraulics.apic && previous != drained_pressure.end();
-                prescribed.emplace_back(i, value - (memory ? previous->second : nodal_p[i]));
-                imposed[i] = value;
-              }
-          drained_pressure.swap(imposed);
+          assemble_pressure_equation(points, weights, time, dt, temperature_increment);
         }
         pressure.solve(weights, ppe_points, m_s, prescribed, dp, timer);
+        dealii::TimerOutput::Scope t(timer, "corrector");
+        corrector<mech>(points, weights, time, dt);
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "grid to particles");
+        grid_to_particles<mech, hyd>(points, weights, dt);
+      }
+      if constexpr (mech)
+      {
+        dealii::TimerOutput::Scope t(timer, "stress update");
+        update_stresses(points, dt, temperature_increment);
+      }
+      dealii::TimerOutput::Scope t(timer, "point kinematics");
+      update_kinematics<mech>(points, dt);
+    }
 
-        // 4. Corrector (Eqs. 18-19): m_s dv_s = -dt K_13 dp, m_l dv_l = -dt K_23 dp.
-        dealii::TimerOutput::Scope t(timer, "transfers");
-        const auto                 corrector_pass = [&]()
+
+    template <int dim>
+    template <bool mech, bool hyd>
+    void
+    HydroMechanics<dim>::particle_to_grid(const MaterialPoints<dim>      &points,
+                                          const ParticleGridWeights<dim> &weights,
+                                          const double                    time)
+    {
+      using Layout        = PropertyLayout<dim>;
+      const auto  &phases = material.phases;
+      const double k_a    = material.hydraulic_conductivity;
+      auto         reinit = [&](NodalVector &v)
+      { v.reinit(grid.locally_owned_dofs, grid.locally_relevant_dofs, grid.comm); };
+      for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
+        reinit(*v);
+      for (auto *a : {&p_s, &p_l, &f_1, &f_2, &v_s_old, &v_l_old, &v_s, &v_l, &g_s, &g_l})
+        for (auto &v : *a)
+          reinit(v);
+      auto      &sum           = transfer_sums;
+      const auto transfer_pass = [&]()
+      {
+        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
+          *v = 0;
+        for (auto *a : {&p_s, &p_l, &f_1})
+          for (auto &v : *a)
+            v = 0;
+        unsigned int p = 0;
+        for (const auto &particle : points.particle_handler)
         {
-          for (auto *a : {&g_s, &g_l})
-            for (auto &v : *a)
-              v = 0;
-          unsigned int p = 0;
-          for (const auto &particle : points.particle_handler)
+          const auto   props = particle.get_properties();
+          const double V     = props[Layout::volume];
+          const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                      props[Layout::liquid_saturation]);
+          const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
+          const double pressure_p = props[Layout::pore_pressure];
+          dealii::Tensor<1, dim> grad_p;
+          for (unsigned int d = 0; d < dim; ++d)
+            grad_p[d] = props[Layout::pressure_gradient + d];
+          dealii::SymmetricTensor<2, dim> sigma;
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
+          for (unsigned int d = 0; d < dim; ++d)
+            sigma[d][d] -= pressure_p; // total stress (Eq. 4)
+          double drag_p = 0;
+          if constexpr (hyd)
           {
-            const auto             props = particle.get_properties();
-            const auto             n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                        props[Layout::liquid_saturation]);
-            const double           V     = props[Layout::volume];
-            dealii::Tensor<1, dim> grad_dp;
-            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-              grad_dp += dp(weights.node[e]) * weights.gradient[e];
-            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            {
-              const auto   i = weights.node[e];
-              const double S = weights.value[e];
-              for (unsigned int d = 0; d < dim; ++d)
-              {
-                g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
-                g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
-              }
-            }
-            ++p;
+            const double k_r = std::max(
+                material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
+                1e-30);
+            drag_p = V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r);
           }
-          for (auto *a : {&g_s, &g_l})
-            for (auto &v : *a)
-              v.compress(dealii::VectorOperation::add);
-        };
-        corrector_sums.sum(grid.comm, corrector_pass);
-        for (const auto i : grid.locally_owned_dofs)
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto                    i = weights.node[e];
+            const double                  S = weights.value[e];
+            const dealii::Tensor<1, dim> &G = weights.gradient[e];
+            m_s(i) += sum(0, S * m_sp);
+            m_l(i) += sum(1, S * m_lp);
+            // APIC: the point's pressure field sampled at the node.
+            const double p_at_node =
+                hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
+            nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
+            nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
+            const dealii::Tensor<1, dim> sigma_G = sigma * G;
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
+              p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
+              if constexpr (mech)
+                f_1[d](i) += sum(5 + 2 * dim + d,
+                                 -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
+            }
+            if constexpr (hyd)
+              drag(i) += sum(4, S * drag_p);
+          }
+          ++p;
+        }
+        if constexpr (mech)
+          add_point_tractions(points, weights, time);
+        for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
+          v->compress(dealii::VectorOperation::add);
+        for (auto *a : {&p_s, &p_l, &f_1})
+          for (auto &v : *a)
+            v.compress(dealii::VectorOperation::add);
+      };
+      transfer_sums.sum(grid.comm, transfer_pass);
+      for (const auto i : grid.locally_owned_dofs)
+        if (m_s[i] + m_l[i] > 0)
+        {
+          nodal_p[i] /= m_s[i] + m_l[i];
+          nodal_nl[i] /= m_s[i] + m_l[i];
+        }
+      nodal_p.update_ghost_values();
+      nodal_nl.update_ghost_values();
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::liquid_force(const MaterialPoints<dim>      &points,
+                                      const ParticleGridWeights<dim> &weights,
+                                      const double                    time)
+    {
+      // The liquid's force in gradient form, -int S n_l grad p^k + int S n_l rho_l b (Eq. 31
+      // before integration by parts, as K_23 of the corrector): it needs no boundary term, so a
+      // sealed face holds the liquid whatever its pressure, and a drained one (p = 0) draws it
+      // out.
+      using Layout           = PropertyLayout<dim>;
+      const auto liquid_pass = [&]()
+      {
+        for (auto &v : f_2)
+          v = 0;
+        unsigned int q = 0;
+        for (const auto &particle : points.particle_handler)
+        {
+          const auto             props = particle.get_properties();
+          const double           V     = props[Layout::volume];
+          const double           n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
+          dealii::Tensor<1, dim> grad_p;
+          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+            grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
+          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+          {
+            const auto   i = weights.node[e];
+            const double S = weights.value[e];
+            for (unsigned int d = 0; d < dim; ++d)
+              f_2[d](i) += liquid_sums(
+                  d,
+                  S * (-V * n_l * grad_p[d] + props[Layout::liquid_mass] * mechanics.gravity[d]));
+          }
+          ++q;
+        }
+        add_liquid_tractions(points, time);
+        for (auto &v : f_2)
+          v.compress(dealii::VectorOperation::add);
+      };
+      liquid_sums.sum(grid.comm, liquid_pass);
+    }
+
+
+    template <int dim>
+    template <bool mech, bool hyd>
+    void
+    HydroMechanics<dim>::predictor(const double time, const double dt)
+    {
+      // Eqs. 15-16, per node and direction:
+      //   m_s a + m_l b = P_s + P_l + dt f_1,  -dt D a + (m_l + dt D) b = P_l + dt f_2.
+      // Mechanics alone: the liquid moves with the solid. Hydraulics alone: the solid stays.
+      for (const auto i : grid.locally_owned_dofs)
+      {
+        const double M_s = m_s[i], M_l = m_l[i], M = M_s + M_l;
+        if (!(M > 0))
+          continue;
+        const double c = dt * drag[i];
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double vs0 = M_s > 0 ? p_s[d][i] / M_s : 0.0;
+          const double vl0 = M_l > 0 ? p_l[d][i] / M_l : vs0;
+          v_s_old[d][i]    = vs0;
+          v_l_old[d][i]    = vl0;
+          const double R1  = p_s[d][i] + p_l[d][i] + dt * f_1[d][i];
+          const double R2  = p_l[d][i] + dt * f_2[d][i];
+          double       a = 0, b = 0;
+          if constexpr (mech && !hyd)
+            a = b = R1 / M;
+          else if constexpr (!mech)
+            b = M_l > 0 ? R2 / (M_l + c) : 0.0;
+          else if (M_l <= 1e-14 * M || M_s <= 1e-14 * M)
+            a = b = R1 / M; // one phase alone at the node: no relative motion to solve for
+          else
+          {
+            const double det = M_s * (M_l + c) + M_l * c;
+            a                = (R1 * (M_l + c) - M_l * R2) / det;
+            b                = (M_s * R2 + c * R1) / det;
+          }
+          v_s[d][i] = a;
+          v_l[d][i] = b;
+        }
+      }
+      for (NodalVector *v : {&m_s, &m_l})
+        v->update_ghost_values();
+      if constexpr (mech)
+        impose_velocities(mechanics.solid_velocity, solid_velocity_nodes, v_s, time + dt);
+      if constexpr (hyd)
+      {
+        impose_impermeability();
+        impose_velocities(hydraulics.liquid_velocity, liquid_velocity_nodes, v_l, time + dt);
+      }
+      for (auto *a : {&v_s, &v_l, &v_s_old, &v_l_old})
+        for (auto &v : *a)
+          v.update_ghost_values();
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::assemble_pressure_equation(
+        const MaterialPoints<dim>      &points,
+        const ParticleGridWeights<dim> &weights,
+        const double                    time,
+        const double                    dt,
+        const std::vector<double>      &temperature_increment)
+    {
+      // The points' coefficients of Eq. 17; PressurePoisson assembles and solves.
+      using Layout         = PropertyLayout<dim>;
+      const auto  &phases  = material.phases;
+      const double zeta    = phases.zeta();
+      const bool   thermal = !temperature_increment.empty();
+      ppe_points.resize(weights.n_points());
+      unsigned int p = 0;
+      for (const auto &particle : points.particle_handler)
+      {
+        const auto   props = particle.get_properties();
+        const double T     = props[Layout::temperature];
+        const auto   n =
+            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
+        const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
+        auto        &data   = ppe_points[p];
+        data.volume         = props[Layout::volume];
+        // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less n_l
+        // (n_s + n_c - zeta n_c as printed).
+        const double solid_factor =
+            material.solid_divergence_factor(props[Layout::porosity],
+                                             props[Layout::liquid_saturation]);
+        data.diffusion =
+            dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
+        data.storage                  = n.n_l / (phases.K_l * dt);
+        double                 div_vs = 0;
+        dealii::Tensor<1, dim> relative;
+        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+        {
+          const auto i = weights.node[e];
           for (unsigned int d = 0; d < dim; ++d)
           {
-            if (mech && m_s[i] > 0)
-              v_s[d][i] -= dt * g_s[d][i] / m_s[i];
-            if (m_l[i] > 0)
-              v_l[d][i] -= dt * g_l[d][i] / m_l[i];
+            div_vs += weights.gradient[e][d] * v_s[d](i);
+            relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
           }
-        if (mech)
-          impose_velocities(mechanics.solid_velocity, solid_velocity_nodes, v_s, time + dt);
-        impose_velocities(hydraulics.liquid_velocity, liquid_velocity_nodes, v_l, time + dt);
-        for (auto *a : {&v_s, &v_l})
-          for (auto &v : *a)
-            v.update_ghost_values();
-      }
-
-      // 5. Back to the points: velocities (FLIP blended with PIC), velocity gradient, position,
-      //    pore pressure.
-      {
-        dealii::TimerOutput::Scope t(timer, "transfers");
-        const double               flip = mechanics.flip_fraction;
-        velocity_gradient.resize(n_points);
-        unsigned int p = 0;
-        for (auto &particle : points.particle_handler)
+        }
+        data.source = -solid_factor * div_vs;
+        if (thermal)
         {
-          auto                   props = particle.get_properties();
-          dealii::Tensor<1, dim> vs, vl, dvs, dvl;
-          dealii::Tensor<2, dim> L;
-          double                 dp_p = 0, p_new = 0;
-          dealii::Tensor<1, dim> grad_p_new;
+          // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant of
+          // Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the water
+          // would not get back the volume it gave up on freezing (freeze_thaw_mass). The heat
+          // step has already set S_l(T^{k+1}).
+          const double dT   = temperature_increment[p];
+          const double dS_l = props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
+          const double phi  = props[Layout::porosity];
+          data.source -= (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
+        }
+        data.flux = n.n_l * relative;
+        ++p;
+      }
+      // A drained node gets p-hat minus the points' pressure projected to it. With FLIP the
+      // lumped projection of a field that varies within a cell is not its nodal value, and
+      // imposing p-hat on it every step would bend the pressure of the points next to the
+      // boundary: then a drained node takes the increment of p-hat once it is drained.
+      prescribed.clear();
+      std::map<dealii::types::global_dof_index, double> imposed;
+      for (unsigned int k = 0; k < hydraulics.pore_pressure.size(); ++k)
+        for (const auto i : drained_nodes[k])
+          if (m_s[i] > 0)
+          {
+            const auto  &c        = hydraulics.pore_pressure[k];
+            const double value    = c.value->value(weights.position(i), time + dt);
+            const auto   previous = drained_pressure.find(i);
+            const bool   memory   = !hydraulics.apic && previous != drained_pressure.end();
+            prescribed.emplace_back(i, value - (memory ? previous->second : nodal_p[i]));
+            imposed[i] = value;
+          }
+      drained_pressure.swap(imposed);
+    }
+
+
+    template <int dim>
+    template <bool mech>
+    void
+    HydroMechanics<dim>::corrector(const MaterialPoints<dim>      &points,
+                                   const ParticleGridWeights<dim> &weights,
+                                   const double                    time,
+                                   const double                    dt)
+    {
+      // Eqs. 18-19: m_s dv_s = -dt K_13 dp, m_l dv_l = -dt K_23 dp.
+      using Layout              = PropertyLayout<dim>;
+      const auto corrector_pass = [&]()
+      {
+        for (auto *a : {&g_s, &g_l})
+          for (auto &v : *a)
+            v = 0;
+        unsigned int p = 0;
+        for (const auto &particle : points.particle_handler)
+        {
+          const auto             props = particle.get_properties();
+          const auto             n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                      props[Layout::liquid_saturation]);
+          const double           V     = props[Layout::volume];
+          dealii::Tensor<1, dim> grad_dp;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            grad_dp += dp(weights.node[e]) * weights.gradient[e];
           for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
           {
             const auto   i = weights.node[e];
             const double S = weights.value[e];
             for (unsigned int d = 0; d < dim; ++d)
             {
-              vs[d] += S * v_s[d](i);
-              vl[d] += S * v_l[d](i);
-              dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
-              dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
-              for (unsigned int k = 0; k < dim; ++k)
-                L[d][k] += v_s[d](i) * weights.gradient[e][k];
-            }
-            if (hyd)
-            {
-              dp_p += S * dp(i);
-              p_new += S * (nodal_p(i) + dp(i));
-              grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
+              g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
+              g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
             }
           }
-          velocity_gradient[p] = L;
-          if (hyd && hydraulics.apic)
+          ++p;
+        }
+        for (auto *a : {&g_s, &g_l})
+          for (auto &v : *a)
+            v.compress(dealii::VectorOperation::add);
+      };
+      corrector_sums.sum(grid.comm, corrector_pass);
+      for (const auto i : grid.locally_owned_dofs)
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          if (mech && m_s[i] > 0)
+            v_s[d][i] -= dt * g_s[d][i] / m_s[i];
+          if (m_l[i] > 0)
+            v_l[d][i] -= dt * g_l[d][i] / m_l[i];
+        }
+      if constexpr (mech)
+        impose_velocities(mechanics.solid_velocity, solid_velocity_nodes, v_s, time + dt);
+      impose_velocities(hydraulics.liquid_velocity, liquid_velocity_nodes, v_l, time + dt);
+      for (auto *a : {&v_s, &v_l})
+        for (auto &v : *a)
+          v.update_ghost_values();
+    }
+
+
+    template <int dim>
+    template <bool mech, bool hyd>
+    void
+    HydroMechanics<dim>::grid_to_particles(MaterialPoints<dim>            &points,
+                                           const ParticleGridWeights<dim> &weights,
+                                           const double                    dt)
+    {
+      // Velocities (FLIP blended with PIC), velocity gradient, position, pore pressure.
+      using Layout      = PropertyLayout<dim>;
+      const double flip = mechanics.flip_fraction;
+      velocity_gradient.resize(weights.n_points());
+      unsigned int p = 0;
+      for (auto &particle : points.particle_handler)
+      {
+        auto                   props = particle.get_properties();
+        dealii::Tensor<1, dim> vs, vl, dvs, dvl;
+        dealii::Tensor<2, dim> L;
+        double                 dp_p = 0, p_new = 0;
+        dealii::Tensor<1, dim> grad_p_new;
+        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+        {
+          const auto   i = weights.node[e];
+          const double S = weights.value[e];
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            vs[d] += S * v_s[d](i);
+            vl[d] += S * v_l[d](i);
+            dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
+            dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
+            for (unsigned int k = 0; k < dim; ++k)
+              L[d][k] += v_s[d](i) * weights.gradient[e][k];
+          }
+          if constexpr (hyd)
+          {
+            dp_p += S * dp(i);
+            p_new += S * (nodal_p(i) + dp(i));
+            grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
+          }
+        }
+        velocity_gradient[p] = L;
+        if constexpr (hyd)
+        {
+          if (hydraulics.apic)
           {
             props[Layout::pore_pressure] = p_new;
             for (unsigned int d = 0; d < dim; ++d)
               props[Layout::pressure_gradient + d] = grad_p_new[d];
           }
-          else if (hyd)
+          else
             props[Layout::pore_pressure] += dp_p;
-          dealii::Point<dim> x = particle.get_location();
-          for (unsigned int d = 0; d < dim; ++d)
-          {
-            const double new_vs =
-                flip * (props[Layout::solid_velocity + d] + dvs[d]) + (1 - flip) * vs[d];
-            const double new_vl =
-                hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) + (1 - flip) * vl[d]
-                    : new_vs;
-            props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
-            props[Layout::liquid_velocity + d] = new_vl;
-            if (mech)
-            {
-              x[d] += dt * vs[d];
-              props[Layout::displacement + d] += dt * vs[d];
-            }
-          }
-          if (mech)
-            particle.set_location(x);
-          ++p;
         }
-      }
-
-      // 6. Effective stress of all points in one call (Eq. 51), then the kinematics of the points.
-      dealii::TimerOutput::Scope t(timer, "stress update");
-      if (mech)
-      {
-        ids.resize(n_points);
-        increments.resize(n_points);
-        stresses.resize(n_points);
-        unsigned int p = 0;
-        for (const auto &particle : points.particle_handler)
+        dealii::Point<dim> x = particle.get_location();
+        for (unsigned int d = 0; d < dim; ++d)
         {
-          const auto props                          = particle.get_properties();
-          ids[p]                                    = particle.get_id();
-          increments[p].velocity_gradient_increment = dt * velocity_gradient[p];
-          increments[p].temperature_increment       = thermal ? temperature_increment[p] : 0.0;
-          increments[p].temperature                 = props[Layout::temperature];
-          increments[p].ice_saturation              = 1 - props[Layout::liquid_saturation];
-          for (unsigned int c = 0; c < Layout::n_sym; ++c)
-            stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
-          ++p;
+          const double new_vs =
+              flip * (props[Layout::solid_velocity + d] + dvs[d]) + (1 - flip) * vs[d];
+          const double new_vl =
+              hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) + (1 - flip) * vl[d]
+                  : new_vs;
+          props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
+          props[Layout::liquid_velocity + d] = new_vl;
+          if constexpr (mech)
+          {
+            x[d] += dt * vs[d];
+            props[Layout::displacement + d] += dt * vs[d];
+          }
         }
-        stress_model->update_stresses(ids, increments, stresses);
+        if constexpr (mech)
+          particle.set_location(x);
+        ++p;
       }
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::update_stresses(const MaterialPoints<dim> &points,
+                                         const double               dt,
+                                         const std::vector<double> &temperature_increment)
+    {
+      // The effective stress of all points in one call to the model (Eq. 51).
+      using Layout                = PropertyLayout<dim>;
+      const unsigned int n_points = velocity_gradient.size();
+      const bool         thermal  = !temperature_increment.empty();
+      ids.resize(n_points);
+      increments.resize(n_points);
+      stresses.resize(n_points);
       unsigned int p = 0;
+      for (const auto &particle : points.particle_handler)
+      {
+        const auto props                          = particle.get_properties();
+        ids[p]                                    = particle.get_id();
+        increments[p].velocity_gradient_increment = dt * velocity_gradient[p];
+        increments[p].temperature_increment       = thermal ? temperature_increment[p] : 0.0;
+        increments[p].temperature                 = props[Layout::temperature];
+        increments[p].ice_saturation              = 1 - props[Layout::liquid_saturation];
+        for (unsigned int c = 0; c < Layout::n_sym; ++c)
+          stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
+        ++p;
+      }
+      stress_model->update_stresses(ids, increments, stresses);
+    }
+
+
+    template <int dim>
+    template <bool mech>
+    void
+    HydroMechanics<dim>::update_kinematics(MaterialPoints<dim> &points, const double dt)
+    {
+      // The new stresses, strain, volume, porosity and GIMP domain from the deformation, then
+      // the masses of the phases.
+      using Layout        = PropertyLayout<dim>;
+      const auto  &phases = material.phases;
+      unsigned int p      = 0;
       for (auto &particle : points.particle_handler)
       {
         auto props = particle.get_properties();
-        if (mech)
+        if constexpr (mech)
         {
           const dealii::Tensor<2, dim> dF =
               dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
@@ -702,6 +815,7 @@ namespace frost
         ++p;
       }
     }
+
 
     template <int dim>
     std::string

@@ -267,7 +267,8 @@ namespace frost
   void
   Scene<dim>::run()
   {
-    using Layout = mpm::PropertyLayout<dim>;
+    using Layout      = mpm::PropertyLayout<dim>;
+    using PointRecord = checkpoint::PointRecord<dim, dealii::CellId::binary_type>;
     dealii::ConditionalOStream pcout(std::cout,
                                      dealii::Utilities::MPI::this_mpi_process(comm) == 0);
     char                       line[400];
@@ -289,41 +290,28 @@ namespace frost
 
     // A restart reads and checks its checkpoint before anything is written or
     // prepared.
-    const bool           restart = !checkpoint_parameters.restart_from.empty();
-    checkpoint::Contents restored;
-    std::size_t          header_pos = 0;
-    auto                 get_string = [](const std::string &bytes, std::size_t &pos)
-    {
-      const auto n = coupling::get<std::uint64_t>(bytes, pos);
-      if (pos + n > bytes.size())
-        throw InputError("Checkpoint/Restart from: the checkpoint's contents are malformed.");
-      std::string out = bytes.substr(pos, n);
-      pos += n;
-      return out;
-    };
+    const bool              restart = !checkpoint_parameters.restart_from.empty();
+    checkpoint::Contents    restored;
+    checkpoint::SceneHeader saved;
     if (restart)
     {
       restored = checkpoint::read(checkpoint_parameters.restart_from, comm);
-      try
+      checkpoint::Reader reader(restored.header);
+      saved.walk(reader);
+      if (reader.position() != restored.header.size())
+        checkpoint::Reader::malformed();
+      if (saved.signature != signature)
       {
-        const std::string theirs = get_string(restored.header, header_pos);
-        if (theirs != signature)
-        {
-          // Name the first entry that differs.
-          std::istringstream a(theirs), b(signature);
-          std::string        la, lb;
-          while (std::getline(a, la) && std::getline(b, lb) && la == lb)
-            ;
-          throw InputError("Checkpoint/Restart from = '" + checkpoint_parameters.restart_from +
-                           "' was written for another scene: it has '" + la +
-                           "' where this file has '" + lb +
-                           "'. The grid, points, material, DEM RVE and time step must not "
-                           "change on a restart.");
-        }
-      }
-      catch (const std::out_of_range &)
-      {
-        throw InputError("Checkpoint/Restart from: the checkpoint's contents are malformed.");
+        // Name the first entry that differs.
+        std::istringstream a(saved.signature), b(signature);
+        std::string        la, lb;
+        while (std::getline(a, la) && std::getline(b, lb) && la == lb)
+          ;
+        throw InputError("Checkpoint/Restart from = '" + checkpoint_parameters.restart_from +
+                         "' was written for another scene: it has '" + la +
+                         "' where this file has '" + lb +
+                         "'. The grid, points, material, DEM RVE and time step must not "
+                         "change on a restart.");
       }
     }
 
@@ -566,49 +554,49 @@ namespace frost
     auto              write_checkpoint = [&](const std::string &directory)
     {
       dealii::TimerOutput::Scope t(timer, "checkpoint");
-      auto                       put_string = [](std::string &out, const std::string &v)
-      {
-        coupling::put(out, static_cast<std::uint64_t>(v.size()));
-        out += v;
-      };
-      std::string header;
+      checkpoint::Writer         header;
       if (is_root)
       {
-        put_string(header, signature);
-        for (const double v : {time, next_output, next_probe, heat_0, grain_mass_0})
-          coupling::put(header, v);
-        coupling::put(header, static_cast<std::uint64_t>(step));
-        coupling::put(header, static_cast<std::uint64_t>(next_snapshot));
-        coupling::put(header, static_cast<std::uint64_t>(points.n_global_points()));
-        const auto &ids = probes.attached_ids();
-        coupling::put(header, static_cast<std::uint64_t>(ids.size()));
-        for (const auto id : ids)
-          coupling::put(header, static_cast<std::uint64_t>(id));
-        put_string(header, time >= 0 && !probes.empty() ? read_file(probe_file) : std::string());
-        put_string(header, time >= 0 && pool ? read_file(rve_file) : std::string());
-        put_string(header, output.serialize());
+        checkpoint::SceneHeader h;
+        h.signature          = signature;
+        h.time               = time;
+        h.next_output        = next_output;
+        h.next_probe         = next_probe;
+        h.initial_heat       = heat_0;
+        h.initial_grain_mass = grain_mass_0;
+        h.step               = step;
+        h.next_snapshot      = next_snapshot;
+        h.n_points           = points.n_global_points();
+        h.probe_ids.assign(probes.attached_ids().begin(), probes.attached_ids().end());
+        if (time >= 0 && !probes.empty())
+          h.probe_rows = read_file(probe_file);
+        if (time >= 0 && pool)
+          h.rve_rows = read_file(rve_file);
+        h.output_records = output.serialize();
+        h.walk(header);
       }
-      std::string part;
-      coupling::put(
-          part,
-          static_cast<std::uint64_t>(points.particle_handler.n_locally_owned_particles()));
+      checkpoint::Writer part;
+      part(static_cast<std::uint64_t>(points.particle_handler.n_locally_owned_particles()));
+      PointRecord record;
+      record.properties.resize(Layout::n_properties);
       for (const auto &particle : points.particle_handler)
       {
-        coupling::put(part, static_cast<std::uint64_t>(particle.get_id()));
+        record.id = particle.get_id();
         for (unsigned int d = 0; d < dim; ++d)
-          coupling::put(part, particle.get_location()[d]);
-        for (unsigned int d = 0; d < dim; ++d)
-          coupling::put(part, particle.get_reference_location()[d]);
-        coupling::put(part, particle.get_surrounding_cell()->id().template to_binary<dim>());
+        {
+          record.location[d]           = particle.get_location()[d];
+          record.reference_location[d] = particle.get_reference_location()[d];
+        }
+        record.cell      = particle.get_surrounding_cell()->id().template to_binary<dim>();
         const auto props = particle.get_properties();
-        for (unsigned int c = 0; c < Layout::n_properties; ++c)
-          coupling::put(part, props[c]);
+        std::copy(props.begin(), props.end(), record.properties.begin());
+        record.walk(part);
       }
-      put_string(part, hydro_mechanics ? hydro_mechanics->serialize() : std::string());
+      part(hydro_mechanics ? hydro_mechanics->serialize() : std::string());
       // The RVEs (about 1 GB for a paper case) are written as a piece of their own, not appended.
       const std::string rves = pool ? pool->serialize() : std::string();
-      coupling::put(part, static_cast<std::uint64_t>(rves.size()));
-      checkpoint::write(directory, comm, step, header, {part, rves});
+      part(static_cast<std::uint64_t>(rves.size()));
+      checkpoint::write(directory, comm, step, header.bytes, {part.bytes, rves});
       // The restarted run builds its AMG hierarchy afresh; so does this one.
       if (hydro_mechanics)
         hydro_mechanics->reset_preconditioner();
@@ -619,61 +607,57 @@ namespace frost
       // Continue: counters, points, RVEs and records from the checkpoint.
       try
       {
-        const std::string &h = restored.header;
-        for (double *v : {&time, &next_output, &next_probe, &heat_0, &grain_mass_0})
-          *v = coupling::get<double>(h, header_pos);
-        step                = coupling::get<std::uint64_t>(h, header_pos);
-        next_snapshot       = coupling::get<std::uint64_t>(h, header_pos);
-        const auto n_points = coupling::get<std::uint64_t>(h, header_pos);
-        std::vector<dealii::types::particle_index> ids(coupling::get<std::uint64_t>(h, header_pos));
-        for (auto &id : ids)
-          id = coupling::get<std::uint64_t>(h, header_pos);
-        const std::string probe_rows = get_string(h, header_pos);
-        const std::string rve_rows   = get_string(h, header_pos);
-        output.deserialize(get_string(h, header_pos));
+        time          = saved.time;
+        next_output   = saved.next_output;
+        next_probe    = saved.next_probe;
+        heat_0        = saved.initial_heat;
+        grain_mass_0  = saved.initial_grain_mass;
+        step          = saved.step;
+        next_snapshot = saved.next_snapshot;
+        output.deserialize(saved.output_records);
 
-        const std::string &q   = restored.part;
-        std::size_t        pos = 0;
+        checkpoint::Reader part(restored.part);
         points.particle_handler.clear();
-        const auto          n_local = coupling::get<std::uint64_t>(q, pos);
-        std::vector<double> props(Layout::n_properties);
-        using CellBinary = dealii::CellId::binary_type;
+        std::uint64_t n_local = 0;
+        part(n_local);
+        PointRecord record;
+        record.properties.resize(Layout::n_properties);
         for (std::uint64_t k = 0; k < n_local; ++k)
         {
-          const auto         id = coupling::get<std::uint64_t>(q, pos);
+          record.walk(part);
           dealii::Point<dim> x, xi;
           for (unsigned int d = 0; d < dim; ++d)
-            x[d] = coupling::get<double>(q, pos);
-          for (unsigned int d = 0; d < dim; ++d)
-            xi[d] = coupling::get<double>(q, pos);
-          const auto cell_id = coupling::get<CellBinary>(q, pos);
-          for (auto &v : props)
-            v = coupling::get<double>(q, pos);
-          const auto cell = grid.triangulation.create_cell_iterator(dealii::CellId(cell_id));
+          {
+            x[d]  = record.location[d];
+            xi[d] = record.reference_location[d];
+          }
+          const auto cell = grid.triangulation.create_cell_iterator(dealii::CellId(record.cell));
           if (!cell->is_active() || !cell->is_locally_owned())
             throw InputError("Checkpoint/Restart from: a material point lies in a cell this rank "
                              "does not own; the mesh or its partition differs.");
           points.particle_handler.insert_particle(
               x,
               xi,
-              id,
+              record.id,
               cell,
-              dealii::ArrayView<const double>(props.data(), props.size()));
+              dealii::ArrayView<const double>(record.properties.data(), record.properties.size()));
         }
         points.particle_handler.update_cached_numbers();
-        if (points.n_global_points() != n_points)
+        if (points.n_global_points() != saved.n_points)
           throw InputError("Checkpoint/Restart from: the checkpoint holds " +
-                           std::to_string(n_points) + " material points, " +
+                           std::to_string(saved.n_points) + " material points, " +
                            std::to_string(points.n_global_points()) + " were restored.");
+        std::string hydro_state;
+        part(hydro_state);
         if (hydro_mechanics)
-          hydro_mechanics->deserialize(get_string(q, pos));
-        else
-          get_string(q, pos);
+          hydro_mechanics->deserialize(hydro_state);
         // The RVEs come last: they take over the part's buffer in place of a copy of a gigabyte.
-        const auto n_rves = coupling::get<std::uint64_t>(q, pos);
-        if (pos + n_rves < pos || pos + n_rves > q.size())
-          throw InputError("Checkpoint/Restart from: the checkpoint's contents are malformed.");
-        if (pos + n_rves != q.size())
+        std::uint64_t n_rves = 0;
+        part(n_rves);
+        const std::size_t pos = part.position();
+        if (n_rves > restored.part.size() - pos)
+          checkpoint::Reader::malformed();
+        if (pos + n_rves != restored.part.size())
           throw InputError("Checkpoint/Restart from: the checkpoint has trailing data.");
         {
           std::string rves = std::move(restored.part);
@@ -684,11 +668,15 @@ namespace frost
         if (time >= 0)
         {
           if (!probes.empty())
-            probes.reattach(ids, probe_file, probe_rows, comm);
+            probes.reattach(std::vector<dealii::types::particle_index>(saved.probe_ids.begin(),
+                                                                       saved.probe_ids.end()),
+                            probe_file,
+                            saved.probe_rows,
+                            comm);
           if (pool && is_root)
           {
             rve_out.open(rve_file, std::ios::trunc);
-            rve_out << rve_rows;
+            rve_out << saved.rve_rows;
           }
         }
       }
@@ -767,7 +755,7 @@ namespace frost
       if (next_snapshot < snapshots.size())
         dt = std::min(dt, snapshots[next_snapshot] - time);
       {
-        dealii::TimerOutput::Scope t(timer, "transfers");
+        dealii::TimerOutput::Scope t(timer, "weights");
         weights.compute(points, shape);
       }
       temperature_increment.clear();
@@ -803,7 +791,7 @@ namespace frost
         hydro_mechanics->step(points, weights, time, dt, temperature_increment, timer);
         if (mechanics.enabled)
         {
-          dealii::TimerOutput::Scope t(timer, "transfers");
+          dealii::TimerOutput::Scope t(timer, "point sorting");
           points.particle_handler.sort_particles_into_subdomains_and_cells();
         }
       }

@@ -1,9 +1,14 @@
 #pragma once
 
+#include <frost/base/input_error.h>
+
+#include <array>
 #include <cstdint>
+#include <cstring>
 #include <mpi.h>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace dealii
@@ -66,5 +71,182 @@ namespace frost
      */
     Contents
     read(const std::string &directory, MPI_Comm comm);
+
+    /**
+     * @name The layout of a checkpoint's contents
+     * Each record below lists its fields once, in walk(); Writer appends them and Reader reads
+     * them back in that order, so the two cannot drift apart. A trivially copyable value is
+     * stored as its bytes; a string or a vector as a 64-bit count and its contents; a fixed
+     * number of values (values()) as they are.
+     */
+    /// @{
+    class Writer
+    {
+    public:
+      template <typename T>
+      void
+      operator()(const T &value)
+      {
+        static_assert(std::is_trivially_copyable_v<T>);
+        bytes.append(reinterpret_cast<const char *>(&value), sizeof(T));
+      }
+
+      void
+      operator()(const std::string &value)
+      {
+        (*this)(static_cast<std::uint64_t>(value.size()));
+        bytes += value;
+      }
+
+      template <typename T>
+      void
+      operator()(const std::vector<T> &value)
+      {
+        (*this)(static_cast<std::uint64_t>(value.size()));
+        values(value.data(), value.size());
+      }
+
+      template <typename T>
+      void
+      values(const T *value, const std::size_t n)
+      {
+        static_assert(std::is_trivially_copyable_v<T>);
+        bytes.append(reinterpret_cast<const char *>(value), n * sizeof(T));
+      }
+
+      std::string bytes;
+    };
+
+    /// Reads what Writer wrote. Reading past the end is refused (InputError), so a record of
+    /// another layout cannot be read as garbage.
+    class Reader
+    {
+    public:
+      explicit Reader(const std::string &bytes, const std::size_t position = 0)
+          : bytes(bytes)
+          , pos(position)
+      {
+      }
+
+      template <typename T>
+      void
+      operator()(T &value)
+      {
+        values(&value, 1);
+      }
+
+      void
+      operator()(std::string &value)
+      {
+        const std::size_t n = count(1);
+        value.assign(bytes, pos, n);
+        pos += n;
+      }
+
+      template <typename T>
+      void
+      operator()(std::vector<T> &value)
+      {
+        value.resize(count(sizeof(T)));
+        values(value.data(), value.size());
+      }
+
+      template <typename T>
+      void
+      values(T *value, const std::size_t n)
+      {
+        static_assert(std::is_trivially_copyable_v<T>);
+        if (n * sizeof(T) > bytes.size() - pos)
+          malformed();
+        if (n > 0)
+          std::memcpy(static_cast<void *>(value), bytes.data() + pos, n * sizeof(T));
+        pos += n * sizeof(T);
+      }
+
+      /// Where the next field starts.
+      std::size_t
+      position() const
+      {
+        return pos;
+      }
+
+      [[noreturn]] static void
+      malformed()
+      {
+        throw InputError("Checkpoint/Restart from: the checkpoint's contents are malformed.");
+      }
+
+    private:
+      /// A 64-bit count of items of @p size bytes that fit in what is left.
+      std::size_t
+      count(const std::size_t size)
+      {
+        std::uint64_t n = 0;
+        values(&n, 1);
+        if (n > (bytes.size() - pos) / size)
+          malformed();
+        return n;
+      }
+
+      const std::string &bytes;
+      std::size_t        pos;
+    };
+
+    /// Rank 0's header of a scene's checkpoint: what every rank must agree on.
+    struct SceneHeader
+    {
+      /// Every entry of the subsections the state depends on (see Scene).
+      std::string   signature;
+      double        time = 0, next_output = 0, next_probe = 0;
+      double        initial_heat = 0, initial_grain_mass = 0;
+      std::uint64_t step = 0, next_snapshot = 0, n_points = 0;
+      /// The ids of the probed points, in the order of the probes.
+      std::vector<std::uint64_t> probe_ids;
+      /// probes.csv and rves.csv as written so far, and the VTU counter and .pvd records.
+      std::string probe_rows, rve_rows, output_records;
+
+      template <class Archive>
+      void
+      walk(Archive &a)
+      {
+        a(signature);
+        for (double *v : {&time, &next_output, &next_probe, &initial_heat, &initial_grain_mass})
+          a(*v);
+        for (std::uint64_t *v : {&step, &next_snapshot, &n_points})
+          a(*v);
+        a(probe_ids);
+        a(probe_rows);
+        a(rve_rows);
+        a(output_records);
+      }
+    };
+
+    /**
+     * One material point in a rank's part: id, location, reference location, the binary id of
+     * its cell and all @p n_properties properties. The part is the number of points, their
+     * records, the hydro-mechanics' state (a string) and the size of the RVE pool's state, which
+     * follows as a piece of its own.
+     */
+    template <int dim, typename CellBinary>
+    struct PointRecord
+    {
+      std::uint64_t           id = 0;
+      std::array<double, dim> location{}, reference_location{};
+      CellBinary              cell{};
+      /// All properties of the point's layout, stored without a count.
+      std::vector<double> properties;
+
+      template <class Archive>
+      void
+      walk(Archive &a)
+      {
+        a(id);
+        a.values(location.data(), dim);
+        a.values(reference_location.data(), dim);
+        a(cell);
+        a.values(properties.data(), properties.size());
+      }
+    };
+    /// @}
   } // namespace checkpoint
 } // namespace frost

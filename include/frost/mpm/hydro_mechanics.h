@@ -113,6 +113,80 @@ namespace frost
       }
 
     private:
+      /// The three schemes of the step, chosen once from the two switches: the liquid moving
+      /// with the solid (mechanics alone), the solid at rest (hydraulics alone), or both.
+      enum class Scheme
+      {
+        mechanics,
+        hydraulics,
+        coupled
+      };
+
+      /// The step of one scheme; each phase below is compiled for it, so no loop tests the
+      /// switches.
+      template <bool mech, bool hyd>
+      void
+      advance(MaterialPoints<dim>            &points,
+              const ParticleGridWeights<dim> &weights,
+              double                          time,
+              double                          dt,
+              const std::vector<double>      &temperature_increment,
+              dealii::TimerOutput            &timer);
+
+      /// 1. Masses, momenta, drag, nodal pressure and porosity, and the mixture force to the
+      ///    grid (lumped Eqs. 27-31).
+      template <bool mech, bool hyd>
+      void
+      particle_to_grid(const MaterialPoints<dim>      &points,
+                       const ParticleGridWeights<dim> &weights,
+                       double                          time);
+
+      /// 1. The liquid's force f_2 in gradient form, with the prescribed liquid tractions.
+      void
+      liquid_force(const MaterialPoints<dim>      &points,
+                   const ParticleGridWeights<dim> &weights,
+                   double                          time);
+
+      /// 2. The predictor (Eqs. 15-16) and the velocity conditions.
+      template <bool mech, bool hyd>
+      void
+      predictor(double time, double dt);
+
+      /// 3. The points' coefficients of the pressure Poisson equation (Eq. 17) and the increments
+      ///    prescribed on drained nodes.
+      void
+      assemble_pressure_equation(const MaterialPoints<dim>      &points,
+                                 const ParticleGridWeights<dim> &weights,
+                                 double                          time,
+                                 double                          dt,
+                                 const std::vector<double>      &temperature_increment);
+
+      /// 4. The corrector (Eqs. 18-19) and the velocity conditions.
+      template <bool mech>
+      void
+      corrector(const MaterialPoints<dim>      &points,
+                const ParticleGridWeights<dim> &weights,
+                double                          time,
+                double                          dt);
+
+      /// 5. Velocities, velocity gradient, position and pore pressure back to the points.
+      template <bool mech, bool hyd>
+      void
+      grid_to_particles(MaterialPoints<dim>            &points,
+                        const ParticleGridWeights<dim> &weights,
+                        double                          dt);
+
+      /// 6. The effective stress of all points in one call to the model (Eq. 51).
+      void
+      update_stresses(const MaterialPoints<dim> &points,
+                      double                     dt,
+                      const std::vector<double> &temperature_increment);
+
+      /// 6. Stress, strain, volume, porosity, GIMP domain and masses from the deformation.
+      template <bool mech>
+      void
+      update_kinematics(MaterialPoints<dim> &points, double dt);
+
       /// The locally owned or relevant (@p set) nodes of @p region.
       std::vector<dealii::types::global_dof_index>
       nodes_in(const BoundaryRegion<dim> &region, const dealii::IndexSet &set) const;
@@ -148,6 +222,7 @@ namespace frost
       const MechanicsParameters<dim>                     &mechanics;
       const HydraulicParameters<dim>                     &hydraulics;
       std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model;
+      Scheme                                              scheme;
       PressurePoisson<dim>                                pressure;
       double                                              h_min;
 

@@ -1,0 +1,66 @@
+// examples/freeze_thaw, reduced_medium.prm (0.5 m cells, 100-grain RVEs) for the first quarter of
+// its first cycle (to t = 0.25 s, the source cooling to -5 C), run from the example's folder as
+// its README says. What the example shows there:
+// - the front at y = 6 m lies between M1 and M2, 1 m and 2 m from the source: the independent
+//   enthalpy reference of the same thermal problem puts it at 1.39 m at t = 0.25 s (doc/mpm.md,
+//   "The thermal part of the Sec. 7 scene in 2D"); so M1 is frozen (S_l < 1/2), M2 is not;
+// - the ground heaves, most next to the source (S0 above S1, both up);
+// - ice bonds form in the RVEs;
+// - the grain mass is conserved exactly.
+#include <cstdio>
+#include <filesystem>
+#include <frost_test_paths.h>
+#include <frost_tests.h>
+#include <fstream>
+#include <string>
+
+#include "../mpm/consolidation_tools.h"
+
+int
+main()
+{
+  namespace fs              = std::filesystem;
+  const std::string folder  = std::string(FROST_SOURCE_DIR) + "/examples/freeze_thaw";
+  const std::string results = (fs::current_path() / "results").string();
+  const std::string file    = (fs::current_path() / "reduced.prm").string();
+  std::ofstream(file) << "include reduced_medium.prm\n"
+                      << "subsection Simulation control\n  set End time = 0.25\nend\n"
+                      << "subsection Output\n  set Directory = " << results << "\n"
+                      << "  set Overwrite = true\n  set Output interval = 0\n"
+                      << "  set Snapshot times =\n  set Progress = false\n"
+                      << "  set Timer summary = false\nend\n";
+  const auto r =
+      frost_tests::run_command("cd '" + folder + "' && " + FROST_EXECUTABLE + " '" + file + "'");
+  frost_tests::check(r.status == 0, "the reduced example runs from its folder");
+
+  const auto   probes = consolidation::read_csv(results + "/probes.csv");
+  const auto   at = [&](const std::string &c) { return consolidation::value_at(probes, c, 0.25); };
+  const double S_l_1 = at("M1:Sl"), S_l_2 = at("M2:Sl");
+  std::printf("t = 0.25 s: S_l = %.3f at M1 (1 m), %.3f at M2 (2 m); heave %.1f mm at S0, "
+              "%.1f mm at S1\n",
+              S_l_1,
+              S_l_2,
+              1e3 * at("S0:uy"),
+              1e3 * at("S1:uy"));
+  frost_tests::check(S_l_1 < 0.5 && S_l_2 > 0.5,
+                     "the front at y = 6 m lies between 1 and 2 m from the source (reference: "
+                     "1.39 m)");
+  frost_tests::check(at("S0:uy") > at("S1:uy") && at("S1:uy") > 0,
+                     "the ground heaves, most next to the source");
+
+  unsigned int intact = 0, formed = 0;
+  const auto   bonds = r.output.find("intact bonds ");
+  if (bonds != std::string::npos)
+    std::sscanf(r.output.c_str() + bonds, "intact bonds %u, formed %u", &intact, &formed);
+  frost_tests::check(intact > 0 && formed >= intact, "ice bonds form in the RVEs");
+
+  double     m_start = 0, m_now = -1;
+  const auto mass = r.output.find("Grain mass: ");
+  if (mass != std::string::npos)
+    std::sscanf(r.output.c_str() + mass,
+                "Grain mass: %lf kg at the start, %lf kg now",
+                &m_start,
+                &m_now);
+  frost_tests::check(m_start > 0 && m_start == m_now, "the grain mass is conserved exactly");
+  return frost_tests::finish();
+}
