@@ -3,9 +3,11 @@
 # (step cooling from exactly 0 C, from 1e-6 C, from +2 C and from a partly frozen -0.5 C; a frozen
 # column thawed; a sinusoidal top) with every numerical variant (APIC, FLIP and PIC transfers;
 # GIMP and standard shape functions; 1 and 5 columns of cells), at 0.2 m cells and dt = 1e-4 s,
-# each against the independent enthalpy reference at 0.04 m (225 cells; converged to 0.002 C,
-# doc/mpm.md). One line per run: the largest temperature error over the points from t = 0.05 s
-# on, and the largest distance between the fronts (S_l = 1/2).
+# each against the independent enthalpy reference: at 0.04 m (225 cells; converged to 0.002 C in
+# cooling, doc/mpm.md), and for the thaw at 0.01 m (900 cells: 225 cells are 0.083 C off a run at
+# 1800 cells at t = 0.05 s there, 900 cells 0.0028 C). One line per run: the largest temperature
+# error over the points from t = 0.05 s on, and the largest distance between the fronts
+# (S_l = 1/2). CASES=name,name... runs only those cases.
 #
 #   contrib/benchmarks/freezing_matrix.sh [BUILD_DIR] [extra key=value for every run]
 set -euo pipefail
@@ -15,12 +17,12 @@ bin="$build/freezing_verification"
 [ -x "$bin" ] || { echo "freezing_matrix: $bin not found (build first)" >&2; exit 1; }
 
 cases=(
-  "cool_from_0|T0=0 top=-5 times=0.05,0.1,0.2,0.5"
-  "cool_from_1e-6|T0=1e-6 top=-5 times=0.05,0.1,0.2,0.5"
-  "cool_from_+2|T0=2 top=-5 times=0.05,0.1,0.2,0.5"
-  "cool_from_-0.5|T0=-0.5 top=-5 times=0.05,0.1,0.2,0.5"
-  "thaw_from_-5|T0=-5 top=5 times=0.05,0.1,0.2,0.5"
-  "sine_top|T0=0 top=-5 sine=1 times=0.05,0.1,0.25,0.4,0.6,0.8,1"
+  "cool_from_0|reference_cells=225 T0=0 top=-5 times=0.05,0.1,0.2,0.5"
+  "cool_from_1e-6|reference_cells=225 T0=1e-6 top=-5 times=0.05,0.1,0.2,0.5"
+  "cool_from_+2|reference_cells=225 T0=2 top=-5 times=0.05,0.1,0.2,0.5"
+  "cool_from_-0.5|reference_cells=225 T0=-0.5 top=-5 times=0.05,0.1,0.2,0.5"
+  "thaw_from_-5|reference_cells=900 T0=-5 top=5 times=0.05,0.1,0.2,0.5"
+  "sine_top|reference_cells=225 T0=0 top=-5 sine=1 times=0.05,0.1,0.25,0.4,0.6,0.8,1"
 )
 variants=(
   "APIC_GIMP_1col|transfer=APIC shape=GIMP columns=1"
@@ -32,9 +34,10 @@ variants=(
 )
 printf '%-16s %-16s %12s %14s\n' case variant "max|dT| (C)" "max|dfront| (m)"
 for c in "${cases[@]}"; do
+  if [ -n "${CASES:-}" ] && [[ ",$CASES," != *",${c%%|*},"* ]]; then continue; fi
   for v in "${variants[@]}"; do
     # shellcheck disable=SC2086
-    out=$("$bin" reference_cells=225 ${c#*|} ${v#*|} "$@")
+    out=$("$bin" ${c#*|} ${v#*|} "$@")
     echo "$out" | awk -v c="${c%%|*}" -v v="${v%%|*}" '
       /^#/ { next }
       { if ($1 >= 0.05 - 1e-12) {
