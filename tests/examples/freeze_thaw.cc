@@ -54,13 +54,7 @@ main()
     std::sscanf(r.output.c_str() + bonds, "intact bonds %u, formed %u", &intact, &formed);
   frost_tests::check(intact > 0 && formed >= intact, "ice bonds form in the RVEs");
 
-  double     m_start = 0, m_now = -1;
-  const auto mass = r.output.find("Grain mass: ");
-  if (mass != std::string::npos)
-    std::sscanf(r.output.c_str() + mass,
-                "Grain mass: %lf kg at the start, %lf kg now",
-                &m_start,
-                &m_now);
+  const auto [m_start, m_now] = consolidation::grain_masses(r.output);
   frost_tests::check(m_start > 0 && m_start == m_now, "the grain mass is conserved exactly");
   return frost_tests::finish();
 }

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <string>
 
-#include "example_tools.h"
+#include "../mpm/consolidation_tools.h"
 
 namespace
 {
@@ -28,7 +28,7 @@ namespace
   }
 
   /// Runs @p example on the prepared packing; its rve_test.csv.
-  example_tools::Table
+  consolidation::Table
   run_biaxial(const std::string &example, const std::string &directory)
   {
     const std::string packing =
@@ -42,7 +42,7 @@ namespace
                         << output(directory);
     const auto r = frost_tests::run_command(std::string(FROST_EXECUTABLE) + " " + file);
     frost_tests::check(r.status == 0, example + " runs on the prepared packing");
-    return example_tools::read_table(directory + "/rve_test.csv");
+    return consolidation::read_table(directory + "/rve_test.csv");
   }
 
   double

@@ -13,7 +13,7 @@
 #include <fstream>
 #include <string>
 
-#include "example_tools.h"
+#include "../mpm/consolidation_tools.h"
 
 int
 main()
@@ -31,7 +31,7 @@ main()
   const auto r = frost_tests::run_command(std::string(FROST_EXECUTABLE) + " reduced.prm");
   frost_tests::check(r.status == 0, "the reduced example runs");
 
-  auto       test = example_tools::read_table("results/rve_test.csv");
+  auto       test = consolidation::read_table("results/rve_test.csv");
   const auto n    = test["syy"].size();
   frost_tests::check(n == 3, "the prepared state and two loading increments are recorded");
   if (n != 3)

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "example_tools.h"
+#include "../mpm/consolidation_tools.h"
 
 namespace
 {
@@ -45,7 +45,7 @@ namespace
     const auto r = frost_tests::run_command(std::string(FROST_EXECUTABLE) + " " + out + ".prm");
     if (r.status != 0)
       return std::nan("");
-    auto   probes = example_tools::read_table(out + "/probes.csv");
+    auto   probes = consolidation::read_table(out + "/probes.csv");
     double u      = 0;
     for (const double v : probes["c:uy"])
       u = std::isfinite(u) && std::isfinite(v) ? std::max(u, std::abs(v)) : std::nan("");

@@ -3,11 +3,16 @@
 // of Frost's CSV files.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <frost_tests.h>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace consolidation
@@ -52,14 +57,27 @@ namespace consolidation
     return s;
   }
 
-  /// Rows of a CSV file with a header line, by column name.
-  inline std::map<std::string, std::vector<double>>
-  read_csv(const std::string &file)
+  /// A CSV file with a header line, by column: every cell as a number (NaN if it is not one, as
+  /// the stage names of the RVE laboratory's rve_test.csv) and as text.
+  struct Table
   {
-    std::map<std::string, std::vector<double>> columns;
-    std::ifstream                              in(file);
-    std::string                                line, cell;
-    std::vector<std::string>                   names;
+    std::map<std::string, std::vector<double>>      number;
+    std::map<std::string, std::vector<std::string>> text;
+
+    std::vector<double> &
+    operator[](const std::string &name)
+    {
+      return number[name];
+    }
+  };
+
+  inline Table
+  read_table(const std::string &file)
+  {
+    Table                    columns;
+    std::ifstream            in(file);
+    std::string              line, cell;
+    std::vector<std::string> names;
     std::getline(in, line);
     for (std::istringstream s(line); std::getline(s, cell, ',');)
       names.push_back(cell);
@@ -69,10 +87,32 @@ namespace consolidation
       for (const auto &name : names)
       {
         std::getline(s, cell, ',');
-        columns[name].push_back(std::stod(cell));
+        char        *end   = nullptr;
+        const double value = std::strtod(cell.c_str(), &end);
+        columns.number[name].push_back(end != cell.c_str() ? value : std::nan(""));
+        columns.text[name].push_back(cell);
       }
     }
     return columns;
+  }
+
+  /// The numeric columns of a CSV file with a header line, by column name.
+  inline std::map<std::string, std::vector<double>>
+  read_csv(const std::string &file)
+  {
+    return read_table(file).number;
+  }
+
+  /// The grain mass at the start and at the end that frost's final report prints (0 and -1 if
+  /// the report is missing).
+  inline std::pair<double, double>
+  grain_masses(const std::string &log)
+  {
+    double     start = 0, end = -1;
+    const auto at = log.find("Grain mass: ");
+    if (at != std::string::npos)
+      std::sscanf(log.c_str() + at, "Grain mass: %lf kg at the start, %lf", &start, &end);
+    return {start, end};
   }
 
   /// The value of @p field in the row of @p csv whose time is nearest to @p t.
@@ -127,5 +167,76 @@ namespace consolidation
       << "  set Snapshot times = " << snapshots << "\nend\n"
       << extra;
     return s.str();
+  }
+  /// Largest |p| of the analytical solution of case 2 over depth and 0 < t <= 1 s.
+  inline double
+  peak_pressure(const double q_s, const double T_s)
+  {
+    double peak = 0;
+    for (double t = 0.0025; t <= 1; t += 0.0025)
+      for (double d = 0; d <= h; d += 0.01)
+        peak = std::max(peak, std::abs(solution(q_s, T_s, t, d).p));
+    return peak;
+  }
+
+  /**
+   * The checks of a run of case @p number (load q_s, heating T_s) against Eqs. 58-60, from its
+   * final report @p log and the snapshots DIRECTORY/particles_t=0.032.csv and =0.1.csv: grains
+   * conserved to 1e-12, pore pressure within 2% of the load scale (q_s; for case 2 the peak
+   * pressure), temperature within 0.5% of T_s, the top row's displacement within 2% (case 3,
+   * whose displacement passes through zero: within 2% of q_s h / M).
+   */
+  inline void
+  check_case(const std::string &label,
+             const std::string &directory,
+             const int          number,
+             const double       q_s,
+             const double       T_s,
+             const std::string &log)
+  {
+    const auto [grain_0, grain_1] = grain_masses(log);
+    frost_tests::check(std::abs(grain_1 - grain_0) <= 1e-12 * grain_0,
+                       label + ": grain mass conserved to 1e-12");
+
+    const double scale = q_s > 0 ? q_s : peak_pressure(q_s, T_s);
+    for (const double t : {0.032, 0.1})
+    {
+      char name[64];
+      std::snprintf(name, sizeof(name), "%s/particles_t=%g.csv", directory.c_str(), t);
+      auto         d   = read_csv(name);
+      double       e_p = 0, e_T = 0, y_top = -1, u_top = 0;
+      unsigned int n_top = 0;
+      for (std::size_t k = 0; k < d["y"].size(); ++k)
+        y_top = std::max(y_top, d["y"][k] - d["uy"][k]);
+      for (std::size_t k = 0; k < d["y"].size(); ++k)
+      {
+        const double y0    = d["y"][k] - d["uy"][k];
+        const auto   exact = solution(q_s, T_s, t, h - y0);
+        e_p                = std::max(e_p, std::abs(d["p"][k] - exact.p));
+        e_T                = std::max(e_T, std::abs(d["T"][k] - exact.T));
+        if (y0 > y_top - 1e-9)
+        {
+          u_top += d["uy"][k];
+          ++n_top;
+        }
+      }
+      if (n_top == 0)
+      {
+        frost_tests::check(false, label + ": snapshot " + name);
+        continue;
+      }
+      u_top /= n_top;
+      const double      u_exact = solution(q_s, T_s, t, h - y_top).u;
+      const std::string at_t    = label + ", t = " + frost_tests::sig(t, 2);
+      frost_tests::check(e_p <= 0.02 * scale,
+                         at_t + ": pore pressure error below 2% of the load scale");
+      if (T_s > 0)
+        frost_tests::check(e_T <= 0.005 * T_s, at_t + ": temperature error below 0.5% of T_s");
+      if (number != 3)
+        frost_tests::check_close(at_t + ": displacement of the top points", u_top, u_exact, 0.02);
+      else
+        frost_tests::check(std::abs(u_top - u_exact) <= 0.02 * q_s * h / M,
+                           at_t + ": displacement of the top points within 2% of q_s h / M");
+    }
   }
 } // namespace consolidation

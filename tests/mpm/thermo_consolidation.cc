@@ -22,17 +22,6 @@ namespace
 {
   using namespace consolidation;
 
-  /// Largest |p| of the analytical solution of case 2 over depth and 0 < t <= 1 s.
-  double
-  peak_pressure(const double q_s, const double T_s)
-  {
-    double peak = 0;
-    for (double t = 0.0025; t <= 1; t += 0.0025)
-      for (double d = 0; d <= h; d += 0.01)
-        peak = std::max(peak, std::abs(solution(q_s, T_s, t, d).p));
-    return peak;
-  }
-
   void
   replace(std::string &text, const std::string &from, const std::string &to)
   {
@@ -65,51 +54,7 @@ namespace
         "case " + std::to_string(number) + (room_above ? " (room above)" : "");
     frost_tests::check(r.status == 0, label + " runs");
 
-    double     grain_0 = 0, grain_1 = -1;
-    const auto at = r.output.find("Grain mass:");
-    if (at != std::string::npos)
-      std::sscanf(r.output.c_str() + at,
-                  "Grain mass: %lf kg at the start, %lf",
-                  &grain_0,
-                  &grain_1);
-    frost_tests::check(std::abs(grain_1 - grain_0) <= 1e-12 * grain_0,
-                       label + ": grain mass conserved to 1e-12");
-
-    const double scale = q_s > 0 ? q_s : peak_pressure(q_s, T_s);
-    for (const double t : {0.032, 0.1})
-    {
-      char name[64];
-      std::snprintf(name, sizeof(name), "%s/particles_t=%g.csv", directory.c_str(), t);
-      auto         d   = read_csv(name);
-      double       e_p = 0, e_T = 0, y_top = -1, u_top = 0;
-      unsigned int n_top = 0;
-      for (std::size_t k = 0; k < d["y"].size(); ++k)
-        y_top = std::max(y_top, d["y"][k] - d["uy"][k]);
-      for (std::size_t k = 0; k < d["y"].size(); ++k)
-      {
-        const double y0    = d["y"][k] - d["uy"][k];
-        const auto   exact = solution(q_s, T_s, t, h - y0);
-        e_p                = std::max(e_p, std::abs(d["p"][k] - exact.p));
-        e_T                = std::max(e_T, std::abs(d["T"][k] - exact.T));
-        if (y0 > y_top - 1e-9)
-        {
-          u_top += d["uy"][k];
-          ++n_top;
-        }
-      }
-      u_top /= n_top;
-      const double      u_exact = solution(q_s, T_s, t, h - y_top).u;
-      const std::string at_t    = label + ", t = " + frost_tests::sig(t, 2);
-      frost_tests::check(e_p <= 0.02 * scale,
-                         at_t + ": pore pressure error below 2% of the load scale");
-      if (T_s > 0)
-        frost_tests::check(e_T <= 0.005 * T_s, at_t + ": temperature error below 0.5% of T_s");
-      if (number != 3)
-        frost_tests::check_close(at_t + ": displacement of the top points", u_top, u_exact, 0.02);
-      else
-        frost_tests::check(std::abs(u_top - u_exact) <= 0.02 * q_s * h / M,
-                           at_t + ": displacement of the top points within 2% of q_s h / M");
-    }
+    check_case(label, directory, number, q_s, T_s, r.output);
   }
 } // namespace
 
