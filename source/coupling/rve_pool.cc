@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <climits>
+#include <cstdio>
 #include <numeric>
 #include <optional>
 #include <tbb/blocked_range.h>
@@ -375,10 +376,7 @@ namespace frost
       for (const Job &job : jobs)
         if (job.reply.health != 0)
           local_failures.push_back({job.q.id, static_cast<dem::Health>(job.reply.health)});
-      last_failures = all_gather_concatenated(comm, local_failures);
-      std::sort(last_failures.begin(),
-                last_failures.end(),
-                [](const auto &a, const auto &b) { return a.id < b.id; });
+      set_failures(all_gather_concatenated(comm, local_failures));
 
       // Back to the points, in the order they were sent.
       std::vector<std::string> reply(n);
@@ -406,6 +404,97 @@ namespace frost
         return false;
       dem::write_snapshot(it->second.rve->state(), it->second.rve->contact_law(), prefix);
       return true;
+    }
+
+
+    void
+    RvePool::set_failures(std::vector<RveFailureReport> &&all)
+    {
+      last_failures = std::move(all);
+      std::sort(last_failures.begin(),
+                last_failures.end(),
+                [](const auto &a, const auto &b) { return a.id < b.id; });
+      failures.clear();
+      for (const auto &f : last_failures)
+        failures.push_back({f.id, "RVE", dem::describe(f.health, limits)});
+      run_failures += last_failures.size();
+    }
+
+
+    void
+    RvePool::start_run(dealii::TimerOutput *timer)
+    {
+      this->timer     = timer;
+      const auto st   = statistics();
+      run_dem_steps   = st.dem_steps;
+      run_grain_steps = st.grain_steps;
+      run_failures    = 0;
+    }
+
+
+    std::string
+    RvePool::record_header() const
+    {
+      return "rves,failed,intact_bonds,bonds_formed,broken_tension,broken_shear,melted,"
+             "mean_coordination,max_unbalanced_force\n";
+    }
+
+
+    std::string
+    RvePool::record_row() const
+    {
+      const auto st = statistics();
+      char       row[400];
+      std::snprintf(row,
+                    sizeof(row),
+                    "%llu,%llu,%llu,%llu,%llu,%llu,%llu,%.6g,%.6g\n",
+                    (unsigned long long)st.n_rves,
+                    (unsigned long long)st.n_failed,
+                    (unsigned long long)st.intact_bonds,
+                    (unsigned long long)st.formed,
+                    (unsigned long long)st.broken_tension,
+                    (unsigned long long)st.broken_shear,
+                    (unsigned long long)st.melted,
+                    st.mean_coordination,
+                    st.max_unbalanced_force);
+      return row;
+    }
+
+
+    std::string
+    RvePool::summary(const double wall) const
+    {
+      // Cost split of the slowest rank: DEM (the RVE steps), exchange (increments to the RVEs'
+      // owners and stresses back), MPM (all the rest of the run).
+      const auto   st       = statistics();
+      const double dem_s    = dealii::Utilities::MPI::max(dem_seconds, comm);
+      const double exchange = dealii::Utilities::MPI::max(exchange_seconds, comm);
+      char         line[400];
+      std::string  out;
+      std::snprintf(line,
+                    sizeof(line),
+                    "RVEs: %llu (%llu failed), %llu DEM steps in this run; intact bonds %llu, "
+                    "formed %llu, broken %llu (tension) + %llu (shear), melted %llu\n",
+                    (unsigned long long)st.n_rves,
+                    (unsigned long long)run_failures,
+                    (unsigned long long)(st.dem_steps - run_dem_steps),
+                    (unsigned long long)st.intact_bonds,
+                    (unsigned long long)st.formed,
+                    (unsigned long long)st.broken_tension,
+                    (unsigned long long)st.broken_shear,
+                    (unsigned long long)st.melted);
+      out += line;
+      std::snprintf(line,
+                    sizeof(line),
+                    "Cost (wall s, slowest rank): MPM %.3f, DEM %.3f, exchange %.3f; %.4e RVE "
+                    "steps per second, %.4e grain steps per second of DEM time\n",
+                    wall - dem_s - exchange,
+                    dem_s,
+                    exchange,
+                    dem_s > 0 ? (st.dem_steps - run_dem_steps) / dem_s : 0.0,
+                    dem_s > 0 ? (st.grain_steps - run_grain_steps) / dem_s : 0.0);
+      out += line;
+      return out;
     }
 
 

@@ -15,17 +15,16 @@ namespace frost
   namespace mpm
   {
     template <int dim>
-    HydroMechanics<dim>::HydroMechanics(
-        const BackgroundGrid<dim>                          &grid,
-        const physics::MaterialParameters                  &material,
-        const MechanicsParameters<dim>                     &mechanics,
-        const HydraulicParameters<dim>                     &hydraulics,
-        std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model)
+    HydroMechanics<dim>::HydroMechanics(const BackgroundGrid<dim>                  &grid,
+                                        const physics::MaterialParameters          &material,
+                                        const MechanicsParameters<dim>             &mechanics,
+                                        const HydraulicParameters<dim>             &hydraulics,
+                                        std::unique_ptr<physics::StressModels<dim>> stress_models)
         : grid(grid)
         , material(material)
         , mechanics(mechanics)
         , hydraulics(hydraulics)
-        , stress_model(std::move(stress_model))
+        , models(std::move(stress_models))
         , scheme(!hydraulics.enabled  ? Scheme::mechanics
                  : !mechanics.enabled ? Scheme::hydraulics
                                       : Scheme::coupled)
@@ -37,6 +36,9 @@ namespace frost
     {
       AssertThrow(mechanics.enabled || hydraulics.enabled,
                   dealii::ExcMessage("HydroMechanics needs the mechanics or the hydraulics."));
+      AssertThrow(models && models->n_models() > 0,
+                  dealii::ExcMessage("HydroMechanics needs an effective-stress model."));
+      batches.resize(models->n_models());
     }
 
 
@@ -44,23 +46,40 @@ namespace frost
     void
     HydroMechanics<dim>::initialize_stresses(MaterialPoints<dim> &points)
     {
+      // Called once, before any weights exist: the loops share the handler's order. Every model
+      // is called (collective), with the points of its materials.
       using Layout = PropertyLayout<dim>;
-      ids.clear();
-      stresses.clear();
+      for (auto &b : batches)
+      {
+        b.points.clear();
+        b.ids.clear();
+        b.stresses.clear();
+      }
+      unsigned int p = 0;
       for (const auto &particle : points.particle_handler)
       {
-        ids.push_back(particle.get_id());
+        const auto props = particle.get_properties();
+        auto      &b     = batches[models->model_index(props[Layout::material_id])];
+        b.points.push_back(p++);
+        b.ids.push_back(particle.get_id());
         dealii::SymmetricTensor<2, dim> s;
         for (unsigned int c = 0; c < Layout::n_sym; ++c)
-          s.access_raw_entry(c) = particle.get_properties()[Layout::effective_stress + c];
-        stresses.push_back(s);
+          s.access_raw_entry(c) = props[Layout::effective_stress + c];
+        b.stresses.push_back(s);
       }
-      stress_model->initial_stresses(ids, stresses);
-      unsigned int p = 0;
+      std::vector<dealii::SymmetricTensor<2, dim>> initial(p);
+      for (unsigned int m = 0; m < models->n_models(); ++m)
+      {
+        auto &b = batches[m];
+        (*models)[m].initial_stresses(b.ids, b.stresses);
+        for (std::size_t k = 0; k < b.points.size(); ++k)
+          initial[b.points[k]] = b.stresses[k];
+      }
+      p = 0;
       for (auto &particle : points.particle_handler)
       {
         for (unsigned int c = 0; c < Layout::n_sym; ++c)
-          particle.get_properties()[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
+          particle.get_properties()[Layout::effective_stress + c] = initial[p].access_raw_entry(c);
         ++p;
       }
     }
@@ -79,7 +98,7 @@ namespace frost
       // Eq. 20 is a scale (doc/paper_notes.md). The scheme's measured onset of instability lies
       // between 0.7 and 0.8 of it for a drained column and about 0.9 for a dry one (doc/mpm.md), so
       // the limit carries a Courant factor below both.
-      return courant_factor * h_min * std::sqrt(rho / stress_model->p_wave_modulus());
+      return courant_factor * h_min * std::sqrt(rho / models->p_wave_modulus());
     }
 
 
@@ -158,44 +177,46 @@ namespace frost
       // the grid's face instead would be carried by a thinner layer once the material has moved
       // off the face, and overstress it.
       std::vector<std::pair<dealii::types::global_dof_index, double>> values;
-      unsigned int                                                    p = 0;
-      for (const auto &particle : points.particle_handler)
-      {
-        const auto         props = particle.get_properties();
-        const unsigned int faces = static_cast<unsigned int>(props[Layout::boundary_faces]);
-        if (faces != 0)
-          for (const auto &c : mechanics.traction)
-          {
-            const unsigned int f = c.region.boundary_id;
-            if (!((faces >> f) & 1))
-              continue;
-            const unsigned int d      = f / 2;
-            dealii::Point<dim> centre = particle.get_location();
-            centre[d] += (f % 2 == 0 ? -1.0 : 1.0) * props[Layout::domain_half_length + d];
-            for (unsigned int q = 0; q < (1u << (dim - 1)); ++q)
-            {
-              dealii::Point<dim> x      = centre;
-              double             weight = 1;
-              for (unsigned int e = 0, bit = 0; e < dim; ++e)
-                if (e != d)
-                {
-                  const double l = props[Layout::domain_half_length + e];
-                  x[e] += ((q >> bit) & 1 ? 1.0 : -1.0) * l / std::sqrt(3.0);
-                  weight *= l;
-                  ++bit;
-                }
-              values.clear();
-              weights.shape_values_at(p, x, values);
-              for (unsigned int k = 0; k < dim; ++k)
-              {
-                const double t = c.value[k]->value(x, time);
-                for (const auto &[i, N] : values)
-                  f_1[k](i) += transfer_sums(5 + 2 * dim + k, N * t * weight);
-              }
-            }
-          }
-        ++p;
-      }
+      for_each_point(points,
+                     weights,
+                     [&](const unsigned int p, const auto &particle)
+                     {
+                       const auto         props = particle.get_properties();
+                       const unsigned int faces =
+                           static_cast<unsigned int>(props[Layout::boundary_faces]);
+                       if (faces != 0)
+                         for (const auto &c : mechanics.traction)
+                         {
+                           const unsigned int f = c.region.boundary_id;
+                           if (!((faces >> f) & 1))
+                             continue;
+                           const unsigned int d      = f / 2;
+                           dealii::Point<dim> centre = particle.get_location();
+                           centre[d] +=
+                               (f % 2 == 0 ? -1.0 : 1.0) * props[Layout::domain_half_length + d];
+                           for (unsigned int q = 0; q < (1u << (dim - 1)); ++q)
+                           {
+                             dealii::Point<dim> x      = centre;
+                             double             weight = 1;
+                             for (unsigned int e = 0, bit = 0; e < dim; ++e)
+                               if (e != d)
+                               {
+                                 const double l = props[Layout::domain_half_length + e];
+                                 x[e] += ((q >> bit) & 1 ? 1.0 : -1.0) * l / std::sqrt(3.0);
+                                 weight *= l;
+                                 ++bit;
+                               }
+                             values.clear();
+                             weights.shape_values_at(p, x, values);
+                             for (unsigned int k = 0; k < dim; ++k)
+                             {
+                               const double t = c.value[k]->value(x, time);
+                               for (const auto &[i, N] : values)
+                                 f_1[k](i) += transfer_sums(5 + 2 * dim + k, N * t * weight);
+                             }
+                           }
+                         }
+                     });
     }
 
 
@@ -277,7 +298,7 @@ namespace frost
                               const ParticleGridWeights<dim> &weights,
                               const double                    time,
                               const double                    dt,
-                              const std::vector<double>      &temperature_increment,
+                              const PointData<double>        &temperature_increment,
                               dealii::TimerOutput            &timer)
     {
       switch (scheme)
@@ -302,7 +323,7 @@ namespace frost
                                  const ParticleGridWeights<dim> &weights,
                                  const double                    time,
                                  const double                    dt,
-                                 const std::vector<double>      &temperature_increment,
+                                 const PointData<double>        &temperature_increment,
                                  dealii::TimerOutput            &timer)
     {
       current_weights = &weights;
@@ -324,7 +345,7 @@ namespace frost
           dealii::TimerOutput::Scope t(timer, "PPE assembly");
           assemble_pressure_equation(points, weights, time, dt, temperature_increment);
         }
-        pressure.solve(weights, ppe_points, m_s, prescribed, dp, timer);
+        pressure.solve(weights, ppe_points.vector(), m_s, prescribed, dp, timer);
         dealii::TimerOutput::Scope t(timer, "corrector");
         corrector<mech>(points, weights, time, dt);
       }
@@ -335,10 +356,10 @@ namespace frost
       if constexpr (mech)
       {
         dealii::TimerOutput::Scope t(timer, "stress update");
-        update_stresses(points, dt, temperature_increment);
+        update_stresses(points, weights, dt, temperature_increment);
       }
       dealii::TimerOutput::Scope t(timer, "point kinematics");
-      update_kinematics<mech>(points, dt);
+      update_kinematics<mech>(points, weights, dt);
     }
 
 
@@ -367,57 +388,59 @@ namespace frost
         for (auto *a : {&p_s, &p_l, &f_1})
           for (auto &v : *a)
             v = 0;
-        unsigned int p = 0;
-        for (const auto &particle : points.particle_handler)
-        {
-          const auto   props = particle.get_properties();
-          const double V     = props[Layout::volume];
-          const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                      props[Layout::liquid_saturation]);
-          const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
-          const double pressure_p = props[Layout::pore_pressure];
-          dealii::Tensor<1, dim> grad_p;
-          for (unsigned int d = 0; d < dim; ++d)
-            grad_p[d] = props[Layout::pressure_gradient + d];
-          dealii::SymmetricTensor<2, dim> sigma;
-          for (unsigned int c = 0; c < Layout::n_sym; ++c)
-            sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
-          for (unsigned int d = 0; d < dim; ++d)
-            sigma[d][d] -= pressure_p; // total stress (Eq. 4)
-          double drag_p = 0;
-          if constexpr (hyd)
-          {
-            const double k_r = std::max(
-                material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
-                1e-30);
-            drag_p = V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r);
-          }
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-          {
-            const auto                    i = weights.node[e];
-            const double                  S = weights.value[e];
-            const dealii::Tensor<1, dim> &G = weights.gradient[e];
-            m_s(i) += sum(0, S * m_sp);
-            m_l(i) += sum(1, S * m_lp);
-            // APIC: the point's pressure field sampled at the node.
-            const double p_at_node =
-                hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
-            nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
-            nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
-            const dealii::Tensor<1, dim> sigma_G = sigma * G;
-            for (unsigned int d = 0; d < dim; ++d)
+        for_each_point(
+            points,
+            weights,
+            [&](const unsigned int p, const auto &particle)
             {
-              p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
-              p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
-              if constexpr (mech)
-                f_1[d](i) += sum(5 + 2 * dim + d,
-                                 -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
-            }
-            if constexpr (hyd)
-              drag(i) += sum(4, S * drag_p);
-          }
-          ++p;
-        }
+              const auto   props = particle.get_properties();
+              const double V     = props[Layout::volume];
+              const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                          props[Layout::liquid_saturation]);
+              const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
+              const double pressure_p = props[Layout::pore_pressure];
+              dealii::Tensor<1, dim> grad_p;
+              for (unsigned int d = 0; d < dim; ++d)
+                grad_p[d] = props[Layout::pressure_gradient + d];
+              dealii::SymmetricTensor<2, dim> sigma;
+              for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
+              for (unsigned int d = 0; d < dim; ++d)
+                sigma[d][d] -= pressure_p; // total stress (Eq. 4)
+              double drag_p = 0;
+              if constexpr (hyd)
+              {
+                const double k_r = std::max(
+                    material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
+                    1e-30);
+                drag_p =
+                    V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r);
+              }
+              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+              {
+                const auto                    i = weights.node[e];
+                const double                  S = weights.value[e];
+                const dealii::Tensor<1, dim> &G = weights.gradient[e];
+                m_s(i) += sum(0, S * m_sp);
+                m_l(i) += sum(1, S * m_lp);
+                // APIC: the point's pressure field sampled at the node.
+                const double p_at_node =
+                    hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
+                nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
+                nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
+                const dealii::Tensor<1, dim> sigma_G = sigma * G;
+                for (unsigned int d = 0; d < dim; ++d)
+                {
+                  p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
+                  p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
+                  if constexpr (mech)
+                    f_1[d](i) += sum(5 + 2 * dim + d,
+                                     -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
+                }
+                if constexpr (hyd)
+                  drag(i) += sum(4, S * drag_p);
+              }
+            });
         if constexpr (mech)
           add_point_tractions(points, weights, time);
         for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
@@ -453,26 +476,27 @@ namespace frost
       {
         for (auto &v : f_2)
           v = 0;
-        unsigned int q = 0;
-        for (const auto &particle : points.particle_handler)
-        {
-          const auto             props = particle.get_properties();
-          const double           V     = props[Layout::volume];
-          const double           n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
-          dealii::Tensor<1, dim> grad_p;
-          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-            grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
-          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-          {
-            const auto   i = weights.node[e];
-            const double S = weights.value[e];
-            for (unsigned int d = 0; d < dim; ++d)
-              f_2[d](i) += liquid_sums(
-                  d,
-                  S * (-V * n_l * grad_p[d] + props[Layout::liquid_mass] * mechanics.gravity[d]));
-          }
-          ++q;
-        }
+        for_each_point(
+            points,
+            weights,
+            [&](const unsigned int q, const auto &particle)
+            {
+              const auto   props = particle.get_properties();
+              const double V     = props[Layout::volume];
+              const double n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
+              dealii::Tensor<1, dim> grad_p;
+              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+                grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
+              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+              {
+                const auto   i = weights.node[e];
+                const double S = weights.value[e];
+                for (unsigned int d = 0; d < dim; ++d)
+                  f_2[d](i) += liquid_sums(d,
+                                           S * (-V * n_l * grad_p[d] +
+                                                props[Layout::liquid_mass] * mechanics.gravity[d]));
+              }
+            });
         add_liquid_tractions(points, time);
         for (auto &v : f_2)
           v.compress(dealii::VectorOperation::add);
@@ -537,63 +561,65 @@ namespace frost
 
     template <int dim>
     void
-    HydroMechanics<dim>::assemble_pressure_equation(
-        const MaterialPoints<dim>      &points,
-        const ParticleGridWeights<dim> &weights,
-        const double                    time,
-        const double                    dt,
-        const std::vector<double>      &temperature_increment)
+    HydroMechanics<dim>::assemble_pressure_equation(const MaterialPoints<dim>      &points,
+                                                    const ParticleGridWeights<dim> &weights,
+                                                    const double                    time,
+                                                    const double                    dt,
+                                                    const PointData<double> &temperature_increment)
     {
       // The points' coefficients of Eq. 17; PressurePoisson assembles and solves.
       using Layout         = PropertyLayout<dim>;
       const auto  &phases  = material.phases;
       const double zeta    = phases.zeta();
       const bool   thermal = !temperature_increment.empty();
-      ppe_points.resize(weights.n_points());
-      unsigned int p = 0;
-      for (const auto &particle : points.particle_handler)
-      {
-        const auto   props = particle.get_properties();
-        const double T     = props[Layout::temperature];
-        const auto   n =
-            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
-        const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
-        auto        &data   = ppe_points[p];
-        data.volume         = props[Layout::volume];
-        // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less n_l
-        // (n_s + n_c - zeta n_c as printed).
-        const double solid_factor =
-            material.solid_divergence_factor(props[Layout::porosity],
-                                             props[Layout::liquid_saturation]);
-        data.diffusion =
-            dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
-        data.storage                  = n.n_l / (phases.K_l * dt);
-        double                 div_vs = 0;
-        dealii::Tensor<1, dim> relative;
-        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-        {
-          const auto i = weights.node[e];
-          for (unsigned int d = 0; d < dim; ++d)
+      ppe_points.reinit(weights);
+      for_each_point(
+          points,
+          weights,
+          [&](const unsigned int p, const auto &particle)
           {
-            div_vs += weights.gradient[e][d] * v_s[d](i);
-            relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
-          }
-        }
-        data.source = -solid_factor * div_vs;
-        if (thermal)
-        {
-          // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant of
-          // Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the water
-          // would not get back the volume it gave up on freezing (freeze_thaw_mass). The heat
-          // step has already set S_l(T^{k+1}).
-          const double dT   = temperature_increment[p];
-          const double dS_l = props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
-          const double phi  = props[Layout::porosity];
-          data.source -= (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
-        }
-        data.flux = n.n_l * relative;
-        ++p;
-      }
+            const auto   props  = particle.get_properties();
+            const double T      = props[Layout::temperature];
+            const auto   n      = physics::VolumeFractions::of(props[Layout::porosity],
+                                                        props[Layout::liquid_saturation]);
+            const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
+            auto        &data   = ppe_points[p];
+            data.volume         = props[Layout::volume];
+            // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less n_l
+            // (n_s + n_c - zeta n_c as printed).
+            const double solid_factor =
+                material.solid_divergence_factor(props[Layout::porosity],
+                                                 props[Layout::liquid_saturation]);
+            data.diffusion =
+                dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
+            data.storage                  = n.n_l / (phases.K_l * dt);
+            double                 div_vs = 0;
+            dealii::Tensor<1, dim> relative;
+            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            {
+              const auto i = weights.node[e];
+              for (unsigned int d = 0; d < dim; ++d)
+              {
+                div_vs += weights.gradient[e][d] * v_s[d](i);
+                relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
+              }
+            }
+            data.source = -solid_factor * div_vs;
+            if (thermal)
+            {
+              // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
+              // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
+              // water would not get back the volume it gave up on freezing (freeze_thaw_mass). The
+              // heat step has already set S_l(T^{k+1}).
+              const double dT = temperature_increment[p];
+              const double dS_l =
+                  props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
+              const double phi = props[Layout::porosity];
+              data.source -=
+                  (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
+            }
+            data.flux = n.n_l * relative;
+          });
       // A drained node gets p-hat minus the points' pressure projected to it. With FLIP the
       // lumped projection of a field that varies within a cell is not its nodal value, and
       // imposing p-hat on it every step would bend the pressure of the points next to the
@@ -630,28 +656,29 @@ namespace frost
         for (auto *a : {&g_s, &g_l})
           for (auto &v : *a)
             v = 0;
-        unsigned int p = 0;
-        for (const auto &particle : points.particle_handler)
-        {
-          const auto             props = particle.get_properties();
-          const auto             n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                      props[Layout::liquid_saturation]);
-          const double           V     = props[Layout::volume];
-          dealii::Tensor<1, dim> grad_dp;
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            grad_dp += dp(weights.node[e]) * weights.gradient[e];
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-          {
-            const auto   i = weights.node[e];
-            const double S = weights.value[e];
-            for (unsigned int d = 0; d < dim; ++d)
-            {
-              g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
-              g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
-            }
-          }
-          ++p;
-        }
+        for_each_point(points,
+                       weights,
+                       [&](const unsigned int p, const auto &particle)
+                       {
+                         const auto props = particle.get_properties();
+                         const auto n =
+                             physics::VolumeFractions::of(props[Layout::porosity],
+                                                          props[Layout::liquid_saturation]);
+                         const double           V = props[Layout::volume];
+                         dealii::Tensor<1, dim> grad_dp;
+                         for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                           grad_dp += dp(weights.node[e]) * weights.gradient[e];
+                         for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                         {
+                           const auto   i = weights.node[e];
+                           const double S = weights.value[e];
+                           for (unsigned int d = 0; d < dim; ++d)
+                           {
+                             g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
+                             g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
+                           }
+                         }
+                       });
         for (auto *a : {&g_s, &g_l})
           for (auto &v : *a)
             v.compress(dealii::VectorOperation::add);
@@ -684,136 +711,171 @@ namespace frost
       // Velocities (FLIP blended with PIC), velocity gradient, position, pore pressure.
       using Layout      = PropertyLayout<dim>;
       const double flip = mechanics.flip_fraction;
-      velocity_gradient.resize(weights.n_points());
-      unsigned int p = 0;
-      for (auto &particle : points.particle_handler)
-      {
-        auto                   props = particle.get_properties();
-        dealii::Tensor<1, dim> vs, vl, dvs, dvl;
-        dealii::Tensor<2, dim> L;
-        double                 dp_p = 0, p_new = 0;
-        dealii::Tensor<1, dim> grad_p_new;
-        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-        {
-          const auto   i = weights.node[e];
-          const double S = weights.value[e];
-          for (unsigned int d = 0; d < dim; ++d)
-          {
-            vs[d] += S * v_s[d](i);
-            vl[d] += S * v_l[d](i);
-            dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
-            dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
-            for (unsigned int k = 0; k < dim; ++k)
-              L[d][k] += v_s[d](i) * weights.gradient[e][k];
-          }
-          if constexpr (hyd)
-          {
-            dp_p += S * dp(i);
-            p_new += S * (nodal_p(i) + dp(i));
-            grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
-          }
-        }
-        velocity_gradient[p] = L;
-        if constexpr (hyd)
-        {
-          if (hydraulics.apic)
-          {
-            props[Layout::pore_pressure] = p_new;
-            for (unsigned int d = 0; d < dim; ++d)
-              props[Layout::pressure_gradient + d] = grad_p_new[d];
-          }
-          else
-            props[Layout::pore_pressure] += dp_p;
-        }
-        dealii::Point<dim> x = particle.get_location();
-        for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double new_vs =
-              flip * (props[Layout::solid_velocity + d] + dvs[d]) + (1 - flip) * vs[d];
-          const double new_vl =
-              hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) + (1 - flip) * vl[d]
-                  : new_vs;
-          props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
-          props[Layout::liquid_velocity + d] = new_vl;
-          if constexpr (mech)
-          {
-            x[d] += dt * vs[d];
-            props[Layout::displacement + d] += dt * vs[d];
-          }
-        }
-        if constexpr (mech)
-          particle.set_location(x);
-        ++p;
-      }
+      velocity_gradient.reinit(weights);
+      for_each_point(points,
+                     weights,
+                     [&](const unsigned int p, auto &particle)
+                     {
+                       auto                   props = particle.get_properties();
+                       dealii::Tensor<1, dim> vs, vl, dvs, dvl;
+                       dealii::Tensor<2, dim> L;
+                       double                 dp_p = 0, p_new = 0;
+                       dealii::Tensor<1, dim> grad_p_new;
+                       for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                       {
+                         const auto   i = weights.node[e];
+                         const double S = weights.value[e];
+                         for (unsigned int d = 0; d < dim; ++d)
+                         {
+                           vs[d] += S * v_s[d](i);
+                           vl[d] += S * v_l[d](i);
+                           dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
+                           dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
+                           for (unsigned int k = 0; k < dim; ++k)
+                             L[d][k] += v_s[d](i) * weights.gradient[e][k];
+                         }
+                         if constexpr (hyd)
+                         {
+                           dp_p += S * dp(i);
+                           p_new += S * (nodal_p(i) + dp(i));
+                           grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
+                         }
+                       }
+                       velocity_gradient[p] = L;
+                       if constexpr (hyd)
+                       {
+                         if (hydraulics.apic)
+                         {
+                           props[Layout::pore_pressure] = p_new;
+                           for (unsigned int d = 0; d < dim; ++d)
+                             props[Layout::pressure_gradient + d] = grad_p_new[d];
+                         }
+                         else
+                           props[Layout::pore_pressure] += dp_p;
+                       }
+                       dealii::Point<dim> x = particle.get_location();
+                       for (unsigned int d = 0; d < dim; ++d)
+                       {
+                         const double new_vs = flip * (props[Layout::solid_velocity + d] + dvs[d]) +
+                                               (1 - flip) * vs[d];
+                         const double new_vl =
+                             hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) +
+                                       (1 - flip) * vl[d]
+                                 : new_vs;
+                         props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
+                         props[Layout::liquid_velocity + d] = new_vl;
+                         if constexpr (mech)
+                         {
+                           x[d] += dt * vs[d];
+                           props[Layout::displacement + d] += dt * vs[d];
+                         }
+                       }
+                       if constexpr (mech)
+                         particle.set_location(x);
+                     });
     }
 
 
     template <int dim>
     void
-    HydroMechanics<dim>::update_stresses(const MaterialPoints<dim> &points,
-                                         const double               dt,
-                                         const std::vector<double> &temperature_increment)
+    HydroMechanics<dim>::update_stresses(const MaterialPoints<dim>      &points,
+                                         const ParticleGridWeights<dim> &weights,
+                                         const double                    dt,
+                                         const PointData<double>        &temperature_increment)
     {
-      // The effective stress of all points in one call to the model (Eq. 51).
-      using Layout                = PropertyLayout<dim>;
-      const unsigned int n_points = velocity_gradient.size();
-      const bool         thermal  = !temperature_increment.empty();
-      ids.resize(n_points);
-      increments.resize(n_points);
-      stresses.resize(n_points);
-      unsigned int p = 0;
-      for (const auto &particle : points.particle_handler)
+      // The effective stress of all points in one call per model (Eq. 51).
+      using Layout       = PropertyLayout<dim>;
+      const bool thermal = !temperature_increment.empty();
+      ids.reinit(weights);
+      increments.reinit(weights);
+      stresses.reinit(weights);
+      point_model.reinit(weights);
+      for_each_point(points,
+                     weights,
+                     [&](const unsigned int p, const auto &particle)
+                     {
+                       const auto props = particle.get_properties();
+                       ids[p]           = particle.get_id();
+                       point_model[p]   = models->model_index(props[Layout::material_id]);
+                       increments[p].velocity_gradient_increment = dt * velocity_gradient[p];
+                       increments[p].temperature_increment =
+                           thermal ? temperature_increment[p] : 0.0;
+                       increments[p].temperature    = props[Layout::temperature];
+                       increments[p].ice_saturation = 1 - props[Layout::liquid_saturation];
+                       for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                         stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
+                     });
+      if (models->n_models() == 1)
       {
-        const auto props                          = particle.get_properties();
-        ids[p]                                    = particle.get_id();
-        increments[p].velocity_gradient_increment = dt * velocity_gradient[p];
-        increments[p].temperature_increment       = thermal ? temperature_increment[p] : 0.0;
-        increments[p].temperature                 = props[Layout::temperature];
-        increments[p].ice_saturation              = 1 - props[Layout::liquid_saturation];
-        for (unsigned int c = 0; c < Layout::n_sym; ++c)
-          stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
-        ++p;
+        (*models)[0].update_stresses(ids.vector(), increments.vector(), stresses.vector());
+        return;
       }
-      stress_model->update_stresses(ids, increments, stresses);
+      // Several models: each gets its points (every model is called: the calls are collective).
+      for (auto &b : batches)
+      {
+        b.points.clear();
+        b.ids.clear();
+        b.increments.clear();
+        b.stresses.clear();
+      }
+      for (unsigned int p = 0; p < weights.n_points(); ++p)
+      {
+        auto &b = batches[point_model[p]];
+        b.points.push_back(p);
+        b.ids.push_back(ids[p]);
+        b.increments.push_back(increments[p]);
+        b.stresses.push_back(stresses[p]);
+      }
+      for (unsigned int m = 0; m < models->n_models(); ++m)
+      {
+        auto &b = batches[m];
+        (*models)[m].update_stresses(b.ids, b.increments, b.stresses);
+        for (std::size_t k = 0; k < b.points.size(); ++k)
+          stresses[b.points[k]] = b.stresses[k];
+      }
     }
 
 
     template <int dim>
     template <bool mech>
     void
-    HydroMechanics<dim>::update_kinematics(MaterialPoints<dim> &points, const double dt)
+    HydroMechanics<dim>::update_kinematics(MaterialPoints<dim>            &points,
+                                           const ParticleGridWeights<dim> &weights,
+                                           const double                    dt)
     {
       // The new stresses, strain, volume, porosity and GIMP domain from the deformation, then
       // the masses of the phases.
-      using Layout        = PropertyLayout<dim>;
-      const auto  &phases = material.phases;
-      unsigned int p      = 0;
-      for (auto &particle : points.particle_handler)
-      {
-        auto props = particle.get_properties();
-        if constexpr (mech)
-        {
-          const dealii::Tensor<2, dim> dF =
-              dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
-          const double J = dealii::determinant(dF);
-          for (unsigned int c = 0; c < Layout::n_sym; ++c)
-            props[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
-          const auto de = dealii::symmetrize(dt * velocity_gradient[p]);
-          for (unsigned int c = 0; c < Layout::n_sym; ++c)
-            props[Layout::strain + c] += de.access_raw_entry(c);
-          props[Layout::volume] *= J;
-          // Grains are incompressible: n_s V stays, the pores take the volume change.
-          props[Layout::porosity] = 1 - (1 - props[Layout::porosity]) / J;
-          for (unsigned int d = 0; d < dim; ++d)
-            props[Layout::domain_half_length + d] *= dF[d][d];
-        }
-        const auto n =
-            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
-        props[Layout::solid_mass] =
-            (n.n_s * phases.rho_s + n.n_c * phases.rho_c) * props[Layout::volume];
-        props[Layout::liquid_mass] = n.n_l * phases.rho_l * props[Layout::volume];
-        ++p;
-      }
+      using Layout       = PropertyLayout<dim>;
+      const auto &phases = material.phases;
+      for_each_point(points,
+                     weights,
+                     [&](const unsigned int p, auto &particle)
+                     {
+                       auto props = particle.get_properties();
+                       if constexpr (mech)
+                       {
+                         const dealii::Tensor<2, dim> dF =
+                             dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
+                         const double J = dealii::determinant(dF);
+                         for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                           props[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
+                         const auto de = dealii::symmetrize(dt * velocity_gradient[p]);
+                         for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                           props[Layout::strain + c] += de.access_raw_entry(c);
+                         props[Layout::volume] *= J;
+                         // Grains are incompressible: n_s V stays, the pores take the volume
+                         // change.
+                         props[Layout::porosity] = 1 - (1 - props[Layout::porosity]) / J;
+                         for (unsigned int d = 0; d < dim; ++d)
+                           props[Layout::domain_half_length + d] *= dF[d][d];
+                       }
+                       const auto n =
+                           physics::VolumeFractions::of(props[Layout::porosity],
+                                                        props[Layout::liquid_saturation]);
+                       props[Layout::solid_mass] =
+                           (n.n_s * phases.rho_s + n.n_c * phases.rho_c) * props[Layout::volume];
+                       props[Layout::liquid_mass] = n.n_l * phases.rho_l * props[Layout::volume];
+                     });
     }
 
 

@@ -25,6 +25,13 @@ namespace frost
                         "y = 10 leaves room for heave; 'Mechanics/Traction' on 'top' then acts "
                         "on the surface y = 9, and 'Hydraulics/Pore pressure' can drain it with "
                         "a segment.");
+      prm.declare_entry("Material id",
+                        "0",
+                        dealii::Patterns::Anything(),
+                        "The material of each point: a muparser expression of x, y (and z) whose "
+                        "value is 0, 1, ... (one less than the number of 'Material/Effective "
+                        "stress model' entries), e.g. 'y > 6 ? 1 : 0'. Material k uses the k-th "
+                        "effective-stress model.");
       prm.declare_entry("Initial temperature",
                         "0",
                         dealii::Patterns::Anything(),
@@ -55,6 +62,7 @@ namespace frost
       prm.enter_subsection("Material points");
       points_per_direction  = prm.get_integer("Points per cell direction");
       region                = prm.get("Region");
+      material_id           = prm.get("Material id");
       initial_temperature   = prm.get("Initial temperature");
       initial_pore_pressure = prm.get("Initial pore pressure");
       gimp                  = prm.get("Shape functions") == "GIMP";

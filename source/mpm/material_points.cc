@@ -1,10 +1,13 @@
 #include <frost/base/expression.h>
+#include <frost/base/input_error.h>
 #include <frost/mpm/material_points.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
 
 namespace frost
 {
@@ -24,6 +27,7 @@ namespace frost
                                   const physics::MaterialParameters &material)
     {
       const Expression<dim> region(parameters.region, "Material points/Region");
+      const Expression<dim> material_id(parameters.material_id, "Material points/Material id");
       const Expression<dim> temperature(parameters.initial_temperature,
                                         "Material points/Initial temperature");
       const Expression<dim> pressure(parameters.initial_pore_pressure,
@@ -38,6 +42,7 @@ namespace frost
         n_sub *= k;
 
       particle_handler.clear();
+      std::string error; // the first bad material id of this rank
       for (const auto &cell : grid.triangulation.active_cell_iterators())
       {
         if (!cell->is_locally_owned())
@@ -58,7 +63,22 @@ namespace frost
               particle_handler.insert_particle(dealii::Particles::Particle<dim>(x, unit, id), cell);
           auto props = it->get_properties();
           std::fill(props.begin(), props.end(), 0.0);
-          props[Layout::material_id]    = 0;
+          const double which = material_id.value(x, 0.0);
+          if (!(which >= 0 && which < material.stress_models.size() && which == std::floor(which)))
+          {
+            char where[200];
+            std::snprintf(where, sizeof(where), "%g", which);
+            std::string at;
+            for (unsigned int d = 0; d < dim; ++d)
+              at += (d == 0 ? "" : ", ") + std::to_string(x[d]);
+            if (error.empty())
+              error = "Entry 'Material points/Material id' is " + std::string(where) + " at (" +
+                      at + "); allowed are the integers 0 to " +
+                      std::to_string(material.stress_models.size() - 1) +
+                      " (one per 'Material/Effective stress model' entry).";
+            continue;
+          }
+          props[Layout::material_id]    = which;
           props[Layout::volume]         = sub_volume;
           props[Layout::initial_volume] = sub_volume;
           // Grains and pore ice make the solid phase, pore water the liquid (Eq. 1).
@@ -102,6 +122,13 @@ namespace frost
           props[Layout::boundary_faces] = faces;
         }
       }
+      // The first rank with a bad material id names it, on every rank.
+      const unsigned int n_ranks   = dealii::Utilities::MPI::n_mpi_processes(grid.comm);
+      const unsigned int first_bad = dealii::Utilities::MPI::min(
+          error.empty() ? n_ranks : dealii::Utilities::MPI::this_mpi_process(grid.comm),
+          grid.comm);
+      if (first_bad < n_ranks)
+        throw InputError(dealii::Utilities::MPI::broadcast(grid.comm, error, first_bad));
       particle_handler.update_cached_numbers();
     }
 

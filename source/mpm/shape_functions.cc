@@ -147,6 +147,8 @@ namespace frost
       offset.clear();
       home_cell.clear();
       node.reserve(n * (type == ShapeFunctionType::gimp ? 9 : 4));
+      start_numbering();
+      ids.reserve(n);
       unsigned int p = 0;
       offsets[0]     = 0;
       for (const auto &particle : points.particle_handler)
@@ -160,6 +162,7 @@ namespace frost
         const unsigned int c     = particle.get_surrounding_cell()->active_cell_index();
         const CellData    &home  = cells[c];
         home_cell.push_back(c);
+        ids.push_back(particle.get_id());
         if (type == ShapeFunctionType::standard)
           add_overlap(home, x_p, x_p, x_p, true);
         else

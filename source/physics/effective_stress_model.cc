@@ -1,6 +1,10 @@
 #include <frost/physics/effective_stress_model.h>
+#include <frost/physics/material_parameters.h>
+#include <frost/physics/stress_model_registry.h>
 
 #include <deal.II/base/exceptions.h>
+
+#include <memory>
 
 namespace frost
 {
@@ -48,3 +52,20 @@ namespace frost
     template class LinearThermoElastic<3>;
   } // namespace physics
 } // namespace frost
+
+
+FROST_REGISTER_STRESS_MODEL(
+    "linear thermo-elastic",
+    "linear thermo-elasticity (Lame lambda, Shear modulus).",
+    [](const frost::physics::StressModelContext &c)
+    {
+      return std::make_unique<frost::physics::LinearThermoElastic<2>>(c.material.lame_lambda,
+                                                                      c.material.shear_modulus,
+                                                                      c.material.phases.beta_s);
+    },
+    [](const frost::physics::StressModelContext &c)
+    {
+      return std::make_unique<frost::physics::LinearThermoElastic<3>>(c.material.lame_lambda,
+                                                                      c.material.shear_modulus,
+                                                                      c.material.phases.beta_s);
+    })

@@ -1,7 +1,9 @@
 #include <frost/base/input_error.h>
 #include <frost/physics/material_parameters.h>
+#include <frost/physics/stress_model_registry.h>
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 #include <cmath>
 
@@ -64,12 +66,15 @@ namespace frost
           "g (m/s^2) in the drag coefficient rho_l g / (k_a k_r) (Eq. 5), which turns "
           "the hydraulic conductivity into a permeability. It is a constant of the "
           "conductivity and independent of the body force (Mechanics/Gravity).");
-      prm.declare_entry("Effective stress model",
-                        "linear thermo-elastic",
-                        dealii::Patterns::Selection("linear thermo-elastic|DEM RVE"),
-                        "Model that returns the effective stress of the points of this material: "
-                        "linear thermo-elastic (Lame lambda, Shear modulus), or a DEM RVE at every "
-                        "point (subsection 'DEM RVE'; the points start from the RVE's stress).");
+      prm.declare_entry(
+          "Effective stress model",
+          "linear thermo-elastic",
+          dealii::Patterns::List(dealii::Patterns::Selection(StressModelRegistry::names()), 1),
+          "Model that returns the effective stress of the points, one per "
+          "material separated by commas: material k (the points' 'Material "
+          "points/Material id') uses the k-th; materials share the other entries of "
+          "this subsection. The models: " +
+              StressModelRegistry::descriptions());
       prm.declare_entry("RVE p-wave modulus",
                         "23.53e6",
                         Double(0),
@@ -100,32 +105,30 @@ namespace frost
     MaterialParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Material");
-      porosity                   = prm.get_double("Porosity");
-      phase_change               = prm.get_bool("Phase change");
-      phases.rho_s               = prm.get_double("Grain density");
-      phases.rho_l               = prm.get_double("Water density");
-      phases.rho_c               = prm.get_double("Ice density");
-      phases.c_s                 = prm.get_double("Grain specific heat");
-      phases.c_l                 = prm.get_double("Water specific heat");
-      phases.c_c                 = prm.get_double("Ice specific heat");
-      phases.kappa_s             = prm.get_double("Grain conductivity");
-      phases.kappa_l             = prm.get_double("Water conductivity");
-      phases.kappa_c             = prm.get_double("Ice conductivity");
-      phases.beta_s              = prm.get_double("Grain expansivity");
-      phases.beta_l              = prm.get_double("Water expansivity");
-      phases.beta_c              = prm.get_double("Ice expansivity");
-      phases.K_l                 = prm.get_double("Water bulk modulus");
-      phases.expansivity_factor  = prm.get_double("Expansivity factor");
-      ice_volume_term            = prm.get("Ice term of the mass balance") == "as printed"
-                                       ? IceVolumeTerm::as_printed
-                                       : IceVolumeTerm::h2o_conserving;
-      hydraulic_conductivity     = prm.get_double("Hydraulic conductivity");
-      conductivity_gravity       = prm.get_double("Conductivity gravity");
-      lame_lambda                = prm.get_double("Lame lambda");
-      shear_modulus              = prm.get_double("Shear modulus");
-      stress_model               = prm.get("Effective stress model") == "DEM RVE"
-                                       ? StressModel::dem_rve
-                                       : StressModel::linear_thermo_elastic;
+      porosity                  = prm.get_double("Porosity");
+      phase_change              = prm.get_bool("Phase change");
+      phases.rho_s              = prm.get_double("Grain density");
+      phases.rho_l              = prm.get_double("Water density");
+      phases.rho_c              = prm.get_double("Ice density");
+      phases.c_s                = prm.get_double("Grain specific heat");
+      phases.c_l                = prm.get_double("Water specific heat");
+      phases.c_c                = prm.get_double("Ice specific heat");
+      phases.kappa_s            = prm.get_double("Grain conductivity");
+      phases.kappa_l            = prm.get_double("Water conductivity");
+      phases.kappa_c            = prm.get_double("Ice conductivity");
+      phases.beta_s             = prm.get_double("Grain expansivity");
+      phases.beta_l             = prm.get_double("Water expansivity");
+      phases.beta_c             = prm.get_double("Ice expansivity");
+      phases.K_l                = prm.get_double("Water bulk modulus");
+      phases.expansivity_factor = prm.get_double("Expansivity factor");
+      ice_volume_term           = prm.get("Ice term of the mass balance") == "as printed"
+                                      ? IceVolumeTerm::as_printed
+                                      : IceVolumeTerm::h2o_conserving;
+      hydraulic_conductivity    = prm.get_double("Hydraulic conductivity");
+      conductivity_gravity      = prm.get_double("Conductivity gravity");
+      lame_lambda               = prm.get_double("Lame lambda");
+      shear_modulus             = prm.get_double("Shear modulus");
+      stress_models = dealii::Utilities::split_string_list(prm.get("Effective stress model"), ',');
       rve_p_wave_modulus         = prm.get_double("RVE p-wave modulus");
       freezing_curve.P0          = prm.get_double("SFCC P0");
       freezing_curve.lambda      = prm.get_double("SFCC lambda");

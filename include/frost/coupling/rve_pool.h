@@ -135,7 +135,7 @@ namespace frost
       /// files PREFIX_*.csv, on the rank that owns it (not collective); returns whether this rank
       /// wrote it.
       bool
-      write_snapshot(unsigned long long id, const std::string &prefix) const;
+      write_snapshot(unsigned long long id, const std::string &prefix) const override;
 
       /// Sums over all RVEs (collective).
       RveStatistics
@@ -154,10 +154,47 @@ namespace frost
 
       /// RVEs that failed in the last call (the same list on every rank, sorted by id).
       const std::vector<RveFailureReport> &
-      new_failures() const
+      failure_reports() const
       {
         return last_failures;
       }
+
+      /// The same as the model interface gives them (subject "RVE", reason dem::describe()).
+      const std::vector<physics::PointFailure> &
+      new_failures() const override
+      {
+        return failures;
+      }
+
+      /// Collective. Counts DEM steps and failures for summary() from here, and times the DEM
+      /// steps and the exchange as sections of @p timer.
+      void
+      start_run(dealii::TimerOutput *timer) override;
+
+      void
+      stop_timing() override
+      {
+        timer = nullptr;
+      }
+
+      std::string
+      record_file() const override
+      {
+        return "rves.csv";
+      }
+
+      /// Columns: RVEs, failed, intact bonds, bonds formed, broken in tension and in shear,
+      /// melted, mean coordination number, largest unbalanced force.
+      std::string
+      record_header() const override;
+
+      std::string
+      record_row() const override;
+
+      /// The RVE counts of the run and its cost split (DEM, exchange, the rest: MPM) on the
+      /// slowest rank.
+      std::string
+      summary(double wall_seconds) const override;
 
       /// The limits an RVE is checked against.
       const dem::HealthLimits &
@@ -169,14 +206,14 @@ namespace frost
       /// The ownership ranges and the owned RVEs with their health counters, as bytes (for a
       /// checkpoint).
       std::string
-      serialize() const;
+      serialize() const override;
 
       /**
        * Replaces the pool's RVEs and ownership by those serialize() wrote on this rank (a restart
        * on the same number of ranks). Throws std::runtime_error on malformed data.
        */
       void
-      deserialize(const std::string &part);
+      deserialize(const std::string &part) override;
 
     private:
       /// An RVE's id and its cost per increment.
@@ -222,6 +259,10 @@ namespace frost
       double
       cost(const Entry &e) const;
 
+      /// Keeps the failures of the last call (sorted by id) in both forms.
+      void
+      set_failures(std::vector<RveFailureReport> &&all);
+
       std::vector<dem::RveState>          packings;
       dem::IncrementControl               control;
       double                              beta_s, given_modulus, increment_modulus = 0;
@@ -231,7 +272,10 @@ namespace frost
       std::vector<unsigned long long>     bounds;
       std::map<unsigned long long, Entry> rves;
       std::vector<RveFailureReport>       last_failures;
-      dealii::TimerOutput                *timer = nullptr;
+      std::vector<physics::PointFailure>  failures;
+      /// Counts at start_run(): DEM and grain steps, and failures since.
+      std::uint64_t        run_dem_steps = 0, run_grain_steps = 0, run_failures = 0;
+      dealii::TimerOutput *timer = nullptr;
     };
   } // namespace coupling
 } // namespace frost

@@ -6,6 +6,7 @@
 #include <frost/mpm/exact_sum.h>
 #include <frost/mpm/material_points.h>
 #include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/point_data.h>
 #include <frost/mpm/shape_functions.h>
 #include <frost/physics/enthalpy.h>
 #include <frost/physics/material_parameters.h>
@@ -96,11 +97,11 @@ namespace frost
        * order, adds the convection of Eq. 14 when the hydraulics give it.
        */
       void
-      step(MaterialPoints<dim>                       &points,
-           const ParticleGridWeights<dim>            &weights,
-           double                                     time,
-           double                                     dt,
-           const std::vector<dealii::Tensor<1, dim>> *relative_velocity = nullptr);
+      step(MaterialPoints<dim>                     &points,
+           const ParticleGridWeights<dim>          &weights,
+           double                                   time,
+           double                                   dt,
+           const PointData<dealii::Tensor<1, dim>> *relative_velocity = nullptr);
 
       /// The same with standard MPM weights computed here.
       void
@@ -137,11 +138,11 @@ namespace frost
 
       /// Step 2: the nodal heat flow F_I.
       void
-      compute_heat_flow(const MaterialPoints<dim>                 &points,
-                        const ParticleGridWeights<dim>            &weights,
-                        double                                     time,
-                        double                                     dt,
-                        const std::vector<dealii::Tensor<1, dim>> *relative_velocity);
+      compute_heat_flow(const MaterialPoints<dim>               &points,
+                        const ParticleGridWeights<dim>          &weights,
+                        double                                   time,
+                        double                                   dt,
+                        const PointData<dealii::Tensor<1, dim>> *relative_velocity);
 
       /// Step 4: the points' temperatures from the nodal ones.
       void

@@ -4,10 +4,12 @@
 #include <frost/mpm/hydraulic_parameters.h>
 #include <frost/mpm/mechanics_parameters.h>
 #include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/point_data.h>
 #include <frost/mpm/pressure_poisson.h>
 #include <frost/mpm/shape_functions.h>
 #include <frost/physics/effective_stress_model.h>
 #include <frost/physics/material_parameters.h>
+#include <frost/physics/stress_model_registry.h>
 
 #include <deal.II/base/timer.h>
 
@@ -39,34 +41,35 @@ namespace frost
     class HydroMechanics
     {
     public:
-      /// @p stress_model is the effective-stress model of the material (owned from then on).
-      HydroMechanics(const BackgroundGrid<dim>                          &grid,
-                     const physics::MaterialParameters                  &material,
-                     const MechanicsParameters<dim>                     &mechanics,
-                     const HydraulicParameters<dim>                     &hydraulics,
-                     std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model);
+      /// @p stress_models are the effective-stress models of the materials (owned from then on).
+      HydroMechanics(const BackgroundGrid<dim>                  &grid,
+                     const physics::MaterialParameters          &material,
+                     const MechanicsParameters<dim>             &mechanics,
+                     const HydraulicParameters<dim>             &hydraulics,
+                     std::unique_ptr<physics::StressModels<dim>> stress_models);
 
       /// Sets the points' effective stress to what the model starts from (initial_stresses).
       void
       initialize_stresses(MaterialPoints<dim> &points);
 
-      physics::EffectiveStressModel<dim> &
-      model()
+      /// The effective-stress models of the materials.
+      physics::StressModels<dim> &
+      stress_models()
       {
-        return *stress_model;
+        return *models;
       }
 
       /**
        * Advances the points from @p time to @p time + @p dt. @p weights are those of the points'
        * current positions; @p temperature_increment holds T^{k+1} - T^k per point (in the weights'
-       * order), empty when the thermal part is off.
+       * numbering), empty when the thermal part is off.
        */
       void
       step(MaterialPoints<dim>            &points,
            const ParticleGridWeights<dim> &weights,
            double                          time,
            double                          dt,
-           const std::vector<double>      &temperature_increment,
+           const PointData<double>        &temperature_increment,
            dealii::TimerOutput            &timer);
 
       /// Courant factor on the p-wave scale of Eq. 20 (measured, doc/mpm.md).
@@ -99,12 +102,6 @@ namespace frost
         pressure.reset_preconditioner();
       }
 
-      physics::EffectiveStressModel<dim> &
-      model_mutable()
-      {
-        return *stress_model;
-      }
-
       /// Nodal fields of the last step (for output).
       const NodalVector &
       nodal_pressure() const
@@ -130,7 +127,7 @@ namespace frost
               const ParticleGridWeights<dim> &weights,
               double                          time,
               double                          dt,
-              const std::vector<double>      &temperature_increment,
+              const PointData<double>        &temperature_increment,
               dealii::TimerOutput            &timer);
 
       /// 1. Masses, momenta, drag, nodal pressure and porosity, and the mixture force to the
@@ -159,7 +156,7 @@ namespace frost
                                  const ParticleGridWeights<dim> &weights,
                                  double                          time,
                                  double                          dt,
-                                 const std::vector<double>      &temperature_increment);
+                                 const PointData<double>        &temperature_increment);
 
       /// 4. The corrector (Eqs. 18-19) and the velocity conditions.
       template <bool mech>
@@ -176,16 +173,19 @@ namespace frost
                         const ParticleGridWeights<dim> &weights,
                         double                          dt);
 
-      /// 6. The effective stress of all points in one call to the model (Eq. 51).
+      /// 6. The effective stress of all points, in one call per model (Eq. 51).
       void
-      update_stresses(const MaterialPoints<dim> &points,
-                      double                     dt,
-                      const std::vector<double> &temperature_increment);
+      update_stresses(const MaterialPoints<dim>      &points,
+                      const ParticleGridWeights<dim> &weights,
+                      double                          dt,
+                      const PointData<double>        &temperature_increment);
 
       /// 6. Stress, strain, volume, porosity, GIMP domain and masses from the deformation.
       template <bool mech>
       void
-      update_kinematics(MaterialPoints<dim> &points, double dt);
+      update_kinematics(MaterialPoints<dim>            &points,
+                        const ParticleGridWeights<dim> &weights,
+                        double                          dt);
 
       /// The locally owned or relevant (@p set) nodes of @p region.
       std::vector<dealii::types::global_dof_index>
@@ -217,14 +217,14 @@ namespace frost
       void
       impose_impermeability();
 
-      const BackgroundGrid<dim>                          &grid;
-      const physics::MaterialParameters                  &material;
-      const MechanicsParameters<dim>                     &mechanics;
-      const HydraulicParameters<dim>                     &hydraulics;
-      std::unique_ptr<physics::EffectiveStressModel<dim>> stress_model;
-      Scheme                                              scheme;
-      PressurePoisson<dim>                                pressure;
-      double                                              h_min;
+      const BackgroundGrid<dim>                  &grid;
+      const physics::MaterialParameters          &material;
+      const MechanicsParameters<dim>             &mechanics;
+      const HydraulicParameters<dim>             &hydraulics;
+      std::unique_ptr<physics::StressModels<dim>> models;
+      Scheme                                      scheme;
+      PressurePoisson<dim>                        pressure;
+      double                                      h_min;
 
       /// Fields of the first transfer: m_s, m_l, p, n_l, drag, then P_s, P_l and f_1 by
       /// component.
@@ -235,11 +235,22 @@ namespace frost
       NodalVector                  m_s, m_l, drag, nodal_p, nodal_nl, dp;
       std::array<NodalVector, dim> p_s, p_l, f_1, f_2, v_s_old, v_l_old, v_s, v_l, g_s, g_l;
       // Per-point scratch, reused between steps.
-      std::vector<PressurePointData<dim>>                             ppe_points;
-      std::vector<unsigned long long>                                 ids;
-      std::vector<physics::StressIncrement<dim>>                      increments;
-      std::vector<dealii::SymmetricTensor<2, dim>>                    stresses;
-      std::vector<dealii::Tensor<2, dim>>                             velocity_gradient;
+      PointData<PressurePointData<dim>>          ppe_points;
+      PointData<unsigned long long>              ids;
+      PointData<physics::StressIncrement<dim>>   increments;
+      PointData<dealii::SymmetricTensor<2, dim>> stresses;
+      PointData<dealii::Tensor<2, dim>>          velocity_gradient;
+      /// The model of each point (StressModels::model_index of its material id).
+      PointData<unsigned int> point_model;
+      /// Per model, the points' ids, increments and stresses of one call (several models only).
+      struct Batch
+      {
+        std::vector<unsigned int>                    points;
+        std::vector<unsigned long long>              ids;
+        std::vector<physics::StressIncrement<dim>>   increments;
+        std::vector<dealii::SymmetricTensor<2, dim>> stresses;
+      };
+      std::vector<Batch>                                              batches;
       std::vector<std::pair<dealii::types::global_dof_index, double>> prescribed;
       const ParticleGridWeights<dim>                                 *current_weights = nullptr;
       /// Pore pressure last imposed on each drained node (locally relevant).

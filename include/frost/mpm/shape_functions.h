@@ -2,6 +2,7 @@
 
 #include <frost/mpm/background_grid.h>
 #include <frost/mpm/material_points.h>
+#include <frost/mpm/point_data.h>
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -38,16 +39,18 @@ namespace frost
      * constraint's coefficients, so that the stored entries refer to unconstrained nodes only and a
      * transfer is a plain sum. Entries of one point have distinct nodes.
      *
-     * Points are numbered in the order of iteration over the particle handler, which the transfers
-     * of a step follow; recompute() after points moved to other cells.
+     * Computing the weights numbers the points (PointNumbering): point p is the p-th particle of
+     * the handler at that time. The per-point arrays of the step (PointData) and its loops
+     * (for_each_point) use that numbering; compute() again after points moved to other cells.
      */
     template <int dim>
-    class ParticleGridWeights
+    class ParticleGridWeights : public PointNumbering
     {
     public:
       explicit ParticleGridWeights(const BackgroundGrid<dim> &grid);
 
-      /// Rebuilds the per-cell data after the mesh or its DoFs changed.
+      /// Rebuilds the per-cell data after the mesh or its DoFs changed (connected to the grid's
+      /// mesh_changed signal).
       void
       reinit();
 
@@ -80,12 +83,6 @@ namespace frost
       position(const dealii::types::global_dof_index i) const
       {
         return node_position[relevant.index_within_set(i)];
-      }
-
-      unsigned int
-      n_points() const
-      {
-        return offsets.empty() ? 0 : offsets.size() - 1;
       }
 
       /// Entries of point @p p are begin(p) .. end(p) - 1.

@@ -6,6 +6,11 @@
 #include <string>
 #include <vector>
 
+namespace dealii
+{
+  class TimerOutput;
+}
+
 namespace frost
 {
   namespace physics
@@ -21,10 +26,26 @@ namespace frost
       double                 ice_saturation        = 0;   ///< S_c after the step
     };
 
+
+    /// A point whose model failed in the last update: its id, what failed ("RVE") and why.
+    struct PointFailure
+    {
+      unsigned long long id;
+      std::string        subject;
+      std::string        reason;
+    };
+
+
     /**
-     * The effective-stress model of a material. It is called once per step for all local points of
-     * the material (never once per point), so that a model can run its points in parallel: the DEM
-     * RVE pool does.
+     * The interface of an effective-stress model (doc/architecture.md, "Stress models as
+     * plugins"). A model is called once per step for all local points of the materials that use it
+     * (never once per point), so that it can run its points in parallel, as the DEM RVE pool does.
+     * Models are created by name from the registry (stress_model_registry.h); the members after
+     * p_wave_modulus() have defaults for a law without state of its own (linear thermo-elastic),
+     * and a model with state (the DEM RVE) overrides them.
+     *
+     * Collective members (marked so) are called on every rank, with the rank's points (possibly
+     * none), so a model may exchange data between ranks there.
      */
     template <int dim>
     class EffectiveStressModel
@@ -33,8 +54,8 @@ namespace frost
       virtual ~EffectiveStressModel() = default;
 
       /**
-       * Advances the effective stress (tension positive) of the points @p ids by their increments.
-       * The three vectors have one entry per point.
+       * Collective. Advances the effective stress (tension positive) of the points @p ids by
+       * their increments. The three vectors have one entry per point.
        */
       virtual void
       update_stresses(const std::vector<unsigned long long>        &ids,
@@ -42,9 +63,9 @@ namespace frost
                       std::vector<dealii::SymmetricTensor<2, dim>> &stresses) = 0;
 
       /**
-       * The effective stress the model starts the points @p ids from. The default keeps what
-       * @p stresses holds (the points' initial stress); a model with its own state (the DEM RVE)
-       * returns that state's stress, so that points and model start consistent.
+       * Collective. The effective stress the model starts the points @p ids from. The default
+       * keeps what @p stresses holds (the points' initial stress); a model with its own state (the
+       * DEM RVE) returns that state's stress, so that points and model start consistent.
        */
       virtual void
       initial_stresses(const std::vector<unsigned long long>        &ids,
@@ -58,8 +79,85 @@ namespace frost
       virtual double
       p_wave_modulus() const = 0;
 
+      /// The name the registry knows the model by.
       virtual std::string
       name() const = 0;
+
+      /// Points whose model failed in the last update_stresses() (the same list on every rank,
+      /// sorted by id). They keep their previous stress.
+      virtual const std::vector<PointFailure> &
+      new_failures() const
+      {
+        static const std::vector<PointFailure> none;
+        return none;
+      }
+
+      /// Collective. Marks the start of a run (its summary counts from here) and times the
+      /// model's own work as sections of @p timer (nullptr: not timed).
+      virtual void
+      start_run(dealii::TimerOutput *timer)
+      {
+        (void)timer;
+      }
+
+      /// Stops timing (a run that ends or stops: the timer goes away).
+      virtual void
+      stop_timing()
+      {
+      }
+
+      /// The model's own record, one row per probe interval, e.g. "rves.csv"; "" if it keeps
+      /// none.
+      virtual std::string
+      record_file() const
+      {
+        return {};
+      }
+
+      /// The CSV header of the record after the time column.
+      virtual std::string
+      record_header() const
+      {
+        return {};
+      }
+
+      /// Collective. The row of the record after the time column (the same on every rank).
+      virtual std::string
+      record_row() const
+      {
+        return {};
+      }
+
+      /// Collective. Lines for the run's final report (@p wall_seconds: the run's wall time),
+      /// each ending in a newline; "" for none.
+      virtual std::string
+      summary(double wall_seconds) const
+      {
+        (void)wall_seconds;
+        return {};
+      }
+
+      /// Writes the microstructure of point @p id to files PREFIX_*.csv if this rank holds it;
+      /// returns whether it did (not collective).
+      virtual bool
+      write_snapshot(unsigned long long id, const std::string &prefix) const
+      {
+        (void)id;
+        (void)prefix;
+        return false;
+      }
+
+      /// The model's state on this rank, as bytes for a checkpoint ("" for a law without state).
+      virtual std::string
+      serialize() const
+      {
+        return {};
+      }
+
+      /// Collective. Restores what serialize() wrote on this rank; throws std::runtime_error on
+      /// data the model cannot have written.
+      virtual void
+      deserialize(const std::string &bytes);
     };
 
 

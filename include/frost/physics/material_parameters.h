@@ -3,6 +3,9 @@
 #include <frost/physics/freezing_curve.h>
 #include <frost/physics/mixture.h>
 
+#include <string>
+#include <vector>
+
 namespace dealii
 {
   class ParameterHandler;
@@ -26,13 +29,11 @@ namespace frost
       double          conductivity_gravity   = 9.81; ///< g in rho_l g / (k_a k_r)
       double          lame_lambda            = 4.41e6;
       double          shear_modulus          = 9.56e6;
-      enum class StressModel
-      {
-        linear_thermo_elastic,
-        dem_rve
-      };
-      StressModel stress_model       = StressModel::linear_thermo_elastic;
-      double      rve_p_wave_modulus = 23.53e6;
+      /// The effective-stress model of each material, by its registered name
+      /// (StressModelRegistry): material k, the points' 'Material points/Material id', uses
+      /// entry k.
+      std::vector<std::string> stress_models      = {"linear thermo-elastic"};
+      double                   rve_p_wave_modulus = 23.53e6;
       /// The factor on div v_s in the mass balance (Eq. 2). Exact for incompressible grains and
       /// ice that moves with them is 1 - zeta S_c; Eq. 2 prints 1 - zeta n_c, which drops the
       /// term zeta S_c n_s div v_s and so loses H2O mass where frozen soil deforms

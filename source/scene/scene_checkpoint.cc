@@ -1,0 +1,110 @@
+// Checkpoints of a scene: the whole state in the layout of io/checkpoint.h, on schedule, on
+// SIGINT/SIGTERM (which then end the run) and on a model failure.
+#include <frost/scene/scene.h>
+#include <frost/scene/scene_state.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace frost
+{
+  namespace
+  {
+    std::string
+    read_file(const std::string &name)
+    {
+      std::ifstream      in(name, std::ios::binary);
+      std::ostringstream buffer;
+      buffer << in.rdbuf();
+      return buffer.str();
+    }
+  } // namespace
+
+
+  template <int dim>
+  void
+  Scene<dim>::write_checkpoint(const std::string &directory)
+  {
+    using Layout                 = mpm::PropertyLayout<dim>;
+    using PointRecord            = checkpoint::PointRecord<dim, dealii::CellId::binary_type>;
+    auto                      &s = *state;
+    dealii::TimerOutput::Scope t(*s.timer, "checkpoint");
+    checkpoint::Writer         header;
+    if (s.is_root)
+    {
+      checkpoint::SceneHeader h;
+      h.signature          = signature;
+      h.time               = s.time;
+      h.next_output        = s.next_output;
+      h.next_probe         = s.next_probe;
+      h.initial_heat       = s.heat_0;
+      h.initial_grain_mass = s.grain_mass_0;
+      h.step               = s.step;
+      h.next_snapshot      = s.next_snapshot;
+      h.n_points           = s.points.n_global_points();
+      h.probe_ids.assign(s.probes.attached_ids().begin(), s.probes.attached_ids().end());
+      if (s.time >= 0 && !s.probes.empty())
+        h.probe_rows = read_file(s.probe_file);
+      if (s.time >= 0 && s.recording_model)
+        h.rve_rows = read_file(s.record_file);
+      h.output_records = s.output->serialize();
+      h.walk(header);
+    }
+    checkpoint::Writer part;
+    part(static_cast<std::uint64_t>(s.points.particle_handler.n_locally_owned_particles()));
+    PointRecord record;
+    record.properties.resize(Layout::n_properties);
+    for (const auto &particle : s.points.particle_handler)
+    {
+      record.id = particle.get_id();
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        record.location[d]           = particle.get_location()[d];
+        record.reference_location[d] = particle.get_reference_location()[d];
+      }
+      record.cell      = particle.get_surrounding_cell()->id().template to_binary<dim>();
+      const auto props = particle.get_properties();
+      std::copy(props.begin(), props.end(), record.properties.begin());
+      record.walk(part);
+    }
+    part(s.hydro_mechanics ? s.hydro_mechanics->serialize() : std::string());
+    // The model states (the RVEs: about 1 GB for a paper case) are written as a piece of their
+    // own, not appended.
+    const std::string model_states = s.models ? s.models->serialize() : std::string();
+    part(static_cast<std::uint64_t>(model_states.size()));
+    checkpoint::write(directory, comm, s.step, header.bytes, {part.bytes, model_states});
+    // The restarted run builds its AMG hierarchy afresh; so does this one.
+    if (s.hydro_mechanics)
+      s.hydro_mechanics->reset_preconditioner();
+  }
+
+
+  template <int dim>
+  void
+  Scene<dim>::checkpoint_or_stop()
+  {
+    auto      &s    = *state;
+    const bool last = !(s.time < control.end_time - 1e-6 * control.time_step);
+    const bool checkpoint_due =
+        checkpoint_parameters.interval > 0 && s.step % checkpoint_parameters.interval == 0 && !last;
+    int signal_seen = received_signal_number();
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+      signal_seen = dealii::Utilities::MPI::max(signal_seen, comm);
+    if (checkpoint_due || signal_seen)
+      write_checkpoint(s.checkpoint_dir);
+    if (!signal_seen)
+      return;
+    stop_timing();
+    throw RunStopped("interrupted by signal " + std::to_string(signal_seen) +
+                         " at t = " + std::to_string(s.time) + " s (step " +
+                         std::to_string(s.step) + "). The state is in '" + s.checkpoint_dir +
+                         "'; continue with 'Checkpoint/Restart from = " + s.checkpoint_dir + "'.",
+                     128 + signal_seen);
+  }
+
+
+  template void
+  Scene<2>::write_checkpoint(const std::string &);
+  template void
+  Scene<2>::checkpoint_or_stop();
+} // namespace frost

@@ -1,0 +1,240 @@
+// Scene set-up: the grid, the points, the physics the scene switches on, and every check that
+// can refuse the scene, all before the output directory is made.
+#include <frost/base/input_error.h>
+#include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/state_check.h>
+#include <frost/physics/stress_model_registry.h>
+#include <frost/scene/scene.h>
+#include <frost/scene/scene_state.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace frost
+{
+  namespace
+  {
+    /// Mass of the grains, n_s rho_s V summed over the points: constant by construction (Eq. 1).
+    template <int dim>
+    double
+    initial_grain_mass(const mpm::MaterialPoints<dim> &points, MPI_Comm comm)
+    {
+      using Layout = mpm::PropertyLayout<dim>;
+      double local = 0;
+      for (const auto &p : points.particle_handler)
+      {
+        const auto props = p.get_properties();
+        local += (1 - props[Layout::porosity]) * props[Layout::volume];
+      }
+      return dealii::Utilities::MPI::sum(local, comm);
+    }
+  } // namespace
+
+
+  template <int dim>
+  void
+  Scene<dim>::set_up()
+  {
+    auto &s = *state;
+    s.grid.create(grid_parameters);
+    s.points.generate(point_parameters, material);
+    {
+      const std::string what = mpm::find_non_finite<dim>(s.points, {}, nullptr, comm);
+      if (!what.empty())
+        throw InputError("The initial state is not finite: " + what +
+                         ". Check the expressions of subsection 'Material points' (e.g. "
+                         "'Initial temperature') for division by zero or the root or logarithm "
+                         "of a negative number.");
+    }
+    // A restart reads and checks its checkpoint before anything is written or prepared.
+    s.restart = !checkpoint_parameters.restart_from.empty();
+    if (s.restart)
+      read_restart();
+
+    if (thermal.enabled)
+    {
+      s.heat = std::make_unique<mpm::HeatTransfer<dim>>(s.grid, material, thermal);
+      check_heat_time_step();
+    }
+    if (mechanics.enabled || hydraulics.enabled)
+    {
+      const physics::StressModelContext context{material, rve_parameters, comm, s.log()};
+      s.hydro_mechanics = std::make_unique<mpm::HydroMechanics<dim>>(
+          s.grid,
+          material,
+          mechanics,
+          hydraulics,
+          std::make_unique<physics::StressModels<dim>>(context));
+    }
+    if (s.hydro_mechanics && !s.restart)
+      s.hydro_mechanics->initialize_stresses(s.points);
+    if (mechanics.enabled)
+      check_stress_time_step();
+    if (mechanics.enabled && hydraulics.enabled)
+      check_pressure_equation_boundaries();
+    if (mechanics.enabled)
+    {
+      s.models = &s.hydro_mechanics->stress_models();
+      for (unsigned int k = 0; k < s.models->n_models(); ++k)
+        if (!(*s.models)[k].record_file().empty())
+        {
+          // The checkpoint keeps one record besides the probes'.
+          AssertThrow(s.recording_model == nullptr,
+                      dealii::ExcMessage("Two effective-stress models of the scene keep a "
+                                         "record; one scene can hold one such model."));
+          s.recording_model = &(*s.models)[k];
+        }
+    }
+
+    if (!s.restart)
+      prepare_output_directory(output_parameters, comm);
+    else if (s.is_root)
+      std::filesystem::create_directories(output_parameters.directory);
+    MPI_Barrier(comm);
+
+    s.timer = std::make_unique<dealii::TimerOutput>(
+        comm,
+        s.pcout,
+        output_parameters.timer_summary ? dealii::TimerOutput::summary : dealii::TimerOutput::never,
+        dealii::TimerOutput::wall_times);
+    s.wall_start   = std::chrono::steady_clock::now();
+    s.output       = std::make_unique<VtuOutput<dim>>(output_parameters.directory);
+    s.heat_0       = s.heat ? s.heat->heat_content(s.points) : 0.0;
+    s.grain_mass_0 = initial_grain_mass(s.points, comm);
+    s.shape =
+        point_parameters.gimp ? mpm::ShapeFunctionType::gimp : mpm::ShapeFunctionType::standard;
+    s.time = control.start_time;
+    for (const double t : output_parameters.snapshot_times)
+      if (t >= control.start_time)
+        s.snapshots.push_back(t);
+  }
+
+
+  template <int dim>
+  void
+  Scene<dim>::check_heat_time_step() const
+  {
+    auto &s = *state;
+    char  line[400];
+    {
+      const double dt_max = s.heat->critical_time_step();
+      std::snprintf(line,
+                    sizeof(line),
+                    "Explicit heat conduction: critical time step %.4e s (time step %.4e s)\n",
+                    dt_max,
+                    control.time_step);
+      s.pcout << line;
+      if (control.time_step > dt_max && !thermal.allow_unstable_step)
+        throw InputError(
+            "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
+            " s exceeds the critical time step of explicit heat conduction, " +
+            std::to_string(dt_max) +
+            " s (h_min^2 (C / kappa)_min / (2 dim)). Choose a smaller step, or set "
+            "'Heat transfer/Allow unstable time step = true'.");
+    }
+  }
+
+
+  template <int dim>
+  void
+  Scene<dim>::check_stress_time_step() const
+  {
+    auto &s = *state;
+    char  line[400];
+    {
+      const double dt_max = s.hydro_mechanics->critical_time_step();
+      std::snprintf(line,
+                    sizeof(line),
+                    "Explicit stress (p-wave, Eq. 20): critical time step %.4e s (time step "
+                    "%.4e s)\n",
+                    dt_max,
+                    control.time_step);
+      s.pcout << line;
+      if (control.time_step > dt_max && !mechanics.allow_unstable_step)
+        throw InputError(
+            "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
+            " s exceeds the p-wave critical time step of the explicit stress update, " +
+            std::to_string(dt_max) +
+            " s (0.6 h_min sqrt(rho_sc / M): Eq. 20 with a Courant factor, least favourable of "
+            "frozen and unfrozen). Choose a smaller step, or set 'Mechanics/Allow unstable time "
+            "step = true'.");
+    }
+  }
+
+
+  template <int dim>
+  void
+  Scene<dim>::check_pressure_equation_boundaries() const
+  {
+    using Layout = mpm::PropertyLayout<dim>;
+    auto &s      = *state;
+    // The PPE (Eqs. 32-37) has a zero normal gradient of the pressure increment wherever the
+    // pressure is not prescribed, which is consistent only where the corrector does not change
+    // the normal velocity: every face the material touches must be drained or have its normal
+    // solid velocity prescribed (doc/mpm.md).
+    // The same holds for a free surface inside the grid (room for heave): it faces grid face f
+    // where a point's domain face carries the surface flag f but does not lie on that face.
+    std::vector<unsigned int> touched(2 * dim, 0), free_surface(2 * dim, 0);
+    for (const auto &cell : s.grid.triangulation.active_cell_iterators())
+      if (cell->is_locally_owned() && s.points.particle_handler.n_particles_in_cell(cell) > 0)
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            touched[cell->face(f)->boundary_id()] = 1;
+    for (const auto &particle : s.points.particle_handler)
+    {
+      const auto         props = particle.get_properties();
+      const unsigned int faces = static_cast<unsigned int>(props[Layout::boundary_faces]);
+      const auto         x     = particle.get_location();
+      for (unsigned int f = 0; f < 2 * dim; ++f)
+        if ((faces >> f) & 1)
+        {
+          const unsigned int d = f / 2;
+          const double       l = props[Layout::domain_half_length + d];
+          const double edge = f % 2 == 0 ? x[d] - l - s.grid.lower[d] : s.grid.upper[d] - x[d] - l;
+          if (edge > 1e-9 * l)
+            free_surface[f] = 1;
+        }
+    }
+    bool node_set_drainage = false;
+    for (const auto &c : hydraulics.pore_pressure)
+      node_set_drainage |= !c.region.on_face();
+    const char *names[] = {"left", "right", "bottom", "top", "front", "back"};
+    for (unsigned int f = 0; f < 2 * dim; ++f)
+    {
+      touched[f]      = dealii::Utilities::MPI::max(touched[f], comm);
+      free_surface[f] = dealii::Utilities::MPI::max(free_surface[f], comm);
+      bool drained = false, constrained = false;
+      for (const auto &c : hydraulics.pore_pressure)
+        drained |= c.region.on_face() && c.region.boundary_id == f;
+      for (const auto &c : mechanics.solid_velocity)
+        constrained |= c.region.on_face() && c.region.boundary_id == f && c.component == f / 2;
+      if (touched[f] && !drained && !constrained)
+        throw InputError(
+            std::string("Boundary '") + names[f] +
+            "' carries material but is neither drained ('Hydraulics/Pore pressure') nor held "
+            "in its normal direction ('Mechanics/Solid velocity', component " +
+            "xyz"[f / 2] +
+            "). The pressure Poisson equation of the semi-implicit scheme needs one of the two "
+            "on every face the material touches; a sealed face that moves freely is not "
+            "supported.");
+      if (free_surface[f] && !node_set_drainage && !constrained)
+        throw InputError(
+            std::string("The material has a free surface facing the grid's '") + names[f] +
+            "' face (room beyond 'Material points/Region'), and it is not drained: a sealed "
+            "surface that moves freely is not supported. Drain it through the nodes at and "
+            "beyond it, e.g. 'Hydraulics/Pore pressure = where(y > 9 - 1e-9): 0' for a "
+            "surface at y = 9.");
+    }
+  }
+
+
+  template void
+  Scene<2>::set_up();
+  template void
+  Scene<2>::check_heat_time_step() const;
+  template void
+  Scene<2>::check_stress_time_step() const;
+  template void
+  Scene<2>::check_pressure_equation_boundaries() const;
+} // namespace frost
