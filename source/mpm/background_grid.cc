@@ -39,9 +39,30 @@ namespace frost
 
     template <int dim>
     void
+    BackgroundGrid<dim>::on_mesh_changed(const bool distribute_dofs)
+    {
+      if (distribute_dofs)
+        setup_dofs();
+      else
+        build_index_sets_and_constraints();
+      ++n_mesh_changes;
+      mesh_changed();
+    }
+
+
+    template <int dim>
+    void
     BackgroundGrid<dim>::setup_dofs()
     {
       dof_handler.distribute_dofs(fe);
+      build_index_sets_and_constraints();
+    }
+
+
+    template <int dim>
+    void
+    BackgroundGrid<dim>::build_index_sets_and_constraints()
+    {
       locally_owned_dofs = dof_handler.locally_owned_dofs();
       dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
       constraints.clear();

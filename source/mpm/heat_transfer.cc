@@ -118,10 +118,26 @@ namespace frost
                                            "Heat transfer/Fixed temperature",
                                            true);
       flux  = parse_scalar_conditions<dim>(parameters.heat_flux, "Heat transfer/Heat flux", false);
-      // The owned nodes of each fixed-temperature region, found once: the grid does not move.
+      find_grid_data();
+      mesh_connection = grid.mesh_changed.connect(
+          [this]()
+          {
+            find_grid_data();
+            own_weights.reset();
+          });
+    }
+
+
+    template <int dim>
+    void
+    HeatTransfer<dim>::find_grid_data()
+    {
+      // The grid does not move: the nodes of each fixed-temperature region change only with the
+      // mesh.
+      h_min = smallest_cell_size(grid);
       std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
       dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
-      fixed_nodes.resize(fixed.size());
+      fixed_nodes.assign(fixed.size(), {});
       for (unsigned int c = 0; c < fixed.size(); ++c)
         for (const auto &[i, x] : support)
           if (grid.locally_owned_dofs.is_element(i) && fixed[c].region.contains(x, grid, h_min))

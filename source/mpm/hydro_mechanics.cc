@@ -2,6 +2,7 @@
 #include <frost/mpm/hydro_mechanics.h>
 
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/vector.h>
 
@@ -39,6 +40,50 @@ namespace frost
       AssertThrow(models && models->n_models() > 0,
                   dealii::ExcMessage("HydroMechanics needs an effective-stress model."));
       batches.resize(models->n_models());
+      mesh_connection = grid.mesh_changed.connect([this]() { on_mesh_changed(); });
+    }
+
+
+    template <int dim>
+    void
+    HydroMechanics<dim>::on_mesh_changed()
+    {
+      h_min = smallest_cell_size(grid);
+      for (auto *lists :
+           {&solid_velocity_nodes, &liquid_velocity_nodes, &drained_nodes, &impermeable_nodes})
+        lists->clear();
+      boundary_nodes_found = false;
+      pressure.on_mesh_changed();
+      // A drained node keeps its memory (FLIP transfer of p) where a node of the new mesh lies at
+      // the same position; a new node starts without one.
+      const auto at_position = [](const dealii::Point<dim> &a, const dealii::Point<dim> &b)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          if (a[d] != b[d])
+            return a[d] < b[d];
+        return false;
+      };
+      std::map<dealii::Point<dim>, dealii::types::global_dof_index, decltype(at_position)> node_at(
+          at_position);
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+      dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
+      for (const auto &[i, x] : support)
+        if (grid.locally_relevant_dofs.is_element(i))
+          node_at.emplace(x, i);
+      std::map<dealii::types::global_dof_index, double>             pressures;
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> positions;
+      for (const auto &[i, value] : drained_pressure)
+      {
+        const auto x    = drained_position.find(i);
+        const auto node = x == drained_position.end() ? node_at.end() : node_at.find(x->second);
+        if (node != node_at.end())
+        {
+          pressures[node->second] = value;
+          positions[node->second] = x->second;
+        }
+      }
+      drained_pressure.swap(pressures);
+      drained_position.swap(positions);
     }
 
 
@@ -625,7 +670,8 @@ namespace frost
       // imposing p-hat on it every step would bend the pressure of the points next to the
       // boundary: then a drained node takes the increment of p-hat once it is drained.
       prescribed.clear();
-      std::map<dealii::types::global_dof_index, double> imposed;
+      std::map<dealii::types::global_dof_index, double>             imposed;
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> imposed_at;
       for (unsigned int k = 0; k < hydraulics.pore_pressure.size(); ++k)
         for (const auto i : drained_nodes[k])
           if (m_s[i] > 0)
@@ -635,9 +681,11 @@ namespace frost
             const auto   previous = drained_pressure.find(i);
             const bool   memory   = !hydraulics.apic && previous != drained_pressure.end();
             prescribed.emplace_back(i, value - (memory ? previous->second : nodal_p[i]));
-            imposed[i] = value;
+            imposed[i]    = value;
+            imposed_at[i] = weights.position(i);
           }
       drained_pressure.swap(imposed);
+      drained_position.swap(imposed_at);
     }
 
 
@@ -909,6 +957,13 @@ namespace frost
         std::memcpy(&value, bytes.data() + pos + sizeof(node), sizeof(value));
         drained_pressure[node] = value;
       }
+      // Where the nodes lie, for a later mesh change.
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+      dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
+      drained_position.clear();
+      for (const auto &[node, value] : drained_pressure)
+        if (const auto x = support.find(node); x != support.end())
+          drained_position[node] = x->second;
       pressure.reset_preconditioner();
     }
 

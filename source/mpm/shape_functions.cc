@@ -15,6 +15,7 @@ namespace frost
     template <int dim>
     ParticleGridWeights<dim>::ParticleGridWeights(const BackgroundGrid<dim> &grid)
         : grid(grid)
+        , mesh_connection(grid.mesh_changed.connect([this]() { reinit(); }))
     {
     }
 
@@ -137,7 +138,7 @@ namespace frost
                                       const ShapeFunctionType    type)
     {
       using Layout = PropertyLayout<dim>;
-      if (cells.size() != grid.triangulation.n_active_cells())
+      if (cells.empty())
         reinit();
       const unsigned int n = points.particle_handler.n_locally_owned_particles();
       offsets.resize(n + 1);

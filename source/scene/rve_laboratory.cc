@@ -185,71 +185,119 @@ namespace frost
   } // namespace
 
 
-  void
-  RveLaboratory::run()
+  namespace
   {
-    prepare_output_directory(output_parameters, comm);
-    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-      return;
-
-    dealii::ConditionalOStream pcout(std::cout, true);
-    dealii::TimerOutput        timer(pcout,
-                              output_parameters.timer_summary ? dealii::TimerOutput::summary
-                                                                     : dealii::TimerOutput::never,
-                              dealii::TimerOutput::wall_times);
-    const std::string          dir = output_parameters.directory + "/";
-    char                       line[400];
-
-    // 1. The packing.
-    dem::RveState state;
+    /// One run of the laboratory: the RVE under test, its results file, and the servo control of
+    /// the confining stress. Each stage of the test is a member.
+    class LaboratoryTest
     {
-      dealii::TimerOutput::Scope t(timer, "packing");
-      if (have_packing)
-        state = loaded_packing;
-      else
+    public:
+      LaboratoryTest(const RveLaboratoryParameters   &lab,
+                     const physics::DemRveParameters &rve_parameters,
+                     const OutputParameters          &output_parameters,
+                     dem::RveState                    state,
+                     dealii::ConditionalOStream      &pcout)
+          : lab(lab)
+          , rve_parameters(rve_parameters)
+          , output_parameters(output_parameters)
+          , pcout(pcout)
+          , dir(output_parameters.directory + "/")
+          , rve(without_time_step(std::move(state)))
+          , control(rve_parameters.increment)
+          , confining(lab.confining_pressure)
+          , tolerance(0.01 * lab.confining_pressure)
       {
-        state = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
-        std::ostringstream log;
-        const auto         steps = dem::compact_isotropically(state,
-                                                      rve_parameters.packing,
-                                                      output_parameters.progress ? &log : nullptr);
-        pcout << log.str();
+        // The test runs with the contact law of the parameter file (a packing is prepared
+        // frictional, the bonds are switched on for the test, as in the paper's Sec. 7).
+        rve.set_parameters(rve_parameters.contact);
+        K_start = 0.005 * rve.contact_law().youngs_modulus / rve_parameters.contact.thickness;
+        K[0] = K[1]            = K_start;
+        const dem::RveResult r = rve.result();
         std::snprintf(line,
                       sizeof(line),
-                      "Packing: %u grains compacted in %lu DEM steps\n",
-                      static_cast<unsigned int>(state.grains.size()),
-                      steps);
+                      "Prepared RVE: porosity %.4f, mean stress %.4e Pa, coordination %.3f, DEM "
+                      "time step %.3e s\n",
+                      r.porosity,
+                      r.mean_stress,
+                      r.coordination,
+                      rve.time_step());
         pcout << line;
+        csv.open(dir + "rve_test.csv");
+        csv << "stage,increment,S_c,eps_xx,eps_yy,eps_xy,eps_v,eps_d,sxx,syy,sxy,sigma_v,sigma_d,"
+               "porosity,coordination,bonds,formed,broken_tension,broken_shear,melted,unbalanced,"
+               "dem_steps\n";
+        result = rve.result();
+        write_row("prepared", 0);
+        check_freezing_target(lab, rve.state().initial_porosity);
       }
-      if (!rve_parameters.save_packing_file.empty())
-        dem::save_state(state, dir + rve_parameters.save_packing_file);
-    }
-    // The test runs with the contact law of the parameter file (a packing is prepared frictional,
-    // the bonds are switched on for the test, as in the paper's Sec. 7).
-    state.time_step = 0;
-    dem::Rve rve(state);
-    rve.set_parameters(rve_parameters.contact);
-    const dem::IncrementControl control = rve_parameters.increment;
-    {
-      const dem::RveResult r = rve.result();
-      std::snprintf(line,
-                    sizeof(line),
-                    "Prepared RVE: porosity %.4f, mean stress %.4e Pa, coordination %.3f, DEM "
-                    "time step %.3e s\n",
-                    r.porosity,
-                    r.mean_stress,
-                    r.coordination,
-                    rve.time_step());
-      pcout << line;
-    }
 
-    std::ofstream csv(dir + "rve_test.csv");
-    csv << "stage,increment,S_c,eps_xx,eps_yy,eps_xy,eps_v,eps_d,sxx,syy,sxy,sigma_v,sigma_d,"
-           "porosity,coordination,bonds,formed,broken_tension,broken_shear,melted,unbalanced,"
-           "dem_steps\n";
-    auto write_row = [&](const char *stage, const unsigned int increment, const dem::RveResult &r)
+      /// 2. Freezing at constant confining pressure (or constant volume).
+      void
+      freeze();
+
+      /// 3. Loading: oedometer, biaxial or isotropic, with the fitted moduli or peak strength.
+      void
+      load();
+
+      /// 4. Thawing: S_c back to 0 under the freezing condition; the bonds melt.
+      void
+      thaw();
+
+      /// Contacts, fabric anisotropy and DEM steps of the final state.
+      void
+      report_final_state();
+
+      void
+      write_snapshot(const std::string &name) const
+      {
+        if (lab.snapshots)
+          dem::write_snapshot(rve.state(), rve.contact_law(), dir + name);
+      }
+
+    private:
+      /// The packing with its DEM time step cleared: the RVE sets it from the test's law.
+      static dem::RveState
+      without_time_step(dem::RveState state)
+      {
+        state.time_step = 0;
+        return state;
+      }
+
+      /// One row of rve_test.csv for the current result.
+      void
+      write_row(const char *stage, unsigned int increment);
+
+      /**
+       * Servo control of the stress components xx (and yy) towards -p (tension positive): strain
+       * corrections from a secant stiffness of each component, started from the contact modulus
+       * (doc/dem.md: M is about 0.004 E_c / t) and updated from the response to each
+       * correction. Returns the iterations taken.
+       */
+      unsigned int
+      hold_pressure(double S, bool both, unsigned int max_iterations);
+
+      const RveLaboratoryParameters   &lab;
+      const physics::DemRveParameters &rve_parameters;
+      const OutputParameters          &output_parameters;
+      dealii::ConditionalOStream      &pcout;
+      const std::string                dir;
+      dem::Rve                         rve;
+      const dem::IncrementControl      control;
+      /// The confining pressure: the frozen state's, after constant-volume freezing.
+      double         confining;
+      const double   tolerance;
+      double         K_start = 0, K[2] = {0, 0};
+      std::ofstream  csv;
+      dem::RveResult result;
+      char           line[400];
+    };
+
+
+    void
+    LaboratoryTest::write_row(const char *stage, const unsigned int increment)
     {
-      const dem::Mat2 e = small_strain(rve);
+      const dem::RveResult &r = result;
+      const dem::Mat2       e = small_strain(rve);
       std::snprintf(
           line,
           sizeof(line),
@@ -278,20 +326,16 @@ namespace frost
           r.unbalanced_force,
           (unsigned long long)r.n_steps);
       csv << line;
-    };
+    }
 
-    // Servo control of the stress components xx (and yy) towards -p (tension positive): strain
-    // corrections from a secant stiffness of each component, started from the contact modulus
-    // (doc/dem.md: M is about 0.004 E_c / t) and updated from the response to each correction.
-    double confining = lab.confining_pressure; // the frozen state's, after constant-volume freezing
-    const double tolerance = 0.01 * lab.confining_pressure;
-    const double K_start =
-        0.005 * rve.contact_law().youngs_modulus / rve_parameters.contact.thickness;
-    double K[2] = {K_start, K_start};
-    auto   hold_pressure =
-        [&](dem::RveResult &r, const double S, const bool both, const unsigned int max_iterations)
+
+    unsigned int
+    LaboratoryTest::hold_pressure(const double       S,
+                                  const bool         both,
+                                  const unsigned int max_iterations)
     {
-      unsigned int it = 0;
+      dem::RveResult &r  = result;
+      unsigned int    it = 0;
       for (; it < max_iterations; ++it)
       {
         const double err[2] = {r.stress.xx + confining, both ? r.stress.yy + confining : 0.0};
@@ -313,30 +357,27 @@ namespace frost
           }
       }
       return it;
-    };
+    }
 
-    dem::RveResult r = rve.result();
-    write_row("prepared", 0, r);
-    check_freezing_target(lab, rve.state().initial_porosity);
 
-    // 2. Freezing at constant confining pressure.
-    if (lab.ice_saturation > 0)
+    void
+    LaboratoryTest::freeze()
     {
-      dealii::TimerOutput::Scope t(timer, "freezing");
-      const unsigned int         n = lab.freezing_increments;
+      dem::RveResult    &r = result;
+      const unsigned int n = lab.freezing_increments;
       for (unsigned int k = 1; k <= n; ++k)
       {
         const double S = lab.ice_saturation * k / n;
         r              = rve.apply(dem::Mat2{}, S, control);
         if (!lab.constant_volume_freezing)
-          hold_pressure(r, S, true, 50);
+          hold_pressure(S, true, 50);
         if (k % lab.output_every == 0 || k == n)
-          write_row("freezing", k, r);
+          write_row("freezing", k);
       }
       if (lab.constant_volume_freezing)
         confining = -r.stress.xx; // the lateral stress of the frozen state is held from now on
       else
-        write_row("frozen", hold_pressure(r, lab.ice_saturation, true, 20 * n), r);
+        write_row("frozen", hold_pressure(lab.ice_saturation, true, 20 * n));
       std::snprintf(line,
                     sizeof(line),
                     "Frozen to S_c = %.3f: eps_v %.4e, mean stress %.4e Pa, %u bonds; lateral "
@@ -348,19 +389,18 @@ namespace frost
                     -confining);
       pcout << line;
     }
-    if (lab.snapshots)
-      dem::write_snapshot(rve.state(), rve.contact_law(), dir + "rve_before_loading");
 
-    // 3. Loading.
-    if (lab.test != RveLaboratoryParameters::Test::none)
+
+    void
+    LaboratoryTest::load()
     {
-      dealii::TimerOutput::Scope t(timer, "loading");
-      const unsigned int         n  = std::ceil(lab.final_strain / lab.strain_increment - 1e-9);
-      const double               de = lab.strain_increment;
-      const dem::Mat2            e0 = small_strain(rve);
-      const dem::Mat2            s0 = r.stress;
-      std::vector<double>        ey{0.0}, sy{0.0}, sx{0.0}; // the loading curve from its origin
-      double                     peak = r.deviatoric_stress, peak_strain = 0;
+      dem::RveResult     &r  = result;
+      const unsigned int  n  = std::ceil(lab.final_strain / lab.strain_increment - 1e-9);
+      const double        de = lab.strain_increment;
+      const dem::Mat2     e0 = small_strain(rve);
+      const dem::Mat2     s0 = r.stress;
+      std::vector<double> ey{0.0}, sy{0.0}, sx{0.0}; // the loading curve from its origin
+      double              peak = r.deviatoric_stress, peak_strain = 0;
       for (unsigned int k = 1; k <= n; ++k)
       {
         dem::Mat2 grad_u{0, 0, 0, -de};
@@ -368,7 +408,7 @@ namespace frost
           grad_u.xx = -de;
         r = rve.apply(grad_u, lab.ice_saturation, control);
         if (lab.test == RveLaboratoryParameters::Test::biaxial)
-          hold_pressure(r, lab.ice_saturation, false, 50);
+          hold_pressure(lab.ice_saturation, false, 50);
         const dem::Mat2 e = small_strain(rve);
         ey.push_back(e.yy - e0.yy);
         sy.push_back(r.stress.yy - s0.yy);
@@ -379,7 +419,7 @@ namespace frost
           peak_strain = -(e.yy - e0.yy);
         }
         if (k % lab.output_every == 0 || k == n)
-          write_row("loading", k, r);
+          write_row("loading", k);
         if (output_parameters.progress && k % std::max(1u, n / 10) == 0)
         {
           std::snprintf(line,
@@ -420,24 +460,24 @@ namespace frost
                       0.5 * (slope(ey, sy) + slope(ey, sx)) / 2);
       pcout << line;
       summary << line;
-      if (lab.snapshots)
-        dem::write_snapshot(rve.state(), rve.contact_law(), dir + "rve_after_loading");
+      write_snapshot("rve_after_loading");
     }
 
-    // 4. Thawing: S_c back to 0 under the freezing condition; the bonds melt.
-    if (lab.thaw && lab.ice_saturation > 0)
+
+    void
+    LaboratoryTest::thaw()
     {
-      dealii::TimerOutput::Scope t(timer, "thawing");
-      const unsigned int         n  = lab.freezing_increments;
-      const double               S0 = rve.state().ice_saturation;
+      dem::RveResult    &r  = result;
+      const unsigned int n  = lab.freezing_increments;
+      const double       S0 = rve.state().ice_saturation;
       for (unsigned int k = 1; k <= n; ++k)
       {
         const double S = S0 * (n - k) / n;
         r              = rve.apply(dem::Mat2{}, S, control);
         if (!lab.constant_volume_freezing)
-          hold_pressure(r, S, true, 50);
+          hold_pressure(S, true, 50);
         if (k % lab.output_every == 0 || k == n)
-          write_row("thawing", k, r);
+          write_row("thawing", k);
       }
       std::snprintf(line,
                     sizeof(line),
@@ -452,15 +492,80 @@ namespace frost
       pcout << line;
     }
 
-    const dem::Fabric f = dem::contact_fabric(rve.state());
-    std::snprintf(line,
-                  sizeof(line),
-                  "Final state: %u contacts, fabric anisotropy a = %.4f at theta_a = %.2f deg, "
-                  "%llu DEM steps\n",
-                  f.n_contacts,
-                  f.anisotropy,
-                  f.principal_direction * 180 / M_PI,
-                  (unsigned long long)rve.state().n_steps);
-    pcout << line;
+
+    void
+    LaboratoryTest::report_final_state()
+    {
+      const dem::Fabric f = dem::contact_fabric(rve.state());
+      std::snprintf(line,
+                    sizeof(line),
+                    "Final state: %u contacts, fabric anisotropy a = %.4f at theta_a = %.2f deg, "
+                    "%llu DEM steps\n",
+                    f.n_contacts,
+                    f.anisotropy,
+                    f.principal_direction * 180 / M_PI,
+                    (unsigned long long)rve.state().n_steps);
+      pcout << line;
+    }
+  } // namespace
+
+
+  void
+  RveLaboratory::run()
+  {
+    prepare_output_directory(output_parameters, comm);
+    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+
+    dealii::ConditionalOStream pcout(std::cout, true);
+    dealii::TimerOutput        timer(pcout,
+                              output_parameters.timer_summary ? dealii::TimerOutput::summary
+                                                                     : dealii::TimerOutput::never,
+                              dealii::TimerOutput::wall_times);
+    const std::string          dir = output_parameters.directory + "/";
+
+    // 1. The packing.
+    dem::RveState state;
+    {
+      dealii::TimerOutput::Scope t(timer, "packing");
+      if (have_packing)
+        state = loaded_packing;
+      else
+      {
+        state = dem::generate_random_packing(rve_parameters.packing, rve_parameters.contact);
+        std::ostringstream log;
+        const auto         steps = dem::compact_isotropically(state,
+                                                      rve_parameters.packing,
+                                                      output_parameters.progress ? &log : nullptr);
+        pcout << log.str();
+        char line[200];
+        std::snprintf(line,
+                      sizeof(line),
+                      "Packing: %u grains compacted in %lu DEM steps\n",
+                      static_cast<unsigned int>(state.grains.size()),
+                      steps);
+        pcout << line;
+      }
+      if (!rve_parameters.save_packing_file.empty())
+        dem::save_state(state, dir + rve_parameters.save_packing_file);
+    }
+    LaboratoryTest test(lab, rve_parameters, output_parameters, std::move(state), pcout);
+    if (lab.ice_saturation > 0)
+    {
+      dealii::TimerOutput::Scope t(timer, "freezing");
+      test.freeze();
+    }
+    test.write_snapshot("rve_before_loading");
+    if (lab.test != RveLaboratoryParameters::Test::none)
+    {
+      dealii::TimerOutput::Scope t(timer, "loading");
+      test.load();
+    }
+    if (lab.thaw && lab.ice_saturation > 0)
+    {
+      dealii::TimerOutput::Scope t(timer, "thawing");
+      test.thaw();
+    }
+    test.report_final_state();
   }
 } // namespace frost

@@ -42,8 +42,12 @@ namespace frost
               (path[0] == "Grid" || path[0] == "Material points" || path[0] == "Material" ||
                (path[0] == "DEM RVE" && (path.size() < 2 || path[1] != "Failure")) ||
                entry == "Simulation control/Time step" || entry == "Simulation control/Start time");
-          if (relevant)
-            out += entry + " = " + trim(line.substr(eq + 1)) + "\n";
+          // An entry added after the checkpoint format, at its default, changes nothing: leaving
+          // it out keeps older checkpoints valid.
+          const std::string value     = trim(line.substr(eq + 1));
+          const bool added_at_default = entry == "Material points/Material id" && value == "0";
+          if (relevant && !added_at_default)
+            out += entry + " = " + value + "\n";
         }
       }
       return out;

@@ -8,6 +8,8 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <boost/signals2/signal.hpp>
+
 namespace frost
 {
   namespace mpm
@@ -27,9 +29,28 @@ namespace frost
       void
       create(const GridParameters<dim> &parameters);
 
-      /// Renumbers nodes and rebuilds constraints after the mesh changed.
+      /// Numbers the nodes and builds the index sets and constraints.
       void
       setup_dofs();
+
+      /**
+       * The one path after the mesh changed (refinement, coarsening, repartitioning) or its nodes
+       * were renumbered: numbers the nodes (unless @p distribute_dofs is false: the caller has
+       * renumbered them), rebuilds the index sets and constraints, then emits mesh_changed, to
+       * which everything that caches data of the grid is connected: the particle-grid weights,
+       * the heat step (fixed-temperature nodes, smallest cell), the hydro-mechanics (boundary
+       * node lists, drained-node pressures, smallest cell) and its pressure equation (pattern,
+       * AMG hierarchy, the gathered numbering). Material points must already lie in the cells
+       * of the new mesh.
+       */
+      void
+      on_mesh_changed(bool distribute_dofs = true);
+
+      /// Emitted by on_mesh_changed() once the nodes, index sets and constraints are new.
+      mutable boost::signals2::signal<void()> mesh_changed;
+
+      /// Number of mesh changes so far (on_mesh_changed calls).
+      unsigned int n_mesh_changes = 0;
 
       MPI_Comm                                          comm;
       dealii::parallel::distributed::Triangulation<dim> triangulation;
@@ -39,6 +60,12 @@ namespace frost
       dealii::AffineConstraints<double>                 constraints;
       dealii::IndexSet                                  locally_owned_dofs;
       dealii::IndexSet                                  locally_relevant_dofs;
+
+    private:
+      void
+      build_index_sets_and_constraints();
+
+    public:
       /// Corners of the box the grid covers (boundary ids 0 .. 2 dim - 1 are its faces).
       dealii::Point<dim> lower, upper;
       /// Particle-to-grid sums exact (ExactSums) and the pressure Poisson equation solved on

@@ -149,11 +149,17 @@ namespace frost
       temperature_to_points(MaterialPoints<dim>            &points,
                             const ParticleGridWeights<dim> &weights) const;
 
+      /// The owned nodes of each fixed-temperature region and the smallest cell: after set-up and
+      /// after the mesh changed (BackgroundGrid::mesh_changed).
+      void
+      find_grid_data();
+
       /// Sets the fixed temperatures of @p time on the owned boundary nodes that carry material.
       void
       impose_fixed_temperatures(NodalVector &T, double time, NodalVector *marker = nullptr) const;
 
       const BackgroundGrid<dim>         &grid;
+      boost::signals2::scoped_connection mesh_connection;
       const physics::MaterialParameters &material;
       const ThermalParameters           &parameters;
       physics::Enthalpy                  enthalpy;

@@ -195,6 +195,12 @@ namespace frost
       void
       find_boundary_nodes();
 
+      /// After the mesh changed (BackgroundGrid::mesh_changed): the smallest cell, the boundary
+      /// node lists (found again at the next step), the pressure equation's pattern and AMG, and
+      /// the drained-node pressures carried to the nodes at the same positions.
+      void
+      on_mesh_changed();
+
       /// Sets the prescribed components of @p v at @p time on the nodes of each condition that
       /// carry material.
       void
@@ -218,6 +224,7 @@ namespace frost
       impose_impermeability();
 
       const BackgroundGrid<dim>                  &grid;
+      boost::signals2::scoped_connection          mesh_connection;
       const physics::MaterialParameters          &material;
       const MechanicsParameters<dim>             &mechanics;
       const HydraulicParameters<dim>             &hydraulics;
@@ -253,8 +260,10 @@ namespace frost
       std::vector<Batch>                                              batches;
       std::vector<std::pair<dealii::types::global_dof_index, double>> prescribed;
       const ParticleGridWeights<dim>                                 *current_weights = nullptr;
-      /// Pore pressure last imposed on each drained node (locally relevant).
-      std::map<dealii::types::global_dof_index, double> drained_pressure;
+      /// Pore pressure last imposed on each drained node (locally relevant), and where the node
+      /// lies (to carry the pressure over a mesh change).
+      std::map<dealii::types::global_dof_index, double>             drained_pressure;
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> drained_position;
       /// Nodes of each velocity and pore-pressure condition, and of each impermeable face.
       std::vector<std::vector<dealii::types::global_dof_index>> solid_velocity_nodes,
           liquid_velocity_nodes, drained_nodes, impermeable_nodes;

@@ -73,6 +73,16 @@ namespace frost
             NodalVector                                                           &dp,
             dealii::TimerOutput                                                   &timer);
 
+      /// After the mesh changed: the next solve builds the pattern, the gathered numbering and the
+      /// AMG hierarchy afresh.
+      void
+      on_mesh_changed()
+      {
+        pattern_ready        = false;
+        constraint_signature = 0;
+        amg.reset();
+      }
+
       /// Drops the AMG hierarchy: the next solve builds it afresh. A checkpoint does this, so that
       /// a restarted run and the uninterrupted one precondition alike (bitwise continuation).
       void
