@@ -130,6 +130,8 @@ namespace frost
                                               rve.health,
                                               RvePool::default_rebalance_interval,
                                               material.phase_change);
+        pool->set_continue_after_failure(
+            rve.failure_action == physics::DemRveParameters::FailureAction::keep_last_stress);
         char line[200];
         std::snprintf(
             line,

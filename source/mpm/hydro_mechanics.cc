@@ -390,7 +390,7 @@ namespace frost
           dealii::TimerOutput::Scope t(timer, "PPE assembly");
           assemble_pressure_equation(points, weights, time, dt, temperature_increment);
         }
-        pressure.solve(weights, ppe_points.vector(), m_s, prescribed, dp, timer);
+        pressure.solve(weights, ppe_points, m_s, prescribed, dp, timer);
         dealii::TimerOutput::Scope t(timer, "corrector");
         corrector<mech>(points, weights, time, dt);
       }

@@ -123,12 +123,7 @@ namespace frost
         }
       }
       // The first rank with a bad material id names it, on every rank.
-      const unsigned int n_ranks   = dealii::Utilities::MPI::n_mpi_processes(grid.comm);
-      const unsigned int first_bad = dealii::Utilities::MPI::min(
-          error.empty() ? n_ranks : dealii::Utilities::MPI::this_mpi_process(grid.comm),
-          grid.comm);
-      if (first_bad < n_ranks)
-        throw InputError(dealii::Utilities::MPI::broadcast(grid.comm, error, first_bad));
+      throw_on_every_rank(error, grid.comm);
       particle_handler.update_cached_numbers();
     }
 

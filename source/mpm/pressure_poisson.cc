@@ -381,7 +381,7 @@ namespace frost
     void
     PressurePoisson<dim>::solve(
         const ParticleGridWeights<dim>                                        &weights,
-        const std::vector<PressurePointData<dim>>                             &points,
+        const PointData<PressurePointData<dim>>                               &points,
         const NodalVector                                                     &nodal_mass,
         const std::vector<std::pair<dealii::types::global_dof_index, double>> &prescribed,
         NodalVector                                                           &dp,

@@ -25,6 +25,14 @@ namespace frost
     ParticleGridWeights<dim>::reinit()
     {
       const auto &tria = grid.triangulation;
+      // The weights of the old mesh are void, and so is their numbering of the points.
+      start_numbering();
+      offsets.clear();
+      node.clear();
+      value.clear();
+      gradient.clear();
+      offset.clear();
+      home_cell.clear();
       cells.assign(tria.n_active_cells(), CellData());
       relevant = grid.locally_relevant_dofs;
       node_position.assign(relevant.n_elements(), dealii::Point<dim>());

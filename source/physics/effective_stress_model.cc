@@ -31,6 +31,7 @@ namespace frost
         const std::vector<StressIncrement<dim>>      &increments,
         std::vector<dealii::SymmetricTensor<2, dim>> &stresses)
     {
+      (void)ids;
       AssertDimension(ids.size(), increments.size());
       AssertDimension(ids.size(), stresses.size());
       const double thermal = beta_s * (3 * lambda + 2 * G);

@@ -121,6 +121,7 @@ namespace frost
       start_output();
     time_loop();
     final_report();
+    stop_timing();
   }
 
   template class Scene<2>;

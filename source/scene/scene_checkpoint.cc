@@ -26,7 +26,7 @@ namespace frost
   Scene<dim>::write_checkpoint(const std::string &directory)
   {
     using Layout                 = mpm::PropertyLayout<dim>;
-    using PointRecord            = checkpoint::PointRecord<dim, dealii::CellId::binary_type>;
+    using RankPart               = checkpoint::RankPart<dim, dealii::CellId::binary_type>;
     auto                      &s = *state;
     dealii::TimerOutput::Scope t(*s.timer, "checkpoint");
     checkpoint::Writer         header;
@@ -50,13 +50,14 @@ namespace frost
       h.output_records = s.output->serialize();
       h.walk(header);
     }
-    checkpoint::Writer part;
-    part(static_cast<std::uint64_t>(s.points.particle_handler.n_locally_owned_particles()));
-    PointRecord record;
-    record.properties.resize(Layout::n_properties);
+    RankPart part;
+    part.n_properties = Layout::n_properties;
+    part.points.resize(s.points.particle_handler.n_locally_owned_particles());
+    std::size_t k = 0;
     for (const auto &particle : s.points.particle_handler)
     {
-      record.id = particle.get_id();
+      auto &record = part.points[k++];
+      record.id    = particle.get_id();
       for (unsigned int d = 0; d < dim; ++d)
       {
         record.location[d]           = particle.get_location()[d];
@@ -64,15 +65,16 @@ namespace frost
       }
       record.cell      = particle.get_surrounding_cell()->id().template to_binary<dim>();
       const auto props = particle.get_properties();
-      std::copy(props.begin(), props.end(), record.properties.begin());
-      record.walk(part);
+      record.properties.assign(props.begin(), props.end());
     }
-    part(s.hydro_mechanics ? s.hydro_mechanics->serialize() : std::string());
+    part.hydro_mechanics = s.hydro_mechanics ? s.hydro_mechanics->serialize() : std::string();
     // The model states (the RVEs: about 1 GB for a paper case) are written as a piece of their
     // own, not appended.
     const std::string model_states = s.models ? s.models->serialize() : std::string();
-    part(static_cast<std::uint64_t>(model_states.size()));
-    checkpoint::write(directory, comm, s.step, header.bytes, {part.bytes, model_states});
+    part.model_state_size          = model_states.size();
+    checkpoint::Writer writer;
+    part.walk(writer);
+    checkpoint::write(directory, comm, s.step, header.bytes, {writer.bytes, model_states});
     // The restarted run builds its AMG hierarchy afresh; so does this one.
     if (s.hydro_mechanics)
       s.hydro_mechanics->reset_preconditioner();

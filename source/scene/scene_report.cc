@@ -42,9 +42,9 @@ namespace frost
                       where.c_str(),
                       s.time,
                       s.step);
-        const std::string what = "the " + f.subject + " of " + line + " failed: " + f.reason;
-        if (rve_parameters.failure_action ==
-            physics::DemRveParameters::FailureAction::keep_last_stress)
+        const std::string what  = "the " + f.subject + " of " + line + " failed: " + f.reason;
+        const auto       &model = (*s.models)[m];
+        if (model.continues_after_failure())
         {
           s.pcout << "Warning: " << what << "; the point keeps its last stress." << std::endl;
           continue;
@@ -53,13 +53,12 @@ namespace frost
         write_checkpoint(directory);
         stop_timing();
         throw RunStopped(what +
-                             (failures.size() > 1 ? " (" + std::to_string(failures.size() - 1) +
-                                                        " more RVEs failed in the same step)"
-                                                  : std::string()) +
-                             ". The state at the end of that step is in '" + directory +
-                             "' (the failed RVEs are marked and keep their points' last "
-                             "stress if the run continues from it). Set 'DEM RVE/Failure/"
-                             "Action = keep last stress' to go on instead.",
+                             (failures.size() > 1
+                                  ? " (" + std::to_string(failures.size() - 1) + " more " +
+                                        f.subject + "s failed in the same step)"
+                                  : std::string()) +
+                             ". The state at the end of that step is in '" + directory + "'" +
+                             model.failure_note(),
                          3);
       }
     }
@@ -111,17 +110,11 @@ namespace frost
     }
     if (s.hydro_mechanics)
     {
-      double local = 0;
-      for (const auto &p : s.points.particle_handler)
-      {
-        const auto props = p.get_properties();
-        local += (1 - props[Layout::porosity]) * props[Layout::volume];
-      }
       std::snprintf(line,
                     sizeof(line),
                     "Grain mass: %.12e kg at the start, %.12e kg now\n",
                     s.grain_mass_0,
-                    dealii::Utilities::MPI::sum(local, comm));
+                    s.grain_mass());
       s.pcout << line;
     }
     if (s.models)

@@ -39,7 +39,7 @@ namespace frost
   Scene<dim>::restore()
   {
     using Layout      = mpm::PropertyLayout<dim>;
-    using PointRecord = checkpoint::PointRecord<dim, dealii::CellId::binary_type>;
+    using RankPart    = checkpoint::RankPart<dim, dealii::CellId::binary_type>;
     auto       &s     = *state;
     const auto &saved = s.saved;
     // Continue: counters, points, model states and records from the checkpoint.
@@ -54,15 +54,21 @@ namespace frost
       s.next_snapshot = saved.next_snapshot;
       s.output->deserialize(saved.output_records);
 
-      checkpoint::Reader part(s.restored.part);
+      checkpoint::Reader reader(s.restored.part);
+      RankPart           part;
+      part.n_properties = Layout::n_properties;
+      part.walk(reader);
+      const std::size_t pos = reader.position();
+      if (part.model_state_size > s.restored.part.size() - pos)
+        checkpoint::Reader::malformed();
+      if (pos + part.model_state_size != s.restored.part.size())
+        throw InputError("Checkpoint/Restart from: the checkpoint has trailing data.");
+      // Every rank learns whether one of them holds a point in a cell it does not own, so that
+      // all stop with the same message.
       s.points.particle_handler.clear();
-      std::uint64_t n_local = 0;
-      part(n_local);
-      PointRecord record;
-      record.properties.resize(Layout::n_properties);
-      for (std::uint64_t k = 0; k < n_local; ++k)
+      std::string error;
+      for (const auto &record : part.points)
       {
-        record.walk(part);
         dealii::Point<dim> x, xi;
         for (unsigned int d = 0; d < dim; ++d)
         {
@@ -71,8 +77,11 @@ namespace frost
         }
         const auto cell = s.grid.triangulation.create_cell_iterator(dealii::CellId(record.cell));
         if (!cell->is_active() || !cell->is_locally_owned())
-          throw InputError("Checkpoint/Restart from: a material point lies in a cell this rank "
-                           "does not own; the mesh or its partition differs.");
+        {
+          error = "Checkpoint/Restart from: a material point lies in a cell this rank does not "
+                  "own; the mesh or its partition differs.";
+          break;
+        }
         s.points.particle_handler.insert_particle(
             x,
             xi,
@@ -80,24 +89,17 @@ namespace frost
             cell,
             dealii::ArrayView<const double>(record.properties.data(), record.properties.size()));
       }
+      throw_on_every_rank(error, comm);
+      part.points.clear();
       s.points.particle_handler.update_cached_numbers();
       if (s.points.n_global_points() != saved.n_points)
         throw InputError("Checkpoint/Restart from: the checkpoint holds " +
                          std::to_string(saved.n_points) + " material points, " +
                          std::to_string(s.points.n_global_points()) + " were restored.");
-      std::string hydro_state;
-      part(hydro_state);
       if (s.hydro_mechanics)
-        s.hydro_mechanics->deserialize(hydro_state);
+        s.hydro_mechanics->deserialize(part.hydro_mechanics);
       // The model states come last: they take over the part's buffer in place of a copy of a
       // gigabyte.
-      std::uint64_t n_model_bytes = 0;
-      part(n_model_bytes);
-      const std::size_t pos = part.position();
-      if (n_model_bytes > s.restored.part.size() - pos)
-        checkpoint::Reader::malformed();
-      if (pos + n_model_bytes != s.restored.part.size())
-        throw InputError("Checkpoint/Restart from: the checkpoint has trailing data.");
       {
         std::string model_states = std::move(s.restored.part);
         model_states.erase(0, pos);

@@ -13,23 +13,6 @@
 
 namespace frost
 {
-  namespace
-  {
-    /// Mass of the grains, n_s rho_s V summed over the points: constant by construction (Eq. 1).
-    template <int dim>
-    double
-    initial_grain_mass(const mpm::MaterialPoints<dim> &points, MPI_Comm comm)
-    {
-      using Layout = mpm::PropertyLayout<dim>;
-      double local = 0;
-      for (const auto &p : points.particle_handler)
-      {
-        const auto props = p.get_properties();
-        local += (1 - props[Layout::porosity]) * props[Layout::volume];
-      }
-      return dealii::Utilities::MPI::sum(local, comm);
-    }
-  } // namespace
 
 
   template <int dim>
@@ -80,12 +63,27 @@ namespace frost
         if (!(*s.models)[k].record_file().empty())
         {
           // The checkpoint keeps one record besides the probes'.
-          AssertThrow(s.recording_model == nullptr,
-                      dealii::ExcMessage("Two effective-stress models of the scene keep a "
-                                         "record; one scene can hold one such model."));
+          if (s.recording_model != nullptr)
+            throw InputError("Entry 'Material/Effective stress model': the models '" +
+                             s.recording_model->name() + "' and '" + (*s.models)[k].name() +
+                             "' both keep a record; one scene can hold one such model.");
           s.recording_model = &(*s.models)[k];
+          s.record_file     = output_parameters.directory + "/" + s.recording_model->record_file();
         }
     }
+
+    // A mesh change (refinement, repartitioning) changes the smallest cell and the faces the
+    // material touches: the same checks again (the physics' own caches are connected already).
+    s.mesh_connection = s.grid.mesh_changed.connect(
+        [this]()
+        {
+          if (state->heat)
+            check_heat_time_step();
+          if (mechanics.enabled)
+            check_stress_time_step();
+          if (mechanics.enabled && hydraulics.enabled)
+            check_pressure_equation_boundaries();
+        });
 
     if (!s.restart)
       prepare_output_directory(output_parameters, comm);
@@ -101,7 +99,7 @@ namespace frost
     s.wall_start   = std::chrono::steady_clock::now();
     s.output       = std::make_unique<VtuOutput<dim>>(output_parameters.directory);
     s.heat_0       = s.heat ? s.heat->heat_content(s.points) : 0.0;
-    s.grain_mass_0 = initial_grain_mass(s.points, comm);
+    s.grain_mass_0 = s.grain_mass();
     s.shape =
         point_parameters.gimp ? mpm::ShapeFunctionType::gimp : mpm::ShapeFunctionType::standard;
     s.time = control.start_time;

@@ -88,9 +88,10 @@ namespace frost
         s.time = end;
       ++s.step;
       check_state();
-      write_due_output(previous, dt);
+      write_due_records(previous);
       if (output_parameters.progress)
         progress.update(s.step, s.time, dt, !(s.time < end - 1e-6 * control.time_step));
+      write_due_output();
       report_failures();
       checkpoint_or_stop();
     }
@@ -193,12 +194,11 @@ namespace frost
 
   template <int dim>
   void
-  Scene<dim>::write_due_output(const double previous, const double dt)
+  Scene<dim>::write_due_records(const double previous)
   {
     using Layout      = mpm::PropertyLayout<dim>;
     auto        &s    = *state;
     const double tick = control.time_step;
-    (void)dt;
     if (previous < 0 && s.time >= 0)
     {
       // End of the preparation stage: displacements and strains count from here.
@@ -230,8 +230,17 @@ namespace frost
       write_snapshot();
       ++s.next_snapshot;
     }
-    const bool last = !(s.time < control.end_time - 1e-6 * tick);
-    const bool output_due =
+  }
+
+
+  template <int dim>
+  void
+  Scene<dim>::write_due_output()
+  {
+    auto        &s    = *state;
+    const double tick = control.time_step;
+    const bool   last = !(s.time < control.end_time - 1e-6 * tick);
+    const bool   output_due =
         (output_parameters.interval > 0 && s.time >= s.next_output - 1e-9 * tick) || last;
     if (output_due)
     {
@@ -361,7 +370,9 @@ namespace frost
   template void
   Scene<2>::check_state();
   template void
-  Scene<2>::write_due_output(double, double);
+  Scene<2>::write_due_records(double);
+  template void
+  Scene<2>::write_due_output();
   template void
   Scene<2>::start_output();
   template void

@@ -35,7 +35,7 @@ main(int argc, char **argv)
     if (cell->center()[0] < 0.5 && cell->center()[1] < 0.5)
       cell->set_refine_flag();
   grid.triangulation.execute_coarsening_and_refinement();
-  grid.setup_dofs();
+  grid.on_mesh_changed();
   frost_tests::check(grid.constraints.n_constraints() > 0, "the grid has hanging nodes");
 
   mpm::MaterialPointParameters point_parameters;

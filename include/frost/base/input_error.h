@@ -1,5 +1,6 @@
 #pragma once
 
+#include <mpi.h>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,17 @@ namespace frost
     {
     }
   };
+} // namespace frost
+
+namespace frost
+{
+  /**
+   * Collective. Throws InputError on every rank with the message @p error of the first rank whose
+   * @p error is not empty; does nothing if all are empty. For checks that only some ranks can
+   * make: a rank that threw alone would leave the others waiting.
+   */
+  void
+  throw_on_every_rank(const std::string &error, MPI_Comm comm);
 } // namespace frost
 
 namespace frost

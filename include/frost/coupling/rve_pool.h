@@ -166,6 +166,28 @@ namespace frost
         return failures;
       }
 
+      /// After a failure the run goes on, the failed RVEs' points keeping their last stress
+      /// ('DEM RVE/Failure/Action = keep last stress'), or stops.
+      void
+      set_continue_after_failure(const bool keep_last_stress)
+      {
+        keep_going = keep_last_stress;
+      }
+
+      bool
+      continues_after_failure() const override
+      {
+        return keep_going;
+      }
+
+      std::string
+      failure_note() const override
+      {
+        return " (the failed RVEs are marked and keep their points' last stress if the run "
+               "continues from it). Set 'DEM RVE/Failure/Action = keep last stress' to go on "
+               "instead.";
+      }
+
       /// Collective. Counts DEM steps and failures for summary() from here, and times the DEM
       /// steps and the exchange as sections of @p timer.
       void
@@ -275,7 +297,8 @@ namespace frost
       std::vector<physics::PointFailure>  failures;
       /// Counts at start_run(): DEM and grain steps, and failures since.
       std::uint64_t        run_dem_steps = 0, run_grain_steps = 0, run_failures = 0;
-      dealii::TimerOutput *timer = nullptr;
+      bool                 keep_going = false;
+      dealii::TimerOutput *timer      = nullptr;
     };
   } // namespace coupling
 } // namespace frost

@@ -83,6 +83,13 @@ namespace frost
     class Writer
     {
     public:
+      /// Writes a count of records (Reader::record_count reads it back).
+      void
+      record_count(std::uint64_t &n, std::size_t)
+      {
+        (*this)(n);
+      }
+
       template <typename T>
       void
       operator()(const T &value)
@@ -161,6 +168,14 @@ namespace frost
         if (n > 0)
           std::memcpy(static_cast<void *>(value), bytes.data() + pos, n * sizeof(T));
         pos += n * sizeof(T);
+      }
+
+      /// Reads a count of records stored in at least @p record_size bytes each, refusing one that
+      /// cannot fit in what is left.
+      void
+      record_count(std::uint64_t &n, const std::size_t record_size)
+      {
+        n = count(record_size);
       }
 
       /// Where the next field starts.
@@ -245,6 +260,41 @@ namespace frost
         a.values(reference_location.data(), dim);
         a(cell);
         a.values(properties.data(), properties.size());
+      }
+    };
+
+
+    /**
+     * A rank's part of a checkpoint: its points, the hydro-mechanics' state (the drained nodes'
+     * last pressures) and the size of the effective-stress models' states. Those follow the part
+     * as a piece of their own, so that the RVEs of a paper case (about a gigabyte) are never copied
+     * into the part's buffer.
+     */
+    template <int dim, typename CellBinary>
+    struct RankPart
+    {
+      /// Properties of each point (the layout's; not stored).
+      std::size_t                               n_properties = 0;
+      std::vector<PointRecord<dim, CellBinary>> points;
+      std::string                               hydro_mechanics;
+      std::uint64_t                             model_state_size = 0;
+
+      template <class Archive>
+      void
+      walk(Archive &a)
+      {
+        std::uint64_t n = points.size();
+        a.record_count(n,
+                       sizeof(std::uint64_t) + 2 * dim * sizeof(double) + sizeof(CellBinary) +
+                           n_properties * sizeof(double));
+        points.resize(n);
+        for (auto &point : points)
+        {
+          point.properties.resize(n_properties);
+          point.walk(a);
+        }
+        a(hydro_mechanics);
+        a(model_state_size);
       }
     };
     /// @}

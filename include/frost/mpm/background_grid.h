@@ -29,10 +29,6 @@ namespace frost
       void
       create(const GridParameters<dim> &parameters);
 
-      /// Numbers the nodes and builds the index sets and constraints.
-      void
-      setup_dofs();
-
       /**
        * The one path after the mesh changed (refinement, coarsening, repartitioning) or its nodes
        * were renumbered: numbers the nodes (unless @p distribute_dofs is false: the caller has
@@ -62,6 +58,10 @@ namespace frost
       dealii::IndexSet                                  locally_relevant_dofs;
 
     private:
+      /// Numbers the nodes and builds the index sets and constraints.
+      void
+      setup_dofs();
+
       void
       build_index_sets_and_constraints();
 

@@ -91,6 +91,11 @@ namespace frost
                    const physics::MaterialParameters &material,
                    const ThermalParameters           &parameters);
 
+      /// Connected to the grid's mesh_changed signal with its address: neither copied nor moved.
+      HeatTransfer(const HeatTransfer &) = delete;
+      HeatTransfer &
+      operator=(const HeatTransfer &) = delete;
+
       /**
        * Advances the points' temperature from @p time to @p time + @p dt with the weights of
        * the step (GIMP or standard). @p relative_velocity, v_l - v_s per point in the weights'

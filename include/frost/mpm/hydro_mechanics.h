@@ -48,6 +48,11 @@ namespace frost
                      const HydraulicParameters<dim>             &hydraulics,
                      std::unique_ptr<physics::StressModels<dim>> stress_models);
 
+      /// Connected to the grid's mesh_changed signal with its address: neither copied nor moved.
+      HydroMechanics(const HydroMechanics &) = delete;
+      HydroMechanics &
+      operator=(const HydroMechanics &) = delete;
+
       /// Sets the points' effective stress to what the model starts from (initial_stresses).
       void
       initialize_stresses(MaterialPoints<dim> &points);

@@ -3,6 +3,7 @@
 #include <frost/mpm/exact_sum.h>
 #include <frost/mpm/hydraulic_parameters.h>
 #include <frost/mpm/particle_to_grid.h>
+#include <frost/mpm/point_data.h>
 #include <frost/mpm/shape_functions.h>
 
 #include <deal.II/base/timer.h>
@@ -67,7 +68,7 @@ namespace frost
        */
       void
       solve(const ParticleGridWeights<dim>                                        &weights,
-            const std::vector<PressurePointData<dim>>                             &points,
+            const PointData<PressurePointData<dim>>                               &points,
             const NodalVector                                                     &nodal_mass,
             const std::vector<std::pair<dealii::types::global_dof_index, double>> &prescribed,
             NodalVector                                                           &dp,

@@ -49,6 +49,11 @@ namespace frost
     public:
       explicit ParticleGridWeights(const BackgroundGrid<dim> &grid);
 
+      /// Connected to the grid's mesh_changed signal with its address: neither copied nor moved.
+      ParticleGridWeights(const ParticleGridWeights &) = delete;
+      ParticleGridWeights &
+      operator=(const ParticleGridWeights &) = delete;
+
       /// Rebuilds the per-cell data after the mesh or its DoFs changed (connected to the grid's
       /// mesh_changed signal).
       void

@@ -92,6 +92,22 @@ namespace frost
         return none;
       }
 
+      /// Whether the run goes on after a failure (the points keep their last stress), or stops
+      /// with a checkpoint.
+      virtual bool
+      continues_after_failure() const
+      {
+        return false;
+      }
+
+      /// What the stop message adds after naming the checkpoint: what the checkpoint holds of the
+      /// failed points, and how to go on instead.
+      virtual std::string
+      failure_note() const
+      {
+        return {};
+      }
+
       /// Collective. Marks the start of a run (its summary counts from here) and times the
       /// model's own work as sections of @p timer (nullptr: not timed).
       virtual void

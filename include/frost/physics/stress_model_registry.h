@@ -2,6 +2,8 @@
 
 #include <frost/physics/effective_stress_model.h>
 
+#include <deal.II/base/exceptions.h>
+
 #include <functional>
 #include <memory>
 #include <mpi.h>
@@ -96,6 +98,7 @@ namespace frost
       unsigned int
       model_index(const unsigned int material_id) const
       {
+        AssertIndexRange(material_id, model_of_material.size());
         return model_of_material[material_id];
       }
 
@@ -132,7 +135,10 @@ namespace frost
 } // namespace frost
 
 
-/// Registers the model @p name with its factories (expressions of a StressModelContext `context`
+/// Registers the model @p name with its factories. The registration runs when the library is
+/// loaded (a static initialiser); Frost's library is shared, so every model file's registration
+/// runs. A static build would have to keep the object files of the models (whole-archive).
+/// (expressions of a StressModelContext `context`
 /// giving a std::unique_ptr; nullptr for a dimension the model does not support). Use once, at
 /// namespace scope in the model's source file.
 #define FROST_REGISTER_STRESS_MODEL(name, description, make_2d, make_3d)                 \

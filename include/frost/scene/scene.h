@@ -97,9 +97,14 @@ namespace frost
     void
     check_state();
 
-    /// Probes, records, snapshots and field output due at the current time.
+    /// Probes, the model's record and snapshots due at the current time (the end of a
+    /// preparation stage if the step crossed t = 0 from @p previous_time).
     void
-    write_due_output(double previous_time, double dt);
+    write_due_records(double previous_time);
+
+    /// The field output, if due at the current time (and at the end).
+    void
+    write_due_output();
 
     /// The models' failures of the last step: warned about, or the run stopped with a checkpoint.
     void
@@ -137,7 +142,9 @@ namespace frost
     bool
     snapshot_due() const;
 
-    /// Ends the timing without a summary (a run that stops).
+    /// Ends the timing: the models stop timing and the timer prints its summary (if asked) now.
+    /// A run that stops calls it before its exception leaves run(), where the timer could not
+    /// print collectively.
     void
     stop_timing();
 

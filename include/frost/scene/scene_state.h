@@ -41,7 +41,6 @@ namespace frost
         , probes(output.probes, "Output/Probes")
         , weights(grid)
         , probe_file(output.directory + "/probes.csv")
-        , record_file(output.directory + "/rves.csv")
         , checkpoint_dir(output.directory + "/checkpoint")
     {
     }
@@ -91,7 +90,27 @@ namespace frost
     unsigned int        next_snapshot = 0;
     std::vector<double> snapshots;
 
-    const std::string     probe_file, record_file, checkpoint_dir;
+    const std::string probe_file, checkpoint_dir;
+    /// The recording model's record (its record_file() in the output directory).
+    std::string record_file;
+
+    /// Re-checks what depends on the cell size after the mesh changed
+    /// (BackgroundGrid::mesh_changed).
+    boost::signals2::scoped_connection mesh_connection;
+
+    /// Mass of the grains, n_s rho_s V summed over the points: constant by construction (Eq. 1).
+    double
+    grain_mass() const
+    {
+      using Layout = mpm::PropertyLayout<dim>;
+      double local = 0;
+      for (const auto &p : points.particle_handler)
+      {
+        const auto props = p.get_properties();
+        local += (1 - props[Layout::porosity]) * props[Layout::volume];
+      }
+      return dealii::Utilities::MPI::sum(local, grid.comm);
+    }
     mutable std::ofstream record_out;
   };
 } // namespace frost
