@@ -3,12 +3,68 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/grid/grid_generator.h>
 
+#include <iterator>
+#include <utility>
 #include <vector>
 
 namespace frost
 {
   namespace mpm
   {
+    MeshChangedSignal::Connection::Connection(Connection &&other) noexcept
+    {
+      *this = std::move(other);
+    }
+
+
+    MeshChangedSignal::Connection &
+    MeshChangedSignal::Connection::operator=(Connection &&other) noexcept
+    {
+      if (this != &other)
+      {
+        disconnect();
+        signal       = other.signal;
+        slot         = other.slot;
+        other.signal = nullptr;
+      }
+      return *this;
+    }
+
+
+    MeshChangedSignal::Connection::~Connection()
+    {
+      disconnect();
+    }
+
+
+    void
+    MeshChangedSignal::Connection::disconnect()
+    {
+      if (signal != nullptr)
+        signal->slots.erase(slot);
+      signal = nullptr;
+    }
+
+
+    MeshChangedSignal::Connection
+    MeshChangedSignal::connect(std::function<void()> f) const
+    {
+      slots.push_back(std::move(f));
+      Connection c;
+      c.signal = this;
+      c.slot   = std::prev(slots.end());
+      return c;
+    }
+
+
+    void
+    MeshChangedSignal::operator()() const
+    {
+      for (const auto &f : slots)
+        f();
+    }
+
+
     template <int dim>
     BackgroundGrid<dim>::BackgroundGrid(MPI_Comm comm)
         : comm(comm)

@@ -279,36 +279,33 @@ namespace frost
         capacity       = 0;
         temperature    = 0;
         nodal_porosity = 0;
-        for_each_point(points,
-                       weights,
-                       [&](const unsigned int p, const auto &particle)
-                       {
-                         const auto   props = particle.get_properties();
-                         const double T = props[Layout::temperature], phi = props[Layout::porosity];
-                         // Weights: the heat capacity, so that the heat content is transferred
-                         // exactly; with phase change the volume, so that T_I is the mean
-                         // temperature of the node's soil and V_I e(T_I; phi_I) its energy (e is
-                         // affine in phi).
-                         const double V = props[Layout::volume];
-                         const double VC =
-                             volume_weights ? V : V * material.apparent_heat_capacity(T, phi);
-                         // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled
-                         // at the node. sum_I S_I (x_I - x_p) = 0, so the weighted sum of T is
-                         // transferred exactly.
-                         dealii::Tensor<1, dim> grad_T;
-                         if (apic)
-                           for (unsigned int d = 0; d < dim; ++d)
-                             grad_T[d] = props[Layout::temperature_gradient + d];
-                         for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                         {
-                           const auto   i   = weights.node[e];
-                           const double T_i = apic ? T + grad_T * weights.offset[e] : T;
-                           capacity(i) += capacity_sums(0, weights.value[e] * VC);
-                           temperature(i) += capacity_sums(1, weights.value[e] * VC * T_i);
-                           if (volume_weights)
-                             nodal_porosity(i) += capacity_sums(2, weights.value[e] * V * phi);
-                         }
-                       });
+        for (const auto &[p, particle] : numbered(points, weights))
+        {
+          const auto   props = particle.get_properties();
+          const double T = props[Layout::temperature], phi = props[Layout::porosity];
+          // Weights: the heat capacity, so that the heat content is transferred
+          // exactly; with phase change the volume, so that T_I is the mean
+          // temperature of the node's soil and V_I e(T_I; phi_I) its energy (e is
+          // affine in phi).
+          const double V  = props[Layout::volume];
+          const double VC = volume_weights ? V : V * material.apparent_heat_capacity(T, phi);
+          // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled
+          // at the node. sum_I S_I (x_I - x_p) = 0, so the weighted sum of T is
+          // transferred exactly.
+          dealii::Tensor<1, dim> grad_T;
+          if (apic)
+            for (unsigned int d = 0; d < dim; ++d)
+              grad_T[d] = props[Layout::temperature_gradient + d];
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto   i   = weights.node[e];
+            const double T_i = apic ? T + grad_T * weights.offset[e] : T;
+            capacity(i) += capacity_sums(0, weights.value[e] * VC);
+            temperature(i) += capacity_sums(1, weights.value[e] * VC * T_i);
+            if (volume_weights)
+              nodal_porosity(i) += capacity_sums(2, weights.value[e] * V * phi);
+          }
+        }
         capacity.compress(dealii::VectorOperation::add);
         temperature.compress(dealii::VectorOperation::add);
         if (volume_weights)
@@ -336,27 +333,24 @@ namespace frost
       const auto flow_pass = [&]()
       {
         heat_flow = 0;
-        for_each_point(
-            points,
-            weights,
-            [&](const unsigned int p, const auto &particle)
-            {
-              const auto             props = particle.get_properties();
-              const double           phi   = props[Layout::porosity];
-              const double           V     = props[Layout::volume];
-              const double           kappa = material.conductivity(props[Layout::temperature], phi);
-              dealii::Tensor<1, dim> grad_T;
-              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                grad_T += conduction_temperature(weights.node[e]) * weights.gradient[e];
-              double convection = 0;
-              if (relative_velocity != nullptr)
-                convection = phi * props[Layout::liquid_saturation] * material.phases.rho_l *
-                             material.phases.c_l * ((*relative_velocity)[p] * grad_T);
-              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                heat_flow(weights.node[e]) -= flow_sums(
-                    0,
-                    V * (kappa * (weights.gradient[e] * grad_T) + weights.value[e] * convection));
-            });
+        for (const auto &[p, particle] : numbered(points, weights))
+        {
+          const auto             props = particle.get_properties();
+          const double           phi   = props[Layout::porosity];
+          const double           V     = props[Layout::volume];
+          const double           kappa = material.conductivity(props[Layout::temperature], phi);
+          dealii::Tensor<1, dim> grad_T;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            grad_T += conduction_temperature(weights.node[e]) * weights.gradient[e];
+          double convection = 0;
+          if (relative_velocity != nullptr)
+            convection = phi * props[Layout::liquid_saturation] * material.phases.rho_l *
+                         material.phases.c_l * ((*relative_velocity)[p] * grad_T);
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            heat_flow(weights.node[e]) -= flow_sums(
+                0,
+                V * (kappa * (weights.gradient[e] * grad_T) + weights.value[e] * convection));
+        }
         if (!flux.empty())
         {
           const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
@@ -411,43 +405,40 @@ namespace frost
       using Layout      = PropertyLayout<dim>;
       const bool   apic = parameters.transfer == ThermalParameters::Transfer::apic;
       const double flip = parameters.flip_fraction;
-      for_each_point(points,
-                     weights,
-                     [&](const unsigned int p, auto &particle)
-                     {
-                       auto   props = particle.get_properties();
-                       double T     = 0;
-                       if (apic)
-                       {
-                         dealii::Tensor<1, dim> grad_T;
-                         for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                         {
-                           T += weights.value[e] * new_temperature(weights.node[e]);
-                           grad_T += new_temperature(weights.node[e]) * weights.gradient[e];
-                         }
-                         for (unsigned int d = 0; d < dim; ++d)
-                           props[Layout::temperature_gradient + d] = grad_T[d];
-                       }
-                       else
-                       {
-                         // FLIP increments from free nodes; a node with a fixed temperature hands
-                         // its value (PIC), so the points next to it are drawn to the boundary
-                         // temperature.
-                         const double T_p   = props[Layout::temperature];
-                         double       T_pic = 0, T_flip = 0;
-                         for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                         {
-                           const auto   i   = weights.node[e];
-                           const double T_i = new_temperature(i);
-                           T_pic += weights.value[e] * T_i;
-                           T_flip += weights.value[e] *
-                                     (fixed_marker(i) > 0 ? T_i : T_p + T_i - temperature(i));
-                         }
-                         T = flip * T_flip + (1 - flip) * T_pic;
-                       }
-                       props[Layout::temperature]       = T;
-                       props[Layout::liquid_saturation] = material.liquid_saturation(T);
-                     });
+      for (const auto &[p, particle] : numbered(points, weights))
+      {
+        auto   props = particle.get_properties();
+        double T     = 0;
+        if (apic)
+        {
+          dealii::Tensor<1, dim> grad_T;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            T += weights.value[e] * new_temperature(weights.node[e]);
+            grad_T += new_temperature(weights.node[e]) * weights.gradient[e];
+          }
+          for (unsigned int d = 0; d < dim; ++d)
+            props[Layout::temperature_gradient + d] = grad_T[d];
+        }
+        else
+        {
+          // FLIP increments from free nodes; a node with a fixed temperature hands
+          // its value (PIC), so the points next to it are drawn to the boundary
+          // temperature.
+          const double T_p   = props[Layout::temperature];
+          double       T_pic = 0, T_flip = 0;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto   i   = weights.node[e];
+            const double T_i = new_temperature(i);
+            T_pic += weights.value[e] * T_i;
+            T_flip += weights.value[e] * (fixed_marker(i) > 0 ? T_i : T_p + T_i - temperature(i));
+          }
+          T = flip * T_flip + (1 - flip) * T_pic;
+        }
+        props[Layout::temperature]       = T;
+        props[Layout::liquid_saturation] = material.liquid_saturation(T);
+      }
     }
 
 

@@ -2,7 +2,6 @@
 #include <frost/mpm/hydro_mechanics.h>
 
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/vector.h>
 
@@ -41,92 +40,6 @@ namespace frost
                   dealii::ExcMessage("HydroMechanics needs an effective-stress model."));
       batches.resize(models->n_models());
       mesh_connection = grid.mesh_changed.connect([this]() { on_mesh_changed(); });
-    }
-
-
-    template <int dim>
-    void
-    HydroMechanics<dim>::on_mesh_changed()
-    {
-      h_min = smallest_cell_size(grid);
-      for (auto *lists :
-           {&solid_velocity_nodes, &liquid_velocity_nodes, &drained_nodes, &impermeable_nodes})
-        lists->clear();
-      boundary_nodes_found = false;
-      pressure.on_mesh_changed();
-      // A drained node keeps its memory (FLIP transfer of p) where a node of the new mesh lies at
-      // the same position; a new node starts without one.
-      const auto at_position = [](const dealii::Point<dim> &a, const dealii::Point<dim> &b)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          if (a[d] != b[d])
-            return a[d] < b[d];
-        return false;
-      };
-      std::map<dealii::Point<dim>, dealii::types::global_dof_index, decltype(at_position)> node_at(
-          at_position);
-      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
-      dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
-      for (const auto &[i, x] : support)
-        if (grid.locally_relevant_dofs.is_element(i))
-          node_at.emplace(x, i);
-      std::map<dealii::types::global_dof_index, double>             pressures;
-      std::map<dealii::types::global_dof_index, dealii::Point<dim>> positions;
-      for (const auto &[i, value] : drained_pressure)
-      {
-        const auto x    = drained_position.find(i);
-        const auto node = x == drained_position.end() ? node_at.end() : node_at.find(x->second);
-        if (node != node_at.end())
-        {
-          pressures[node->second] = value;
-          positions[node->second] = x->second;
-        }
-      }
-      drained_pressure.swap(pressures);
-      drained_position.swap(positions);
-    }
-
-
-    template <int dim>
-    void
-    HydroMechanics<dim>::initialize_stresses(MaterialPoints<dim> &points)
-    {
-      // Called once, before any weights exist: the loops share the handler's order. Every model
-      // is called (collective), with the points of its materials.
-      using Layout = PropertyLayout<dim>;
-      for (auto &b : batches)
-      {
-        b.points.clear();
-        b.ids.clear();
-        b.stresses.clear();
-      }
-      unsigned int p = 0;
-      for (const auto &particle : points.particle_handler)
-      {
-        const auto props = particle.get_properties();
-        auto      &b     = batches[models->model_index(props[Layout::material_id])];
-        b.points.push_back(p++);
-        b.ids.push_back(particle.get_id());
-        dealii::SymmetricTensor<2, dim> s;
-        for (unsigned int c = 0; c < Layout::n_sym; ++c)
-          s.access_raw_entry(c) = props[Layout::effective_stress + c];
-        b.stresses.push_back(s);
-      }
-      std::vector<dealii::SymmetricTensor<2, dim>> initial(p);
-      for (unsigned int m = 0; m < models->n_models(); ++m)
-      {
-        auto &b = batches[m];
-        (*models)[m].initial_stresses(b.ids, b.stresses);
-        for (std::size_t k = 0; k < b.points.size(); ++k)
-          initial[b.points[k]] = b.stresses[k];
-      }
-      p = 0;
-      for (auto &particle : points.particle_handler)
-      {
-        for (unsigned int c = 0; c < Layout::n_sym; ++c)
-          particle.get_properties()[Layout::effective_stress + c] = initial[p].access_raw_entry(c);
-        ++p;
-      }
     }
 
 
@@ -222,46 +135,42 @@ namespace frost
       // the grid's face instead would be carried by a thinner layer once the material has moved
       // off the face, and overstress it.
       std::vector<std::pair<dealii::types::global_dof_index, double>> values;
-      for_each_point(points,
-                     weights,
-                     [&](const unsigned int p, const auto &particle)
-                     {
-                       const auto         props = particle.get_properties();
-                       const unsigned int faces =
-                           static_cast<unsigned int>(props[Layout::boundary_faces]);
-                       if (faces != 0)
-                         for (const auto &c : mechanics.traction)
-                         {
-                           const unsigned int f = c.region.boundary_id;
-                           if (!((faces >> f) & 1))
-                             continue;
-                           const unsigned int d      = f / 2;
-                           dealii::Point<dim> centre = particle.get_location();
-                           centre[d] +=
-                               (f % 2 == 0 ? -1.0 : 1.0) * props[Layout::domain_half_length + d];
-                           for (unsigned int q = 0; q < (1u << (dim - 1)); ++q)
-                           {
-                             dealii::Point<dim> x      = centre;
-                             double             weight = 1;
-                             for (unsigned int e = 0, bit = 0; e < dim; ++e)
-                               if (e != d)
-                               {
-                                 const double l = props[Layout::domain_half_length + e];
-                                 x[e] += ((q >> bit) & 1 ? 1.0 : -1.0) * l / std::sqrt(3.0);
-                                 weight *= l;
-                                 ++bit;
-                               }
-                             values.clear();
-                             weights.shape_values_at(p, x, values);
-                             for (unsigned int k = 0; k < dim; ++k)
-                             {
-                               const double t = c.value[k]->value(x, time);
-                               for (const auto &[i, N] : values)
-                                 f_1[k](i) += transfer_sums(5 + 2 * dim + k, N * t * weight);
-                             }
-                           }
-                         }
-                     });
+      for (const auto &[p, particle] : numbered(points, weights))
+      {
+        const auto         props = particle.get_properties();
+        const unsigned int faces = static_cast<unsigned int>(props[Layout::boundary_faces]);
+        if (faces != 0)
+          for (const auto &c : mechanics.traction)
+          {
+            const unsigned int f = c.region.boundary_id;
+            if (!((faces >> f) & 1))
+              continue;
+            const unsigned int d      = f / 2;
+            dealii::Point<dim> centre = particle.get_location();
+            centre[d] += (f % 2 == 0 ? -1.0 : 1.0) * props[Layout::domain_half_length + d];
+            for (unsigned int q = 0; q < (1u << (dim - 1)); ++q)
+            {
+              dealii::Point<dim> x      = centre;
+              double             weight = 1;
+              for (unsigned int e = 0, bit = 0; e < dim; ++e)
+                if (e != d)
+                {
+                  const double l = props[Layout::domain_half_length + e];
+                  x[e] += ((q >> bit) & 1 ? 1.0 : -1.0) * l / std::sqrt(3.0);
+                  weight *= l;
+                  ++bit;
+                }
+              values.clear();
+              weights.shape_values_at(p, x, values);
+              for (unsigned int k = 0; k < dim; ++k)
+              {
+                const double t = c.value[k]->value(x, time);
+                for (const auto &[i, N] : values)
+                  f_1[k](i) += transfer_sums(5 + 2 * dim + k, N * t * weight);
+              }
+            }
+          }
+      }
     }
 
 
@@ -433,59 +342,55 @@ namespace frost
         for (auto *a : {&p_s, &p_l, &f_1})
           for (auto &v : *a)
             v = 0;
-        for_each_point(
-            points,
-            weights,
-            [&](const unsigned int p, const auto &particle)
+        for (const auto &[p, particle] : numbered(points, weights))
+        {
+          const auto   props = particle.get_properties();
+          const double V     = props[Layout::volume];
+          const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                      props[Layout::liquid_saturation]);
+          const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
+          const double pressure_p = props[Layout::pore_pressure];
+          dealii::Tensor<1, dim> grad_p;
+          for (unsigned int d = 0; d < dim; ++d)
+            grad_p[d] = props[Layout::pressure_gradient + d];
+          dealii::SymmetricTensor<2, dim> sigma;
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
+          for (unsigned int d = 0; d < dim; ++d)
+            sigma[d][d] -= pressure_p; // total stress (Eq. 4)
+          double drag_p = 0;
+          if constexpr (hyd)
+          {
+            const double k_r = std::max(
+                material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
+                1e-30);
+            drag_p = V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r);
+          }
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto                    i = weights.node[e];
+            const double                  S = weights.value[e];
+            const dealii::Tensor<1, dim> &G = weights.gradient[e];
+            m_s(i) += sum(0, S * m_sp);
+            m_l(i) += sum(1, S * m_lp);
+            // APIC: the point's pressure field sampled at the node.
+            const double p_at_node =
+                hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
+            nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
+            nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
+            const dealii::Tensor<1, dim> sigma_G = sigma * G;
+            for (unsigned int d = 0; d < dim; ++d)
             {
-              const auto   props = particle.get_properties();
-              const double V     = props[Layout::volume];
-              const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                          props[Layout::liquid_saturation]);
-              const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
-              const double pressure_p = props[Layout::pore_pressure];
-              dealii::Tensor<1, dim> grad_p;
-              for (unsigned int d = 0; d < dim; ++d)
-                grad_p[d] = props[Layout::pressure_gradient + d];
-              dealii::SymmetricTensor<2, dim> sigma;
-              for (unsigned int c = 0; c < Layout::n_sym; ++c)
-                sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
-              for (unsigned int d = 0; d < dim; ++d)
-                sigma[d][d] -= pressure_p; // total stress (Eq. 4)
-              double drag_p = 0;
-              if constexpr (hyd)
-              {
-                const double k_r = std::max(
-                    material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
-                    1e-30);
-                drag_p =
-                    V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r);
-              }
-              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-              {
-                const auto                    i = weights.node[e];
-                const double                  S = weights.value[e];
-                const dealii::Tensor<1, dim> &G = weights.gradient[e];
-                m_s(i) += sum(0, S * m_sp);
-                m_l(i) += sum(1, S * m_lp);
-                // APIC: the point's pressure field sampled at the node.
-                const double p_at_node =
-                    hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
-                nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
-                nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
-                const dealii::Tensor<1, dim> sigma_G = sigma * G;
-                for (unsigned int d = 0; d < dim; ++d)
-                {
-                  p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
-                  p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
-                  if constexpr (mech)
-                    f_1[d](i) += sum(5 + 2 * dim + d,
-                                     -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
-                }
-                if constexpr (hyd)
-                  drag(i) += sum(4, S * drag_p);
-              }
-            });
+              p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
+              p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
+              if constexpr (mech)
+                f_1[d](i) += sum(5 + 2 * dim + d,
+                                 -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
+            }
+            if constexpr (hyd)
+              drag(i) += sum(4, S * drag_p);
+          }
+        }
         if constexpr (mech)
           add_point_tractions(points, weights, time);
         for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
@@ -521,27 +426,24 @@ namespace frost
       {
         for (auto &v : f_2)
           v = 0;
-        for_each_point(
-            points,
-            weights,
-            [&](const unsigned int q, const auto &particle)
-            {
-              const auto   props = particle.get_properties();
-              const double V     = props[Layout::volume];
-              const double n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
-              dealii::Tensor<1, dim> grad_p;
-              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-                grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
-              for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-              {
-                const auto   i = weights.node[e];
-                const double S = weights.value[e];
-                for (unsigned int d = 0; d < dim; ++d)
-                  f_2[d](i) += liquid_sums(d,
-                                           S * (-V * n_l * grad_p[d] +
-                                                props[Layout::liquid_mass] * mechanics.gravity[d]));
-              }
-            });
+        for (const auto &[q, particle] : numbered(points, weights))
+        {
+          const auto             props = particle.get_properties();
+          const double           V     = props[Layout::volume];
+          const double           n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
+          dealii::Tensor<1, dim> grad_p;
+          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+            grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
+          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+          {
+            const auto   i = weights.node[e];
+            const double S = weights.value[e];
+            for (unsigned int d = 0; d < dim; ++d)
+              f_2[d](i) += liquid_sums(
+                  d,
+                  S * (-V * n_l * grad_p[d] + props[Layout::liquid_mass] * mechanics.gravity[d]));
+          }
+        }
         add_liquid_tractions(points, time);
         for (auto &v : f_2)
           v.compress(dealii::VectorOperation::add);
@@ -618,53 +520,48 @@ namespace frost
       const double zeta    = phases.zeta();
       const bool   thermal = !temperature_increment.empty();
       ppe_points.reinit(weights);
-      for_each_point(
-          points,
-          weights,
-          [&](const unsigned int p, const auto &particle)
+      for (const auto &[p, particle] : numbered(points, weights))
+      {
+        const auto   props = particle.get_properties();
+        const double T     = props[Layout::temperature];
+        const auto   n =
+            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
+        const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
+        auto        &data   = ppe_points[p];
+        data.volume         = props[Layout::volume];
+        // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less n_l
+        // (n_s + n_c - zeta n_c as printed).
+        const double solid_factor =
+            material.solid_divergence_factor(props[Layout::porosity],
+                                             props[Layout::liquid_saturation]);
+        data.diffusion =
+            dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
+        data.storage                  = n.n_l / (phases.K_l * dt);
+        double                 div_vs = 0;
+        dealii::Tensor<1, dim> relative;
+        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+        {
+          const auto i = weights.node[e];
+          for (unsigned int d = 0; d < dim; ++d)
           {
-            const auto   props  = particle.get_properties();
-            const double T      = props[Layout::temperature];
-            const auto   n      = physics::VolumeFractions::of(props[Layout::porosity],
-                                                        props[Layout::liquid_saturation]);
-            const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
-            auto        &data   = ppe_points[p];
-            data.volume         = props[Layout::volume];
-            // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less n_l
-            // (n_s + n_c - zeta n_c as printed).
-            const double solid_factor =
-                material.solid_divergence_factor(props[Layout::porosity],
-                                                 props[Layout::liquid_saturation]);
-            data.diffusion =
-                dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
-            data.storage                  = n.n_l / (phases.K_l * dt);
-            double                 div_vs = 0;
-            dealii::Tensor<1, dim> relative;
-            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            {
-              const auto i = weights.node[e];
-              for (unsigned int d = 0; d < dim; ++d)
-              {
-                div_vs += weights.gradient[e][d] * v_s[d](i);
-                relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
-              }
-            }
-            data.source = -solid_factor * div_vs;
-            if (thermal)
-            {
-              // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
-              // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
-              // water would not get back the volume it gave up on freezing (freeze_thaw_mass). The
-              // heat step has already set S_l(T^{k+1}).
-              const double dT = temperature_increment[p];
-              const double dS_l =
-                  props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
-              const double phi = props[Layout::porosity];
-              data.source -=
-                  (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
-            }
-            data.flux = n.n_l * relative;
-          });
+            div_vs += weights.gradient[e][d] * v_s[d](i);
+            relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
+          }
+        }
+        data.source = -solid_factor * div_vs;
+        if (thermal)
+        {
+          // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
+          // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
+          // water would not get back the volume it gave up on freezing (freeze_thaw_mass). The
+          // heat step has already set S_l(T^{k+1}).
+          const double dT   = temperature_increment[p];
+          const double dS_l = props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
+          const double phi  = props[Layout::porosity];
+          data.source -= (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
+        }
+        data.flux = n.n_l * relative;
+      }
       // A drained node gets p-hat minus the points' pressure projected to it. With FLIP the
       // lumped projection of a field that varies within a cell is not its nodal value, and
       // imposing p-hat on it every step would bend the pressure of the points next to the
@@ -704,29 +601,26 @@ namespace frost
         for (auto *a : {&g_s, &g_l})
           for (auto &v : *a)
             v = 0;
-        for_each_point(points,
-                       weights,
-                       [&](const unsigned int p, const auto &particle)
-                       {
-                         const auto props = particle.get_properties();
-                         const auto n =
-                             physics::VolumeFractions::of(props[Layout::porosity],
-                                                          props[Layout::liquid_saturation]);
-                         const double           V = props[Layout::volume];
-                         dealii::Tensor<1, dim> grad_dp;
-                         for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                           grad_dp += dp(weights.node[e]) * weights.gradient[e];
-                         for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                         {
-                           const auto   i = weights.node[e];
-                           const double S = weights.value[e];
-                           for (unsigned int d = 0; d < dim; ++d)
-                           {
-                             g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
-                             g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
-                           }
-                         }
-                       });
+        for (const auto &[p, particle] : numbered(points, weights))
+        {
+          const auto             props = particle.get_properties();
+          const auto             n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                      props[Layout::liquid_saturation]);
+          const double           V     = props[Layout::volume];
+          dealii::Tensor<1, dim> grad_dp;
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            grad_dp += dp(weights.node[e]) * weights.gradient[e];
+          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+          {
+            const auto   i = weights.node[e];
+            const double S = weights.value[e];
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
+              g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
+            }
+          }
+        }
         for (auto *a : {&g_s, &g_l})
           for (auto &v : *a)
             v.compress(dealii::VectorOperation::add);
@@ -760,126 +654,63 @@ namespace frost
       using Layout      = PropertyLayout<dim>;
       const double flip = mechanics.flip_fraction;
       velocity_gradient.reinit(weights);
-      for_each_point(points,
-                     weights,
-                     [&](const unsigned int p, auto &particle)
-                     {
-                       auto                   props = particle.get_properties();
-                       dealii::Tensor<1, dim> vs, vl, dvs, dvl;
-                       dealii::Tensor<2, dim> L;
-                       double                 dp_p = 0, p_new = 0;
-                       dealii::Tensor<1, dim> grad_p_new;
-                       for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-                       {
-                         const auto   i = weights.node[e];
-                         const double S = weights.value[e];
-                         for (unsigned int d = 0; d < dim; ++d)
-                         {
-                           vs[d] += S * v_s[d](i);
-                           vl[d] += S * v_l[d](i);
-                           dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
-                           dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
-                           for (unsigned int k = 0; k < dim; ++k)
-                             L[d][k] += v_s[d](i) * weights.gradient[e][k];
-                         }
-                         if constexpr (hyd)
-                         {
-                           dp_p += S * dp(i);
-                           p_new += S * (nodal_p(i) + dp(i));
-                           grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
-                         }
-                       }
-                       velocity_gradient[p] = L;
-                       if constexpr (hyd)
-                       {
-                         if (hydraulics.apic)
-                         {
-                           props[Layout::pore_pressure] = p_new;
-                           for (unsigned int d = 0; d < dim; ++d)
-                             props[Layout::pressure_gradient + d] = grad_p_new[d];
-                         }
-                         else
-                           props[Layout::pore_pressure] += dp_p;
-                       }
-                       dealii::Point<dim> x = particle.get_location();
-                       for (unsigned int d = 0; d < dim; ++d)
-                       {
-                         const double new_vs = flip * (props[Layout::solid_velocity + d] + dvs[d]) +
-                                               (1 - flip) * vs[d];
-                         const double new_vl =
-                             hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) +
-                                       (1 - flip) * vl[d]
-                                 : new_vs;
-                         props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
-                         props[Layout::liquid_velocity + d] = new_vl;
-                         if constexpr (mech)
-                         {
-                           x[d] += dt * vs[d];
-                           props[Layout::displacement + d] += dt * vs[d];
-                         }
-                       }
-                       if constexpr (mech)
-                         particle.set_location(x);
-                     });
-    }
-
-
-    template <int dim>
-    void
-    HydroMechanics<dim>::update_stresses(const MaterialPoints<dim>      &points,
-                                         const ParticleGridWeights<dim> &weights,
-                                         const double                    dt,
-                                         const PointData<double>        &temperature_increment)
-    {
-      // The effective stress of all points in one call per model (Eq. 51).
-      using Layout       = PropertyLayout<dim>;
-      const bool thermal = !temperature_increment.empty();
-      ids.reinit(weights);
-      increments.reinit(weights);
-      stresses.reinit(weights);
-      point_model.reinit(weights);
-      for_each_point(points,
-                     weights,
-                     [&](const unsigned int p, const auto &particle)
-                     {
-                       const auto props = particle.get_properties();
-                       ids[p]           = particle.get_id();
-                       point_model[p]   = models->model_index(props[Layout::material_id]);
-                       increments[p].velocity_gradient_increment = dt * velocity_gradient[p];
-                       increments[p].temperature_increment =
-                           thermal ? temperature_increment[p] : 0.0;
-                       increments[p].temperature    = props[Layout::temperature];
-                       increments[p].ice_saturation = 1 - props[Layout::liquid_saturation];
-                       for (unsigned int c = 0; c < Layout::n_sym; ++c)
-                         stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
-                     });
-      if (models->n_models() == 1)
+      for (const auto &[p, particle] : numbered(points, weights))
       {
-        (*models)[0].update_stresses(ids.vector(), increments.vector(), stresses.vector());
-        return;
-      }
-      // Several models: each gets its points (every model is called: the calls are collective).
-      for (auto &b : batches)
-      {
-        b.points.clear();
-        b.ids.clear();
-        b.increments.clear();
-        b.stresses.clear();
-      }
-      for (unsigned int p = 0; p < weights.n_points(); ++p)
-      {
-        auto &b = batches[point_model[p]];
-        b.points.push_back(p);
-        b.ids.push_back(ids[p]);
-        b.increments.push_back(increments[p]);
-        b.stresses.push_back(stresses[p]);
-      }
-      for (unsigned int m = 0; m < models->n_models(); ++m)
-      {
-        auto &b = batches[m];
-        (*models)[m].update_stresses(b.ids, b.increments, b.stresses);
-        for (std::size_t k = 0; k < b.points.size(); ++k)
-          stresses[b.points[k]] = b.stresses[k];
+        auto                   props = particle.get_properties();
+        dealii::Tensor<1, dim> vs, vl, dvs, dvl;
+        dealii::Tensor<2, dim> L;
+        double                 dp_p = 0, p_new = 0;
+        dealii::Tensor<1, dim> grad_p_new;
+        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+        {
+          const auto   i = weights.node[e];
+          const double S = weights.value[e];
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            vs[d] += S * v_s[d](i);
+            vl[d] += S * v_l[d](i);
+            dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
+            dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
+            for (unsigned int k = 0; k < dim; ++k)
+              L[d][k] += v_s[d](i) * weights.gradient[e][k];
+          }
+          if constexpr (hyd)
+          {
+            dp_p += S * dp(i);
+            p_new += S * (nodal_p(i) + dp(i));
+            grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
+          }
+        }
+        velocity_gradient[p] = L;
+        if constexpr (hyd)
+        {
+          if (hydraulics.apic)
+          {
+            props[Layout::pore_pressure] = p_new;
+            for (unsigned int d = 0; d < dim; ++d)
+              props[Layout::pressure_gradient + d] = grad_p_new[d];
+          }
+          else
+            props[Layout::pore_pressure] += dp_p;
+        }
+        dealii::Point<dim> x = particle.get_location();
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double new_vs =
+              flip * (props[Layout::solid_velocity + d] + dvs[d]) + (1 - flip) * vs[d];
+          const double new_vl =
+              hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) + (1 - flip) * vl[d]
+                  : new_vs;
+          props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
+          props[Layout::liquid_velocity + d] = new_vl;
+          if constexpr (mech)
+          {
+            x[d] += dt * vs[d];
+            props[Layout::displacement + d] += dt * vs[d];
+          }
+        }
+        if constexpr (mech)
+          particle.set_location(x);
       }
     }
 
@@ -895,76 +726,32 @@ namespace frost
       // the masses of the phases.
       using Layout       = PropertyLayout<dim>;
       const auto &phases = material.phases;
-      for_each_point(points,
-                     weights,
-                     [&](const unsigned int p, auto &particle)
-                     {
-                       auto props = particle.get_properties();
-                       if constexpr (mech)
-                       {
-                         const dealii::Tensor<2, dim> dF =
-                             dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
-                         const double J = dealii::determinant(dF);
-                         for (unsigned int c = 0; c < Layout::n_sym; ++c)
-                           props[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
-                         const auto de = dealii::symmetrize(dt * velocity_gradient[p]);
-                         for (unsigned int c = 0; c < Layout::n_sym; ++c)
-                           props[Layout::strain + c] += de.access_raw_entry(c);
-                         props[Layout::volume] *= J;
-                         // Grains are incompressible: n_s V stays, the pores take the volume
-                         // change.
-                         props[Layout::porosity] = 1 - (1 - props[Layout::porosity]) / J;
-                         for (unsigned int d = 0; d < dim; ++d)
-                           props[Layout::domain_half_length + d] *= dF[d][d];
-                       }
-                       const auto n =
-                           physics::VolumeFractions::of(props[Layout::porosity],
-                                                        props[Layout::liquid_saturation]);
-                       props[Layout::solid_mass] =
-                           (n.n_s * phases.rho_s + n.n_c * phases.rho_c) * props[Layout::volume];
-                       props[Layout::liquid_mass] = n.n_l * phases.rho_l * props[Layout::volume];
-                     });
-    }
-
-
-    template <int dim>
-    std::string
-    HydroMechanics<dim>::serialize() const
-    {
-      std::string out;
-      for (const auto &[node, value] : drained_pressure)
+      for (const auto &[p, particle] : numbered(points, weights))
       {
-        out.append(reinterpret_cast<const char *>(&node), sizeof(node));
-        out.append(reinterpret_cast<const char *>(&value), sizeof(value));
+        auto props = particle.get_properties();
+        if constexpr (mech)
+        {
+          const dealii::Tensor<2, dim> dF =
+              dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
+          const double J = dealii::determinant(dF);
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            props[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
+          const auto de = dealii::symmetrize(dt * velocity_gradient[p]);
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            props[Layout::strain + c] += de.access_raw_entry(c);
+          props[Layout::volume] *= J;
+          // Grains are incompressible: n_s V stays, the pores take the volume
+          // change.
+          props[Layout::porosity] = 1 - (1 - props[Layout::porosity]) / J;
+          for (unsigned int d = 0; d < dim; ++d)
+            props[Layout::domain_half_length + d] *= dF[d][d];
+        }
+        const auto n =
+            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
+        props[Layout::solid_mass] =
+            (n.n_s * phases.rho_s + n.n_c * phases.rho_c) * props[Layout::volume];
+        props[Layout::liquid_mass] = n.n_l * phases.rho_l * props[Layout::volume];
       }
-      return out;
-    }
-
-
-    template <int dim>
-    void
-    HydroMechanics<dim>::deserialize(const std::string &bytes)
-    {
-      constexpr std::size_t record = sizeof(dealii::types::global_dof_index) + sizeof(double);
-      AssertThrow(bytes.size() % record == 0,
-                  dealii::ExcMessage("The checkpoint's drained-node pressures are malformed."));
-      drained_pressure.clear();
-      for (std::size_t pos = 0; pos < bytes.size(); pos += record)
-      {
-        dealii::types::global_dof_index node;
-        double                          value;
-        std::memcpy(&node, bytes.data() + pos, sizeof(node));
-        std::memcpy(&value, bytes.data() + pos + sizeof(node), sizeof(value));
-        drained_pressure[node] = value;
-      }
-      // Where the nodes lie, for a later mesh change.
-      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
-      dealii::DoFTools::map_dofs_to_support_points(grid.mapping, grid.dof_handler, support);
-      drained_position.clear();
-      for (const auto &[node, value] : drained_pressure)
-        if (const auto x = support.find(node); x != support.end())
-          drained_position[node] = x->second;
-      pressure.reset_preconditioner();
     }
 
 

@@ -120,32 +120,27 @@ namespace frost
         s.relative_velocity.reinit(s.weights);
       else
         s.relative_velocity.clear();
-      mpm::for_each_point(s.points,
-                          s.weights,
-                          [&](const unsigned int p, const auto &particle)
-                          {
-                            const auto props = particle.get_properties();
-                            if (s.hydro_mechanics)
-                              s.temperature_increment[p] = props[Layout::temperature];
-                            if (hydraulics.enabled)
-                              for (unsigned int d = 0; d < dim; ++d)
-                                s.relative_velocity[p][d] = props[Layout::liquid_velocity + d] -
-                                                            props[Layout::solid_velocity + d];
-                          });
+      for (const auto &[p, particle] : mpm::numbered(s.points, s.weights))
+      {
+        const auto props = particle.get_properties();
+        if (s.hydro_mechanics)
+          s.temperature_increment[p] = props[Layout::temperature];
+        if (hydraulics.enabled)
+          for (unsigned int d = 0; d < dim; ++d)
+            s.relative_velocity[p][d] =
+                props[Layout::liquid_velocity + d] - props[Layout::solid_velocity + d];
+      }
       s.heat->step(s.points,
                    s.weights,
                    s.time,
                    dt,
                    hydraulics.enabled ? &s.relative_velocity : nullptr);
       if (s.hydro_mechanics)
-        mpm::for_each_point(s.points,
-                            s.weights,
-                            [&](const unsigned int p, const auto &particle)
-                            {
-                              s.temperature_increment[p] =
-                                  particle.get_properties()[Layout::temperature] -
-                                  s.temperature_increment[p];
-                            });
+        for (const auto &[p, particle] : mpm::numbered(s.points, s.weights))
+        {
+          s.temperature_increment[p] =
+              particle.get_properties()[Layout::temperature] - s.temperature_increment[p];
+        }
     }
     if (s.hydro_mechanics)
     {

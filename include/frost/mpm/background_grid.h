@@ -8,7 +8,8 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/affine_constraints.h>
 
-#include <boost/signals2/signal.hpp>
+#include <functional>
+#include <list>
 
 namespace frost
 {
@@ -19,6 +20,50 @@ namespace frost
      * numbers its nodes, and the hanging-node constraints every grid operation goes through, so
      * that adaptively refined grids work without special cases.
      */
+    /**
+     * The grid's mesh_changed signal: the functions connected to it are called, in the order of
+     * connection, each time the mesh changed. A Connection ends its subscription when it is
+     * destroyed; the grid must outlive it. Frost's own, not boost::signals2: its template weight
+     * in every file that connects changed the compiler's inlining of the hot transfer loops.
+     */
+    class MeshChangedSignal
+    {
+    public:
+      class Connection
+      {
+      public:
+        Connection()                   = default;
+        Connection(const Connection &) = delete;
+        Connection &
+        operator=(const Connection &) = delete;
+        Connection(Connection &&other) noexcept;
+        Connection &
+        operator=(Connection &&other) noexcept;
+        ~Connection();
+
+        /// Ends the subscription (nothing if there is none).
+        void
+        disconnect();
+
+      private:
+        friend class MeshChangedSignal;
+        const MeshChangedSignal                   *signal = nullptr;
+        std::list<std::function<void()>>::iterator slot;
+      };
+
+      /// Subscribes @p f; it is called until the returned Connection is destroyed.
+      Connection
+      connect(std::function<void()> f) const;
+
+      /// Calls every connected function.
+      void
+      operator()() const;
+
+    private:
+      mutable std::list<std::function<void()>> slots;
+    };
+
+
     template <int dim>
     class BackgroundGrid
     {
@@ -43,7 +88,7 @@ namespace frost
       on_mesh_changed(bool distribute_dofs = true);
 
       /// Emitted by on_mesh_changed() once the nodes, index sets and constraints are new.
-      mutable boost::signals2::signal<void()> mesh_changed;
+      MeshChangedSignal mesh_changed;
 
       /// Number of mesh changes so far (on_mesh_changed calls).
       unsigned int n_mesh_changes = 0;

@@ -164,7 +164,7 @@ namespace frost
       impose_fixed_temperatures(NodalVector &T, double time, NodalVector *marker = nullptr) const;
 
       const BackgroundGrid<dim>         &grid;
-      boost::signals2::scoped_connection mesh_connection;
+      MeshChangedSignal::Connection      mesh_connection;
       const physics::MaterialParameters &material;
       const ThermalParameters           &parameters;
       physics::Enthalpy                  enthalpy;

@@ -229,7 +229,7 @@ namespace frost
       impose_impermeability();
 
       const BackgroundGrid<dim>                  &grid;
-      boost::signals2::scoped_connection          mesh_connection;
+      MeshChangedSignal::Connection               mesh_connection;
       const physics::MaterialParameters          &material;
       const MechanicsParameters<dim>             &mechanics;
       const HydraulicParameters<dim>             &hydraulics;

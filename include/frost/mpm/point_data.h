@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace frost
@@ -152,30 +153,110 @@ namespace frost
 
 
     /**
-     * Calls @p f(p, particle) for every local point of @p points in the order of @p numbering.
-     * In Debug builds it checks that the particle handler still holds the numbered points in that
-     * order (each particle's id against id(p)), so a loop after the points were sorted or moved
-     * to other cells without new weights is caught.
+     * The local points of @p points with their index in @p numbering, for a range loop:
+     * `for (const auto &[p, particle] : numbered(points, weights))`. In Debug builds it checks
+     * that the particle handler still holds the numbered points in that order (their count, and
+     * each particle's id against id(p)), so a loop after the points were sorted or moved to
+     * other cells without new weights is caught. In Release it is the handler's own loop with a
+     * counter: the loop body stays in the caller, where the compiler optimises it as before.
      */
+    template <class Points>
+    class NumberedPoints
+    {
+    public:
+      using base_iterator = decltype(std::declval<Points &>().particle_handler.begin());
+      using accessor      = decltype(*std::declval<base_iterator &>());
+
+      /// One point: its index in the numbering and its particle.
+      struct Item
+      {
+        unsigned int index;
+        accessor     particle;
+      };
+
+      class iterator
+      {
+      public:
+        iterator(base_iterator it, const PointNumbering &numbering)
+            : it(it)
+            , numbering(&numbering)
+        {
+        }
+
+        Item
+        operator*()
+        {
+          Assert(it->get_id() == numbering->id(p),
+                 dealii::ExcMessage("The points were reordered since they were numbered "
+                                    "(weights computed): recompute the weights first."));
+          return {p, *it};
+        }
+
+        iterator &
+        operator++()
+        {
+          ++it;
+          ++p;
+          return *this;
+        }
+
+        bool
+        operator!=(const iterator &other) const
+        {
+          return it != other.it;
+        }
+
+      private:
+        base_iterator         it;
+        unsigned int          p = 0;
+        const PointNumbering *numbering;
+      };
+
+      NumberedPoints(Points &points, const PointNumbering &numbering)
+          : points(points)
+          , numbering(numbering)
+      {
+        Assert(points.particle_handler.n_locally_owned_particles() == numbering.n_points(),
+               dealii::ExcMessage(
+                   "The points changed since they were numbered (weights computed): " +
+                   std::to_string(points.particle_handler.n_locally_owned_particles()) +
+                   " local points, " + std::to_string(numbering.n_points()) + " numbered."));
+      }
+
+      iterator
+      begin() const
+      {
+        return iterator(points.particle_handler.begin(), numbering);
+      }
+
+      iterator
+      end() const
+      {
+        return iterator(points.particle_handler.end(), numbering);
+      }
+
+    private:
+      Points               &points;
+      const PointNumbering &numbering;
+    };
+
+
+    /// The points of @p points numbered by @p numbering (NumberedPoints), for a range loop.
+    template <class Points>
+    inline NumberedPoints<Points>
+    numbered(Points &points, const PointNumbering &numbering)
+    {
+      return NumberedPoints<Points>(points, numbering);
+    }
+
+
+    /// Calls @p f(p, particle) for every point of numbered(@p points, @p numbering).
     template <class Points, class Function>
     inline void
     for_each_point(Points &points, const PointNumbering &numbering, Function &&f)
     {
-      Assert(points.particle_handler.n_locally_owned_particles() == numbering.n_points(),
-             dealii::ExcMessage(
-                 "The points changed since they were numbered (weights computed): " +
-                 std::to_string(points.particle_handler.n_locally_owned_particles()) +
-                 " local points, " + std::to_string(numbering.n_points()) + " numbered."));
-      unsigned int p = 0;
-      for (auto &particle : points.particle_handler)
-      {
-        Assert(particle.get_id() == numbering.id(p),
-               dealii::ExcMessage("The points were reordered since they were numbered (weights "
-                                  "computed): recompute the weights first."));
+      for (const auto &[p, particle] : numbered(points, numbering))
         f(p, particle);
-        ++p;
-      }
-      (void)numbering;
     }
   } // namespace mpm
 } // namespace frost

@@ -127,11 +127,11 @@ namespace frost
                   const dealii::Point<dim> &b,
                   bool                      point_only);
 
-      const BackgroundGrid<dim>         &grid;
-      boost::signals2::scoped_connection mesh_connection;
-      std::vector<CellData>              cells;
-      std::vector<dealii::Point<dim>>    node_position; ///< by local index of relevant DoFs
-      dealii::IndexSet                   relevant;
+      const BackgroundGrid<dim>      &grid;
+      MeshChangedSignal::Connection   mesh_connection;
+      std::vector<CellData>           cells;
+      std::vector<dealii::Point<dim>> node_position; ///< by local index of relevant DoFs
+      dealii::IndexSet                relevant;
       // Scratch entries of the current point.
       std::vector<dealii::types::global_dof_index> scratch_node;
       std::vector<double>                          scratch_value;

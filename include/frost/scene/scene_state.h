@@ -96,7 +96,7 @@ namespace frost
 
     /// Re-checks what depends on the cell size after the mesh changed
     /// (BackgroundGrid::mesh_changed).
-    boost::signals2::scoped_connection mesh_connection;
+    mpm::MeshChangedSignal::Connection mesh_connection;
 
     /// Mass of the grains, n_s rho_s V summed over the points: constant by construction (Eq. 1).
     double
