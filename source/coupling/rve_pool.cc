@@ -99,6 +99,41 @@ namespace frost
     }
 
 
+    ElasticTangent
+    RvePool::measure_tangent(const dem::RveState &packing,
+                             const double         strain,
+                             const bool           frozen) const
+    {
+      dem::RveState state = packing;
+      double        S_c   = packing.ice_saturation;
+      if (frozen)
+      {
+        state.parameters.ice_volume_factor = 0;
+        S_c                                = 1;
+      }
+      dem::Rve             idle(state);
+      const dem::RveResult drift = idle.apply(dem::Mat2{}, S_c, control);
+      // Compression along x, along y, and a symmetric shear: the columns of C.
+      const dem::Mat2 increments[3] = {dem::Mat2{-strain, 0, 0, 0},
+                                       dem::Mat2{0, 0, 0, -strain},
+                                       dem::Mat2{0, strain, strain, 0}};
+      const double    sizes[3]      = {-strain, -strain, strain};
+      ElasticTangent  tangent;
+      for (unsigned int c = 0; c < 3; ++c)
+      {
+        dem::Rve             loaded(state);
+        const dem::RveResult r     = loaded.apply(increments[c], S_c, control);
+        const double         ds[3] = {r.stress.xx - drift.stress.xx,
+                                      r.stress.yy - drift.stress.yy,
+                                      0.5 * (r.stress.xy + r.stress.yx) -
+                                          0.5 * (drift.stress.xy + drift.stress.yx)};
+        for (unsigned int k = 0; k < 3; ++k)
+          tangent.C[k][c] = ds[k] / sizes[c];
+      }
+      return tangent;
+    }
+
+
     RvePool::Entry &
     RvePool::entry(const unsigned long long id)
     {

@@ -30,6 +30,32 @@ namespace frost
       dem::Health        health;
     };
 
+    /**
+     * The 2D elastic tangent of an RVE within one increment: C maps the strain increments
+     * (d eps_xx, d eps_yy, d eps_xy) to the stress increments (d sigma_xx, d sigma_yy,
+     * d sigma_xy), tensor components, so that an isotropic RVE has C = [[lambda + 2 G, lambda,
+     * 0], [lambda, lambda + 2 G, 0], [0, 0, 2 G]]. The continuum law of a point that has no RVE
+     * yet starts from it (issue 18).
+     */
+    struct ElasticTangent
+    {
+      double C[3][3] = {};
+
+      /// The isotropic part: lambda from the mean of C_01 and C_10.
+      double
+      lame_lambda() const
+      {
+        return 0.5 * (C[0][1] + C[1][0]);
+      }
+
+      /// The isotropic part: G = C_22 / 2.
+      double
+      shear_modulus() const
+      {
+        return 0.5 * C[2][2];
+      }
+    };
+
     /// Sums over all RVEs of a pool (the same on every rank).
     struct RveStatistics
     {
@@ -97,6 +123,15 @@ namespace frost
       {
         return std::max(given_modulus, increment_modulus);
       }
+
+      /**
+       * The elastic tangent within one increment of @p strain of this control, measured on copies
+       * of @p packing as measured_increment_modulus() is (each column the response to one strain
+       * component minus the drift under a zero increment; @p frozen: at S_c = 1 with the grains
+       * kept at their size). Its C_11 is that measurement for the same strain, exactly.
+       */
+      ElasticTangent
+      measure_tangent(const dem::RveState &packing, double strain, bool frozen) const;
 
       /// Constrained modulus of one increment, measured on a copy of the packing.
       double
