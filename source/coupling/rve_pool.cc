@@ -77,6 +77,20 @@ namespace frost
     }
 
 
+    dem::RveState
+    RvePool::probe_state(const dem::RveState &packing, const bool frozen, double &S_c)
+    {
+      dem::RveState state = packing;
+      S_c                 = packing.ice_saturation;
+      if (frozen)
+      {
+        state.parameters.ice_volume_factor = 0;
+        S_c                                = 1;
+      }
+      return state;
+    }
+
+
     double
     RvePool::measure_increment_modulus(const dem::RveState &packing,
                                        const double         strain,
@@ -85,16 +99,11 @@ namespace frost
       // The stiffness an RVE shows within one increment of this control: the response to a
       // uniaxial compression increment minus its drift under a zero increment (a prepared packing
       // is in equilibrium only to a tolerance, and a frozen one forms its bonds in it).
-      dem::RveState state = packing;
-      double        S_c   = packing.ice_saturation;
-      if (frozen)
-      {
-        state.parameters.ice_volume_factor = 0;
-        S_c                                = 1;
-      }
-      dem::Rve   loaded(state), idle(state);
-      const auto a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, S_c, control);
-      const auto b = idle.apply(dem::Mat2{}, S_c, control);
+      double        S_c   = 0;
+      dem::RveState state = probe_state(packing, frozen, S_c);
+      dem::Rve      loaded(state), idle(state);
+      const auto    a = loaded.apply(dem::Mat2{0, 0, 0, -strain}, S_c, control);
+      const auto    b = idle.apply(dem::Mat2{}, S_c, control);
       return std::abs(a.stress.yy - b.stress.yy) / strain;
     }
 
@@ -104,13 +113,8 @@ namespace frost
                              const double         strain,
                              const bool           frozen) const
     {
-      dem::RveState state = packing;
-      double        S_c   = packing.ice_saturation;
-      if (frozen)
-      {
-        state.parameters.ice_volume_factor = 0;
-        S_c                                = 1;
-      }
+      double               S_c   = 0;
+      const dem::RveState  state = probe_state(packing, frozen, S_c);
       dem::Rve             idle(state);
       const dem::RveResult drift = idle.apply(dem::Mat2{}, S_c, control);
       // Compression along x, along y, and a symmetric shear: the columns of C.

@@ -112,12 +112,15 @@ namespace frost
       ids.reinit(weights);
       increments.reinit(weights);
       stresses.reinit(weights);
-      point_model.reinit(weights);
+      const bool several = models->n_models() > 1;
+      if (several)
+        point_model.reinit(weights);
       for (const auto &[p, particle] : numbered(points, weights))
       {
-        const auto props                          = particle.get_properties();
-        ids[p]                                    = particle.get_id();
-        point_model[p]                            = models->model_index(props[Layout::material_id]);
+        const auto props = particle.get_properties();
+        ids[p]           = particle.get_id();
+        if (several)
+          point_model[p] = models->model_index(props[Layout::material_id]);
         increments[p].velocity_gradient_increment = dt * velocity_gradient[p];
         increments[p].temperature_increment       = thermal ? temperature_increment[p] : 0.0;
         increments[p].temperature                 = props[Layout::temperature];
@@ -125,7 +128,7 @@ namespace frost
         for (unsigned int c = 0; c < Layout::n_sym; ++c)
           stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
       }
-      if (models->n_models() == 1)
+      if (!several)
       {
         (*models)[0].update_stresses(ids.vector(), increments.vector(), stresses.vector());
         return;

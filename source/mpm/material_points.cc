@@ -56,13 +56,6 @@ namespace frost
           const dealii::Point<dim> x = grid.mapping.transform_unit_to_real_cell(cell, unit);
           if (!(region.value(x, 0.0) > 0.0))
             continue;
-          const dealii::types::particle_index id =
-              static_cast<dealii::types::particle_index>(cell->global_active_cell_index()) * n_sub +
-              s;
-          auto it =
-              particle_handler.insert_particle(dealii::Particles::Particle<dim>(x, unit, id), cell);
-          auto props = it->get_properties();
-          std::fill(props.begin(), props.end(), 0.0);
           const double which = material_id.value(x, 0.0);
           if (!(which >= 0 && which < material.stress_models.size() && which == std::floor(which)))
           {
@@ -78,6 +71,13 @@ namespace frost
                       " (one per 'Material/Effective stress model' entry).";
             continue;
           }
+          const dealii::types::particle_index id =
+              static_cast<dealii::types::particle_index>(cell->global_active_cell_index()) * n_sub +
+              s;
+          auto it =
+              particle_handler.insert_particle(dealii::Particles::Particle<dim>(x, unit, id), cell);
+          auto props = it->get_properties();
+          std::fill(props.begin(), props.end(), 0.0);
           props[Layout::material_id]    = which;
           props[Layout::volume]         = sub_volume;
           props[Layout::initial_volume] = sub_volume;

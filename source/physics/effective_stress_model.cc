@@ -5,11 +5,23 @@
 #include <deal.II/base/exceptions.h>
 
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace frost
 {
   namespace physics
   {
+    template <int dim>
+    void
+    EffectiveStressModel<dim>::deserialize(const std::string &bytes)
+    {
+      if (!bytes.empty())
+        throw std::runtime_error("the model '" + name() + "' keeps no state, but the checkpoint " +
+                                 "holds " + std::to_string(bytes.size()) + " bytes of it");
+    }
+
+
     template <int dim>
     LinearThermoElastic<dim>::LinearThermoElastic(const double lambda,
                                                   const double shear_modulus,
@@ -49,6 +61,8 @@ namespace frost
       }
     }
 
+    template class EffectiveStressModel<2>;
+    template class EffectiveStressModel<3>;
     template class LinearThermoElastic<2>;
     template class LinearThermoElastic<3>;
   } // namespace physics

@@ -14,16 +14,6 @@ namespace frost
 {
   namespace physics
   {
-    template <int dim>
-    void
-    EffectiveStressModel<dim>::deserialize(const std::string &bytes)
-    {
-      if (!bytes.empty())
-        throw std::runtime_error("the model '" + name() + "' keeps no state, but the checkpoint " +
-                                 "holds " + std::to_string(bytes.size()) + " bytes of it");
-    }
-
-
     namespace
     {
       struct Entry
@@ -121,16 +111,16 @@ namespace frost
     {
       const auto &names = context.material.stress_models;
       AssertThrow(!names.empty(), dealii::ExcMessage("A scene needs at least one material."));
-      for (const auto &name : names)
+      for (std::size_t k = 0; k < names.size(); ++k)
       {
-        // Materials that name the same model share its instance.
-        const auto known = std::find(names.begin(), names.end(), name);
-        if (known != names.begin() + model_of_material.size())
-          model_of_material.push_back(model_of_material[known - names.begin()]);
+        // Materials that name the same model share its instance: that of the first of them.
+        const std::size_t first = std::find(names.begin(), names.end(), names[k]) - names.begin();
+        if (first < k)
+          model_of_material.push_back(model_of_material[first]);
         else
         {
           model_of_material.push_back(models.size());
-          models.push_back(StressModelRegistry::create<dim>(name, context));
+          models.push_back(StressModelRegistry::create<dim>(names[k], context));
         }
       }
     }
@@ -200,8 +190,6 @@ namespace frost
     }
 
 
-    template class EffectiveStressModel<2>;
-    template class EffectiveStressModel<3>;
     template std::unique_ptr<EffectiveStressModel<2>>
     StressModelRegistry::create<2>(const std::string &, const StressModelContext &);
     template std::unique_ptr<EffectiveStressModel<3>>

@@ -8,18 +8,8 @@
 //   2 G eps with eps their accumulated strain (1D compression: no rotation);
 // - with every point of material 0, two models listed give bitwise the run of one model (the
 //   batched dispatch changes no arithmetic).
-#include <frost/mpm/background_grid.h>
-#include <frost/mpm/grid_parameters.h>
-#include <frost/mpm/heat_transfer.h>
-#include <frost/mpm/hydro_mechanics.h>
-#include <frost/mpm/material_point_parameters.h>
-#include <frost/mpm/material_points.h>
-#include <frost/physics/dem_rve_parameters.h>
-#include <frost/physics/material_parameters.h>
-#include <frost/physics/stress_model_registry.h>
+#include <frost/mpm/point_data.h>
 
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
 #include <cmath>
@@ -29,6 +19,8 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+
+#include "scene_parts.h"
 
 using namespace frost;
 
@@ -74,49 +66,12 @@ namespace
   Result
   run(const std::string &models, const std::string &material_id, const unsigned int n_steps)
   {
-    dealii::ParameterHandler prm;
-    mpm::GridParameters<dim>::declare_parameters(prm);
-    mpm::MaterialPointParameters::declare_parameters(prm);
-    physics::MaterialParameters::declare_parameters(prm);
-    mpm::MechanicsParameters<dim>::declare_parameters(prm);
-    mpm::HydraulicParameters<dim>::declare_parameters(prm);
-    physics::DemRveParameters::declare_parameters(prm);
-    prm.parse_input_from_string(scene(models, material_id));
-    mpm::GridParameters<dim>      grid_parameters;
-    mpm::MaterialPointParameters  point_parameters;
-    physics::MaterialParameters   material;
-    mpm::MechanicsParameters<dim> mechanics;
-    mpm::HydraulicParameters<dim> hydraulics;
-    physics::DemRveParameters     rve;
-    grid_parameters.parse_parameters(prm);
-    point_parameters.parse_parameters(prm);
-    material.parse_parameters(prm);
-    mechanics.parse_parameters(prm);
-    hydraulics.parse_parameters(prm);
-    rve.parse_parameters(prm);
-
-    mpm::BackgroundGrid<dim> grid(MPI_COMM_WORLD);
-    grid.create(grid_parameters);
-    mpm::MaterialPoints<dim> points(grid);
-    points.generate(point_parameters, material);
-    std::ostringstream                log;
-    const physics::StressModelContext context{material, rve, MPI_COMM_WORLD, log};
-    mpm::HydroMechanics<dim>          hydro(grid,
-                                   material,
-                                   mechanics,
-                                   hydraulics,
-                                   std::make_unique<physics::StressModels<dim>>(context));
-    hydro.initialize_stresses(points);
-    const auto state = [&]()
-    {
-      std::map<unsigned long long, std::vector<double>> s;
-      for (const auto &particle : points.particle_handler)
-        for (const double v : particle.get_properties())
-          s[particle.get_id()].push_back(v);
-      return s;
-    };
-    Result result;
-    result.initial = state();
+    scene_parts::Scene<dim> parts(scene(models, material_id));
+    auto                   &grid   = parts.grid;
+    auto                   &points = parts.points;
+    auto                   &hydro  = *parts.hydro;
+    Result                  result;
+    result.initial = scene_parts::point_state(points);
     mpm::ParticleGridWeights<dim> weights(grid);
     dealii::TimerOutput           timer(MPI_COMM_WORLD,
                               std::cout,
@@ -130,7 +85,7 @@ namespace
       hydro.step(points, weights, step * dt, dt, no_temperature, timer);
       points.particle_handler.sort_particles_into_subdomains_and_cells();
     }
-    result.final = state();
+    result.final = scene_parts::point_state(points);
     auto &all    = hydro.stress_models();
     for (unsigned int m = 0; m < all.n_models(); ++m)
       result.record += all[m].record_row();

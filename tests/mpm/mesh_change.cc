@@ -9,18 +9,8 @@
 // pore-pressure transfer so that the drained-node memory matters) heated from its top. The
 // reference run drops the AMG hierarchy at the same step, since the rebuilt pressure equation
 // builds a new one.
-#include <frost/mpm/background_grid.h>
-#include <frost/mpm/grid_parameters.h>
-#include <frost/mpm/heat_transfer.h>
-#include <frost/mpm/hydro_mechanics.h>
-#include <frost/mpm/material_point_parameters.h>
-#include <frost/mpm/material_points.h>
-#include <frost/physics/dem_rve_parameters.h>
-#include <frost/physics/material_parameters.h>
-#include <frost/physics/stress_model_registry.h>
+#include <frost/mpm/point_data.h>
 
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_renumbering.h>
 
@@ -30,13 +20,15 @@
 #include <map>
 #include <sstream>
 
+#include "scene_parts.h"
+
 using namespace frost;
 
 namespace
 {
   constexpr int dim = 2;
 
-  const char *scene = R"(
+  const char *scene_text = R"(
 subsection Grid
   set Lower corner = 0, 0
   set Upper corner = 0.04, 1
@@ -83,43 +75,11 @@ end
   std::map<unsigned long long, std::vector<double>>
   run(const Change change, const unsigned int n_steps, const unsigned int change_step)
   {
-    dealii::ParameterHandler prm;
-    mpm::GridParameters<dim>::declare_parameters(prm);
-    mpm::MaterialPointParameters::declare_parameters(prm);
-    physics::MaterialParameters::declare_parameters(prm);
-    mpm::ThermalParameters::declare_parameters(prm);
-    mpm::MechanicsParameters<dim>::declare_parameters(prm);
-    mpm::HydraulicParameters<dim>::declare_parameters(prm);
-    physics::DemRveParameters::declare_parameters(prm);
-    prm.parse_input_from_string(scene);
-    mpm::GridParameters<dim>      grid_parameters;
-    mpm::MaterialPointParameters  point_parameters;
-    physics::MaterialParameters   material;
-    mpm::ThermalParameters        thermal;
-    mpm::MechanicsParameters<dim> mechanics;
-    mpm::HydraulicParameters<dim> hydraulics;
-    physics::DemRveParameters     rve;
-    grid_parameters.parse_parameters(prm);
-    point_parameters.parse_parameters(prm);
-    material.parse_parameters(prm);
-    thermal.parse_parameters(prm, dim);
-    mechanics.parse_parameters(prm);
-    hydraulics.parse_parameters(prm);
-    rve.parse_parameters(prm);
-
-    mpm::BackgroundGrid<dim> grid(MPI_COMM_WORLD);
-    grid.create(grid_parameters);
-    mpm::MaterialPoints<dim> points(grid);
-    points.generate(point_parameters, material);
-    std::ostringstream                log;
-    const physics::StressModelContext context{material, rve, MPI_COMM_WORLD, log};
-    mpm::HeatTransfer<dim>            heat(grid, material, thermal);
-    mpm::HydroMechanics<dim>          hydro(grid,
-                                   material,
-                                   mechanics,
-                                   hydraulics,
-                                   std::make_unique<physics::StressModels<dim>>(context));
-    hydro.initialize_stresses(points);
+    scene_parts::Scene<dim>       scene(scene_text);
+    auto                         &grid   = scene.grid;
+    auto                         &points = scene.points;
+    auto                         &heat   = *scene.heat;
+    auto                         &hydro  = *scene.hydro;
     mpm::ParticleGridWeights<dim> weights(grid);
     dealii::TimerOutput           timer(MPI_COMM_WORLD,
                               std::cout,
@@ -155,16 +115,7 @@ end
       hydro.step(points, weights, step * dt, dt, dT, timer);
       points.particle_handler.sort_particles_into_subdomains_and_cells();
     }
-    std::map<unsigned long long, std::vector<double>> state;
-    for (const auto &particle : points.particle_handler)
-    {
-      auto &s = state[particle.get_id()];
-      for (const double v : particle.get_properties())
-        s.push_back(v);
-      for (unsigned int d = 0; d < dim; ++d)
-        s.push_back(particle.get_location()[d]);
-    }
-    return state;
+    return scene_parts::point_state(points);
   }
 
   /// The number of values that differ in their bits, and the largest difference.

@@ -292,6 +292,11 @@ namespace frost
       /// the grains kept at their size (the stiffness, not the heave of Eq. 45).
       double
       measure_increment_modulus(const dem::RveState &packing, double strain, bool frozen) const;
+
+      /// The copy of @p packing the stiffness measurements start from, and its ice saturation
+      /// @p S_c: as it is, or if @p frozen at S_c = 1 with the grains kept at their size.
+      static dem::RveState
+      probe_state(const dem::RveState &packing, bool frozen, double &S_c);
       /// The packing the RVE of @p id starts from.
       const dem::RveState &
       packing_of(unsigned long long id) const

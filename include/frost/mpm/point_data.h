@@ -2,6 +2,7 @@
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/types.h>
+#include <deal.II/particles/property_pool.h> // types::particle_index
 
 #include <cstdint>
 #include <string>
