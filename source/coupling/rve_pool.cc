@@ -109,14 +109,15 @@ namespace frost
 
 
     ElasticTangent
-    RvePool::measure_tangent(const dem::RveState &packing,
-                             const double         strain,
-                             const bool           frozen) const
+    RvePool::measure_tangent(const dem::RveState         &packing,
+                             const double                 strain,
+                             const bool                   frozen,
+                             const dem::IncrementControl &increment) const
     {
       double               S_c   = 0;
       const dem::RveState  state = probe_state(packing, frozen, S_c);
       dem::Rve             idle(state);
-      const dem::RveResult drift = idle.apply(dem::Mat2{}, S_c, control);
+      const dem::RveResult drift = idle.apply(dem::Mat2{}, S_c, increment);
       // Compression along x, along y, and a symmetric shear: the columns of C.
       const dem::Mat2 increments[3] = {dem::Mat2{-strain, 0, 0, 0},
                                        dem::Mat2{0, 0, 0, -strain},
@@ -126,7 +127,7 @@ namespace frost
       for (unsigned int c = 0; c < 3; ++c)
       {
         dem::Rve             loaded(state);
-        const dem::RveResult r     = loaded.apply(increments[c], S_c, control);
+        const dem::RveResult r     = loaded.apply(increments[c], S_c, increment);
         const double         ds[3] = {r.stress.xx - drift.stress.xx,
                                       r.stress.yy - drift.stress.yy,
                                       0.5 * (r.stress.xy + r.stress.yx) -
@@ -245,6 +246,19 @@ namespace frost
 
 
     void
+    RvePool::initial_stresses(const std::vector<unsigned long long>          &ids,
+                              const std::vector<physics::StressIncrement<2>> &points,
+                              std::vector<dealii::SymmetricTensor<2, 2>>     &stresses,
+                              std::vector<physics::PointHistory<2>>          &histories)
+    {
+      (void)points;
+      initial_stresses(ids, stresses);
+      for (auto &h : histories)
+        h.rve = 1;
+    }
+
+
+    void
     RvePool::initial_stresses(const std::vector<unsigned long long>      &ids,
                               std::vector<dealii::SymmetricTensor<2, 2>> &stresses)
     {
@@ -289,6 +303,18 @@ namespace frost
         stresses[k][1][1]    = get<double>(answers[o], pos[o]);
         stresses[k][0][1]    = get<double>(answers[o], pos[o]);
       }
+    }
+
+
+    void
+    RvePool::update_stresses(const std::vector<unsigned long long>          &ids,
+                             const std::vector<physics::StressIncrement<2>> &increments,
+                             std::vector<dealii::SymmetricTensor<2, 2>>     &stresses,
+                             std::vector<physics::PointHistory<2>>          &histories)
+    {
+      update_stresses(ids, increments, stresses);
+      for (auto &h : histories)
+        h.rve = 1;
     }
 
 
@@ -435,6 +461,143 @@ namespace frost
     }
 
 
+    void
+    RvePool::promote(const std::vector<unsigned long long>      &ids,
+                     const std::vector<dealii::Tensor<2, 2>>    &histories,
+                     const std::vector<unsigned int>            &n_increments,
+                     const std::vector<double>                  &ice_saturations,
+                     const unsigned int                          relaxation_steps,
+                     std::vector<dealii::SymmetricTensor<2, 2>> &stresses)
+    {
+      AssertDimension(ids.size(), histories.size());
+      AssertDimension(ids.size(), n_increments.size());
+      AssertDimension(ids.size(), ice_saturations.size());
+      AssertDimension(ids.size(), stresses.size());
+      const unsigned int n = dealii::Utilities::MPI::n_mpi_processes(comm);
+      if (bounds.empty())
+      {
+        std::vector<IdCost> local;
+        for (const auto id : ids)
+          local.push_back({id, 1.0});
+        assign_owners(local);
+      }
+      std::optional<dealii::TimerOutput::Scope> section;
+      if (timer)
+        section.emplace(*timer, "RVE exchange");
+      auto start = Clock::now();
+      // A promotion travels as an update's request: the history in place of grad u, the number
+      // of increments in place of Delta T.
+      std::vector<std::string> send(n);
+      for (std::size_t k = 0; k < ids.size(); ++k)
+      {
+        const auto &H = histories[k];
+        Request     q{ids[k],
+                  {H[0][0], H[0][1], H[1][0], H[1][1]},
+                  static_cast<double>(n_increments[k]),
+                  ice_saturations[k],
+                  {stresses[k][0][0], stresses[k][1][1], stresses[k][0][1]}};
+        put(send[owner(ids[k])], q);
+      }
+      const auto requests = exchange_bytes(comm, std::move(send));
+      struct Job
+      {
+        Entry       *e;
+        Request      q;
+        unsigned int src;
+        Reply        reply;
+      };
+      std::vector<Job> jobs;
+      for (unsigned int src = 0; src < n; ++src)
+      {
+        std::size_t pos = 0;
+        while (pos < requests[src].size())
+        {
+          const auto q = get<Request>(requests[src], pos);
+          AssertThrow(rves.find(q.id) == rves.end(),
+                      dealii::ExcMessage("Point " + std::to_string(q.id) +
+                                         " is promoted to an RVE it has already."));
+          jobs.push_back({&entry(q.id), q, src, Reply{}});
+        }
+      }
+      exchange_seconds += seconds_since(start);
+
+      section.reset();
+      if (timer)
+        section.emplace(*timer, "DEM (RVE steps)");
+      start = Clock::now();
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, jobs.size()),
+          [&](const tbb::blocked_range<std::size_t> &range)
+          {
+            for (std::size_t k = range.begin(); k < range.end(); ++k)
+            {
+              Job                &job   = jobs[k];
+              Entry              &e     = *job.e;
+              const double       *H     = job.q.grad_v;
+              const unsigned int  m     = static_cast<unsigned int>(job.q.dT);
+              const double        w     = m > 0 ? 1.0 / m : 0.0;
+              const dem::Mat2     grad_u{H[0] * w, H[1] * w, H[2] * w, H[3] * w};
+              const double        S_0   = e.rve->state().ice_saturation;
+              dem::Health         health = dem::Health::ok;
+              try
+              {
+                // The history in m equal increments (S_c along), each checked as a step's.
+                for (unsigned int i = 1; i <= m && health == dem::Health::ok; ++i)
+                {
+                  e.last = e.rve->apply(grad_u, S_0 + (job.q.S_c - S_0) * i / m, control);
+                  health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
+                }
+                if (health == dem::Health::ok && relaxation_steps > 0)
+                {
+                  e.last = e.rve->apply(dem::Mat2{}, job.q.S_c, {relaxation_steps, 0});
+                  health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
+                }
+              }
+              catch (const std::exception &)
+              {
+                health = dem::Health::cell_collapses;
+              }
+              if (health != dem::Health::ok)
+              {
+                e.failed = 1;
+                std::copy(job.q.stress, job.q.stress + 3, job.reply.stress);
+              }
+              else
+              {
+                job.reply.stress[0] = e.last.stress.xx;
+                job.reply.stress[1] = e.last.stress.yy;
+                job.reply.stress[2] = e.last.stress.xy;
+              }
+              job.reply.health = static_cast<std::uint32_t>(health);
+            }
+          });
+      dem_seconds += seconds_since(start);
+      section.reset();
+      if (timer)
+        section.emplace(*timer, "RVE exchange");
+      start = Clock::now();
+      std::vector<RveFailureReport> local_failures;
+      for (const Job &job : jobs)
+        if (job.reply.health != 0)
+          local_failures.push_back({job.q.id, static_cast<dem::Health>(job.reply.health)});
+      set_failures(all_gather_concatenated(comm, local_failures), true);
+      std::vector<std::string> reply(n);
+      for (const Job &job : jobs)
+        put(reply[job.src], job.reply);
+      const auto               replies = exchange_bytes(comm, std::move(reply));
+      std::vector<std::size_t> pos(n, 0);
+      for (std::size_t k = 0; k < ids.size(); ++k)
+      {
+        const unsigned int o = owner(ids[k]);
+        const auto         r = get<Reply>(replies[o], pos[o]);
+        stresses[k][0][0]    = r.stress[0];
+        stresses[k][1][1]    = r.stress[1];
+        stresses[k][0][1]    = r.stress[2];
+      }
+      exchange_seconds += seconds_since(start);
+    }
+
+
     bool
     RvePool::write_snapshot(const unsigned long long id, const std::string &prefix) const
     {
@@ -447,16 +610,19 @@ namespace frost
 
 
     void
-    RvePool::set_failures(std::vector<RveFailureReport> &&all)
+    RvePool::set_failures(std::vector<RveFailureReport> &&all, const bool append)
     {
-      last_failures = std::move(all);
+      run_failures += all.size();
+      if (append)
+        last_failures.insert(last_failures.end(), all.begin(), all.end());
+      else
+        last_failures = std::move(all);
       std::sort(last_failures.begin(),
                 last_failures.end(),
                 [](const auto &a, const auto &b) { return a.id < b.id; });
       failures.clear();
       for (const auto &f : last_failures)
         failures.push_back({f.id, "RVE", dem::describe(f.health, limits)});
-      run_failures += last_failures.size();
     }
 
 

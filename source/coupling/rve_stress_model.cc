@@ -3,6 +3,7 @@
 #include <frost/base/input_error.h>
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_pool.h>
+#include <frost/coupling/rve_where_needed.h>
 #include <frost/dem/packing.h>
 #include <frost/dem/state_file.h>
 #include <frost/physics/dem_rve_parameters.h>
@@ -102,8 +103,8 @@ namespace frost
       }
 
 
-      std::unique_ptr<physics::EffectiveStressModel<2>>
-      make_rve_pool(const physics::StressModelContext &context)
+      std::unique_ptr<RvePool>
+      make_pool(const physics::StressModelContext &context)
       {
         const auto &material = context.material;
         const auto &rve      = context.rve;
@@ -144,6 +145,41 @@ namespace frost
         context.log << line;
         return pool;
       }
+
+
+      std::unique_ptr<physics::EffectiveStressModel<2>>
+      make_rve_pool(const physics::StressModelContext &context)
+      {
+        return make_pool(context);
+      }
+
+
+      std::unique_ptr<physics::EffectiveStressModel<2>>
+      make_rve_where_needed(const physics::StressModelContext &context)
+      {
+        using Criterion   = physics::PromotionParameters::Criterion;
+        const auto &where = context.rve.where_needed;
+        // The continuum law holds no ice: freezing soil must have its RVE before it freezes.
+        if (context.material.phase_change && !where.has(Criterion::temperature) &&
+            !where.has(Criterion::ice_saturation))
+          throw InputError("Entry 'DEM RVE/Where needed/Criteria' must include temperature or ice "
+                           "saturation with 'Material/Phase change = true': the continuum law of "
+                           "a point without its RVE knows no ice (no heave, no bonds).");
+        auto model = std::make_unique<RveWhereNeeded>(make_pool(context), where);
+        const auto &C = model->tangent(0).C;
+        char        line[300];
+        std::snprintf(line,
+                      sizeof(line),
+                      "Continuum law until promotion: the packing's tangent under slow loading "
+                      "(%u DEM steps), C_11 %.4e, C_22 %.4e, C_12 %.4e, C_33 %.4e Pa\n",
+                      where.tangent_steps,
+                      C[0][0],
+                      C[1][1],
+                      0.5 * (C[0][1] + C[1][0]),
+                      C[2][2]);
+        context.log << line;
+        return model;
+      }
     } // namespace
   }   // namespace coupling
 } // namespace frost
@@ -154,4 +190,12 @@ FROST_REGISTER_STRESS_MODEL(
     "a DEM RVE at every point (subsection 'DEM RVE'; the points start from the RVE's stress; "
     "2D only).",
     frost::coupling::make_rve_pool,
+    nullptr)
+
+
+FROST_REGISTER_STRESS_MODEL(
+    "DEM RVE where needed",
+    "a continuum law with its packing's tangent until a criterion of 'DEM RVE/Where needed' "
+    "fires at the point, then a DEM RVE of its own, started from the point's history (2D only).",
+    frost::coupling::make_rve_where_needed,
     nullptr)

@@ -19,7 +19,7 @@ namespace frost
                           const MPI_Comm                  comm)
   {
     using Layout                   = mpm::PropertyLayout<dim>;
-    constexpr unsigned int columns = 2 * dim + 5 + Layout::n_sym;
+    constexpr unsigned int columns = 2 * dim + 6 + Layout::n_sym;
     std::vector<double>    local;
     for (const auto &p : points.particle_handler)
     {
@@ -36,6 +36,7 @@ namespace frost
         local.push_back(props[Layout::effective_stress + c]);
       local.push_back(props[Layout::porosity]);
       local.push_back(props[Layout::volume]);
+      local.push_back(props[Layout::rve]);
     }
     char name[64];
     std::snprintf(name, sizeof(name), "particles_t=%g.csv", time);
@@ -53,8 +54,8 @@ namespace frost
     const std::string temporary = file + ".part";
     {
       std::ofstream out(temporary);
-      out << (dim == 2 ? "x,y,ux,uy,T,p,Sl,sxx,syy,sxy,phi,V\n"
-                       : "x,y,z,ux,uy,uz,T,p,Sl,sxx,syy,szz,sxy,sxz,syz,phi,V\n");
+      out << (dim == 2 ? "x,y,ux,uy,T,p,Sl,sxx,syy,sxy,phi,V,rve\n"
+                       : "x,y,z,ux,uy,uz,T,p,Sl,sxx,syy,szz,sxy,sxz,syz,phi,V,rve\n");
       char buffer[32];
       for (const double *row : rows)
       {

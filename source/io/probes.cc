@@ -61,9 +61,7 @@ namespace frost
 
   template <int dim>
   void
-  Probes<dim>::attach(const mpm::MaterialPoints<dim> &points,
-                      const std::string              &file,
-                      const MPI_Comm                  comm)
+  Probes<dim>::select(const mpm::MaterialPoints<dim> &points, const MPI_Comm comm)
   {
     ids.assign(names.size(), 0);
     for (unsigned int k = 0; k < names.size(); ++k)
@@ -88,6 +86,17 @@ namespace frost
         throw InputError("Output/Probes: there are no material points for probe '" + names[k] +
                          "'.");
     }
+  }
+
+
+  template <int dim>
+  void
+  Probes<dim>::attach(const mpm::MaterialPoints<dim> &points,
+                      const std::string              &file,
+                      const MPI_Comm                  comm)
+  {
+    if (ids.size() != names.size())
+      select(points, comm);
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
       out.open(file);

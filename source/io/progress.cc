@@ -32,21 +32,24 @@ namespace frost
   ProgressReporter::update(const unsigned int step,
                            const double       time,
                            const double       dt,
-                           const bool         force)
+                           const bool         force,
+                           const std::string &note)
   {
     const double elapsed = wall.wall_time();
     if (!force && elapsed - last_print < min_seconds)
       return;
     last_print = elapsed;
-    char line[160];
+    char line[256];
     std::snprintf(line,
                   sizeof(line),
-                  "step %8u  t = %.6e s  dt = %.3e s  wall %9.1f s  ETA %9.1f s\n",
+                  "step %8u  t = %.6e s  dt = %.3e s  wall %9.1f s  ETA %9.1f s%s%s\n",
                   step,
                   time,
                   dt,
                   elapsed,
-                  eta(time, elapsed));
+                  eta(time, elapsed),
+                  note.empty() ? "" : "  ",
+                  note.c_str());
     out << line << std::flush;
   }
 } // namespace frost

@@ -103,6 +103,8 @@ namespace frost
       const char *strain3[] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
       for (unsigned int i = 0; i < Layout::n_sym; ++i)
         set_scalar(Layout::strain + i, dim == 2 ? strain2[i] : strain3[i]);
+      // The stress model of the point: 1 where a DEM RVE gives its stress.
+      set_scalar(Layout::rve, "rve");
 
       dealii::Particles::DataOut<dim> data_out;
       data_out.build_patches(points.particle_handler, names, kinds);

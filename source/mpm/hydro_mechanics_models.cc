@@ -56,6 +56,36 @@ namespace frost
     }
 
 
+    namespace
+    {
+      /// The history a point carries for its model (physics::PointHistory).
+      template <int dim, typename Properties>
+      physics::PointHistory<dim>
+      history_of(const Properties &props)
+      {
+        using Layout = PropertyLayout<dim>;
+        physics::PointHistory<dim> h;
+        h.rve = props[Layout::rve];
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            h.deformation[i][j] = props[Layout::deformation_history + dim * i + j];
+        return h;
+      }
+
+
+      template <int dim, typename Properties>
+      void
+      store_history(const physics::PointHistory<dim> &h, Properties &props)
+      {
+        using Layout      = PropertyLayout<dim>;
+        props[Layout::rve] = h.rve;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            props[Layout::deformation_history + dim * i + j] = h.deformation[i][j];
+      }
+    } // namespace
+
+
     template <int dim>
     void
     HydroMechanics<dim>::initialize_stresses(MaterialPoints<dim> &points)
@@ -67,7 +97,9 @@ namespace frost
       {
         b.points.clear();
         b.ids.clear();
+        b.increments.clear();
         b.stresses.clear();
+        b.histories.clear();
       }
       unsigned int p = 0;
       for (const auto &particle : points.particle_handler)
@@ -76,24 +108,36 @@ namespace frost
         auto      &b     = batches[models->model_index(props[Layout::material_id])];
         b.points.push_back(p++);
         b.ids.push_back(particle.get_id());
+        physics::StressIncrement<dim> at;
+        at.temperature    = props[Layout::temperature];
+        at.ice_saturation = 1 - props[Layout::liquid_saturation];
+        at.position       = particle.get_location();
+        b.increments.push_back(at);
         dealii::SymmetricTensor<2, dim> s;
         for (unsigned int c = 0; c < Layout::n_sym; ++c)
           s.access_raw_entry(c) = props[Layout::effective_stress + c];
         b.stresses.push_back(s);
+        b.histories.push_back(history_of<dim>(props));
       }
       std::vector<dealii::SymmetricTensor<2, dim>> initial(p);
+      std::vector<physics::PointHistory<dim>>      history(p);
       for (unsigned int m = 0; m < models->n_models(); ++m)
       {
         auto &b = batches[m];
-        (*models)[m].initial_stresses(b.ids, b.stresses);
+        (*models)[m].initial_stresses(b.ids, b.increments, b.stresses, b.histories);
         for (std::size_t k = 0; k < b.points.size(); ++k)
+        {
           initial[b.points[k]] = b.stresses[k];
+          history[b.points[k]] = b.histories[k];
+        }
       }
       p = 0;
       for (auto &particle : points.particle_handler)
       {
+        auto props = particle.get_properties();
         for (unsigned int c = 0; c < Layout::n_sym; ++c)
-          particle.get_properties()[Layout::effective_stress + c] = initial[p].access_raw_entry(c);
+          props[Layout::effective_stress + c] = initial[p].access_raw_entry(c);
+        store_history(history[p], props);
         ++p;
       }
     }
@@ -101,7 +145,7 @@ namespace frost
 
     template <int dim>
     void
-    HydroMechanics<dim>::update_stresses(const MaterialPoints<dim>      &points,
+    HydroMechanics<dim>::update_stresses(MaterialPoints<dim>            &points,
                                          const ParticleGridWeights<dim> &weights,
                                          const double                    dt,
                                          const PointData<double>        &temperature_increment)
@@ -112,6 +156,7 @@ namespace frost
       ids.reinit(weights);
       increments.reinit(weights);
       stresses.reinit(weights);
+      histories.reinit(weights);
       const bool several = models->n_models() > 1;
       if (several)
         point_model.reinit(weights);
@@ -125,36 +170,53 @@ namespace frost
         increments[p].temperature_increment       = thermal ? temperature_increment[p] : 0.0;
         increments[p].temperature                 = props[Layout::temperature];
         increments[p].ice_saturation              = 1 - props[Layout::liquid_saturation];
+        increments[p].position                    = particle.get_location();
         for (unsigned int c = 0; c < Layout::n_sym; ++c)
           stresses[p].access_raw_entry(c) = props[Layout::effective_stress + c];
+        histories[p] = history_of<dim>(props);
       }
       if (!several)
+        (*models)[0].update_stresses(ids.vector(),
+                                     increments.vector(),
+                                     stresses.vector(),
+                                     histories.vector());
+      else
       {
-        (*models)[0].update_stresses(ids.vector(), increments.vector(), stresses.vector());
-        return;
+        // Several models: each gets its points (every model is called: the calls are
+        // collective).
+        for (auto &b : batches)
+        {
+          b.points.clear();
+          b.ids.clear();
+          b.increments.clear();
+          b.stresses.clear();
+          b.histories.clear();
+        }
+        for (unsigned int p = 0; p < weights.n_points(); ++p)
+        {
+          auto &b = batches[point_model[p]];
+          b.points.push_back(p);
+          b.ids.push_back(ids[p]);
+          b.increments.push_back(increments[p]);
+          b.stresses.push_back(stresses[p]);
+          b.histories.push_back(histories[p]);
+        }
+        for (unsigned int m = 0; m < models->n_models(); ++m)
+        {
+          auto &b = batches[m];
+          (*models)[m].update_stresses(b.ids, b.increments, b.stresses, b.histories);
+          for (std::size_t k = 0; k < b.points.size(); ++k)
+          {
+            stresses[b.points[k]]  = b.stresses[k];
+            histories[b.points[k]] = b.histories[k];
+          }
+        }
       }
-      // Several models: each gets its points (every model is called: the calls are collective).
-      for (auto &b : batches)
+      // The histories go back to the points now; the stresses with the kinematics.
+      for (const auto &[p, particle] : numbered(points, weights))
       {
-        b.points.clear();
-        b.ids.clear();
-        b.increments.clear();
-        b.stresses.clear();
-      }
-      for (unsigned int p = 0; p < weights.n_points(); ++p)
-      {
-        auto &b = batches[point_model[p]];
-        b.points.push_back(p);
-        b.ids.push_back(ids[p]);
-        b.increments.push_back(increments[p]);
-        b.stresses.push_back(stresses[p]);
-      }
-      for (unsigned int m = 0; m < models->n_models(); ++m)
-      {
-        auto &b = batches[m];
-        (*models)[m].update_stresses(b.ids, b.increments, b.stresses);
-        for (std::size_t k = 0; k < b.points.size(); ++k)
-          stresses[b.points[k]] = b.stresses[k];
+        auto props = particle.get_properties();
+        store_history(histories[p], props);
       }
     }
 
@@ -205,7 +267,7 @@ namespace frost
     template void
     HydroMechanics<2>::initialize_stresses(MaterialPoints<2> &);
     template void
-    HydroMechanics<2>::update_stresses(const MaterialPoints<2> &,
+    HydroMechanics<2>::update_stresses(MaterialPoints<2> &,
                                        const ParticleGridWeights<2> &,
                                        double,
                                        const PointData<double> &);

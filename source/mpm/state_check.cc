@@ -36,6 +36,8 @@ namespace frost
           {L::strain, "strain"},
           {L::pressure_gradient, "pressure gradient"},
           {L::boundary_faces, "boundary faces"},
+          {L::rve, "rve"},
+          {L::deformation_history, "deformation history"},
           {L::n_properties, ""}};
       static const char *vector[]    = {"x", "y", "z"};
       static const char *symmetric[] = {"xx", "yy", "xy", "xx", "yy", "zz", "xy", "xz", "yz"};
@@ -46,6 +48,10 @@ namespace frost
                              k    = index - fields[f].first;
           if (size == 1)
             return fields[f].second;
+          static const char *full[] = {
+              "xx", "xy", "yx", "yy", "xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"};
+          if (size == dim * dim)
+            return std::string(fields[f].second) + " " + full[(dim == 2 ? 0 : 4) + k];
           return std::string(fields[f].second) + " " +
                  (size == L::n_sym ? symmetric[(dim == 2 ? 0 : 3) + k] : vector[k]);
         }

@@ -15,10 +15,113 @@ namespace frost
     using dealii::Patterns::Integer;
     using dealii::Patterns::Selection;
 
+    namespace
+    {
+      const char *const criterion_names = "temperature|ice saturation|strain|stress ratio|region";
+    }
+
+
+    void
+    PromotionParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Where needed");
+      prm.declare_entry(
+          "Criteria",
+          "temperature",
+          dealii::Patterns::MultipleSelection(criterion_names),
+          "For 'Material/Effective stress model = DEM RVE where needed': what gives a point its "
+          "own DEM RVE (any of them; the point keeps it from then on). temperature: T below 0 C "
+          "plus 'Temperature band'; ice saturation: S_c above 'Ice saturation'; strain: the norm "
+          "sqrt(e:e) of the strain accumulated since the start (thermal strain out) above "
+          "'Accumulated strain'; stress ratio: q / p of the effective stress above 'Stress "
+          "ratio' (2D: p = -(s_xx + s_yy) / 2, q = sqrt(((s_xx - s_yy) / 2)^2 + s_xy^2)), or "
+          "p <= 0; region: 'Region' nonzero at the point. Empty: no point is promoted.");
+      prm.declare_entry("Temperature band",
+                        "0.5",
+                        Double(0),
+                        "Degrees C above the freezing point (0 C) below which a point is promoted "
+                        "(criterion temperature), so that its RVE exists before its pores freeze.");
+      prm.declare_entry("Ice saturation",
+                        "0",
+                        Double(0, 1),
+                        "S_c above which a point is promoted (criterion ice saturation).");
+      prm.declare_entry("Accumulated strain",
+                        "1e-3",
+                        Double(0),
+                        "Norm of the accumulated strain above which a point is promoted "
+                        "(criterion strain).");
+      prm.declare_entry("Stress ratio",
+                        "0.5",
+                        Double(0),
+                        "q / p above which a point is promoted (criterion stress ratio).");
+      prm.declare_entry("Region",
+                        "0",
+                        dealii::Patterns::Anything(),
+                        "Expression of x, y: a point where it is nonzero is promoted (criterion "
+                        "region), e.g. 'x < 2 && y > 6'.");
+      prm.declare_entry("Neighbourhood distance",
+                        "0",
+                        Double(0),
+                        "A point is also promoted when a criterion fires at a point within this "
+                        "distance (m), so that the RVE zone leads a moving front; 0: only where "
+                        "a criterion fires.");
+      prm.declare_entry("Drive strain per increment",
+                        "1e-5",
+                        Double(0),
+                        "A promoted RVE is driven through its point's accumulated deformation in "
+                        "equal increments of 'DEM RVE/Increment' whose largest component is at "
+                        "most this (the DEM follows it as it follows an MPM step), then relaxed.");
+      prm.declare_entry("Relaxation steps",
+                        "100",
+                        Integer(0),
+                        "DEM steps at a fixed cell after the drive of a promoted RVE.");
+      prm.declare_entry("Tangent DEM steps",
+                        "100",
+                        Integer(1),
+                        "The continuum law of a point without its RVE is the elastic tangent of "
+                        "its packing, measured with a strain of 1e-6 spread over this many DEM "
+                        "steps and then relaxed as many (slow loading).");
+      prm.leave_subsection();
+    }
+
+
+    void
+    PromotionParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Where needed");
+      criteria.clear();
+      for (const auto &name : dealii::Utilities::split_string_list(prm.get("Criteria")))
+        criteria.push_back(name == "temperature"    ? Criterion::temperature :
+                           name == "ice saturation" ? Criterion::ice_saturation :
+                           name == "strain"         ? Criterion::strain :
+                           name == "stress ratio"   ? Criterion::stress_ratio :
+                                                      Criterion::region);
+      temperature_band = prm.get_double("Temperature band");
+      ice_saturation   = prm.get_double("Ice saturation");
+      strain           = prm.get_double("Accumulated strain");
+      stress_ratio     = prm.get_double("Stress ratio");
+      region           = prm.get("Region");
+      neighbourhood    = prm.get_double("Neighbourhood distance");
+      drive_strain     = prm.get_double("Drive strain per increment");
+      relaxation_steps = prm.get_integer("Relaxation steps");
+      tangent_steps    = prm.get_integer("Tangent DEM steps");
+      prm.leave_subsection();
+      if (!(drive_strain > 0))
+        throw InputError("Entry 'DEM RVE/Where needed/Drive strain per increment' must be "
+                         "positive (have " +
+                         std::to_string(drive_strain) + ").");
+      if (!(ice_saturation < 1))
+        throw InputError("Entry 'DEM RVE/Where needed/Ice saturation' must be below 1 (S_c "
+                         "never exceeds 1; have " +
+                         std::to_string(ice_saturation) + ").");
+    }
+
+
     void
     DemRveParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("DEM RVE");
+      PromotionParameters::declare_parameters(prm);
       {
         prm.enter_subsection("Contact");
         prm.declare_entry("Young's modulus",
@@ -221,6 +324,7 @@ namespace frost
     DemRveParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("DEM RVE");
+      where_needed.parse_parameters(prm);
       {
         prm.enter_subsection("Contact");
         auto &c                = contact;

@@ -41,9 +41,11 @@ namespace frost
     LinearThermoElastic<dim>::update_stresses(
         const std::vector<unsigned long long>        &ids,
         const std::vector<StressIncrement<dim>>      &increments,
-        std::vector<dealii::SymmetricTensor<2, dim>> &stresses)
+        std::vector<dealii::SymmetricTensor<2, dim>> &stresses,
+        std::vector<PointHistory<dim>>               &histories)
     {
       (void)ids;
+      (void)histories;
       AssertDimension(ids.size(), increments.size());
       AssertDimension(ids.size(), stresses.size());
       const double thermal = beta_s * (3 * lambda + 2 * G);

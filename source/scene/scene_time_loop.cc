@@ -90,7 +90,16 @@ namespace frost
       check_state();
       write_due_records(previous);
       if (output_parameters.progress)
-        progress.update(s.step, s.time, dt, !(s.time < end - 1e-6 * control.time_step));
+      {
+        std::string note;
+        for (unsigned int m = 0; s.models && m < s.models->n_models(); ++m)
+        {
+          const std::string n = (*s.models)[m].progress_note();
+          if (!n.empty())
+            note += (note.empty() ? "" : "  ") + n;
+        }
+        progress.update(s.step, s.time, dt, !(s.time < end - 1e-6 * control.time_step), note);
+      }
       write_due_output();
       report_failures();
       checkpoint_or_stop();
@@ -251,6 +260,8 @@ namespace frost
   Scene<dim>::start_output()
   {
     auto &s = *state;
+    if (!s.probes.empty() && s.probes.attached_ids().empty())
+      s.probes.select(s.points, comm);
     write_output();
     // Outputs fall on multiples of the interval, counted from t = 0 (a preparation stage of any
     // length keeps them aligned).

@@ -105,16 +105,46 @@ namespace frost
               bool                              may_freeze         = false);
 
       /// Collective. An RVE that fails returns the point's previous stress and is no longer run;
-      /// new_failures() lists it on every rank.
+      /// new_failures() lists it on every rank. Every point's history says it has an RVE.
       void
       update_stresses(const std::vector<unsigned long long>          &ids,
                       const std::vector<physics::StressIncrement<2>> &increments,
-                      std::vector<dealii::SymmetricTensor<2, 2>>     &stresses) override;
+                      std::vector<dealii::SymmetricTensor<2, 2>>     &stresses,
+                      std::vector<physics::PointHistory<2>>          &histories) override;
+
+      /// The same without histories (a pool used on its own, or inside another model).
+      void
+      update_stresses(const std::vector<unsigned long long>          &ids,
+                      const std::vector<physics::StressIncrement<2>> &increments,
+                      std::vector<dealii::SymmetricTensor<2, 2>>     &stresses);
 
       /// Collective: the stresses of the RVEs of @p ids (created from the packing if needed).
       void
+      initial_stresses(const std::vector<unsigned long long>          &ids,
+                       const std::vector<physics::StressIncrement<2>> &points,
+                       std::vector<dealii::SymmetricTensor<2, 2>>     &stresses,
+                       std::vector<physics::PointHistory<2>>          &histories) override;
+
+      /// The same without histories.
+      void
       initial_stresses(const std::vector<unsigned long long>      &ids,
-                       std::vector<dealii::SymmetricTensor<2, 2>> &stresses) override;
+                       std::vector<dealii::SymmetricTensor<2, 2>> &stresses);
+
+      /**
+       * Collective. Creates the RVEs of @p ids, which must not exist yet, from their packings and
+       * drives each through its point's history (issue 18): the displacement gradient
+       * @p histories[k] (thermal strain out) in @p n_increments[k] equal increments of this
+       * control, S_c moving linearly to @p ice_saturations[k], then @p relaxation_steps DEM steps
+       * at a fixed cell. Returns their stresses in @p stresses; an RVE that fails on the way is
+       * reported as in update_stresses() and its point keeps what @p stresses held.
+       */
+      void
+      promote(const std::vector<unsigned long long>      &ids,
+              const std::vector<dealii::Tensor<2, 2>>    &histories,
+              const std::vector<unsigned int>            &n_increments,
+              const std::vector<double>                  &ice_saturations,
+              unsigned int                                relaxation_steps,
+              std::vector<dealii::SymmetricTensor<2, 2>> &stresses);
 
       /// The larger of the given modulus and the one measured for one increment of this control
       /// (the RVE's stiffness within one increment).
@@ -131,7 +161,46 @@ namespace frost
        * kept at their size). Its C_11 is that measurement for the same strain, exactly.
        */
       ElasticTangent
-      measure_tangent(const dem::RveState &packing, double strain, bool frozen) const;
+      measure_tangent(const dem::RveState &packing, double strain, bool frozen) const
+      {
+        return measure_tangent(packing, strain, frozen, control);
+      }
+
+      /// The same with the increment spread as @p increment says (e.g. over many DEM steps and
+      /// relaxed: the tangent of slow loading).
+      ElasticTangent
+      measure_tangent(const dem::RveState         &packing,
+                      double                       strain,
+                      bool                         frozen,
+                      const dem::IncrementControl &increment) const;
+
+      /// The packings the RVEs start from.
+      const std::vector<dem::RveState> &
+      starting_packings() const
+      {
+        return packings;
+      }
+
+      /// The increment control of every RVE step.
+      const dem::IncrementControl &
+      increment_control() const
+      {
+        return control;
+      }
+
+      /// The communicator of the pool's ranks.
+      MPI_Comm
+      communicator() const
+      {
+        return comm;
+      }
+
+      /// The thermal expansivity the increments are corrected by (Eq. 51).
+      double
+      thermal_expansivity() const
+      {
+        return beta_s;
+      }
 
       /// Constrained modulus of one increment, measured on a copy of the packing.
       double
@@ -321,9 +390,10 @@ namespace frost
       double
       cost(const Entry &e) const;
 
-      /// Keeps the failures of the last call (sorted by id) in both forms.
+      /// Keeps the failures of the last call (sorted by id) in both forms; @p append: adds them
+      /// to those of the last call (a promotion in the same step).
       void
-      set_failures(std::vector<RveFailureReport> &&all);
+      set_failures(std::vector<RveFailureReport> &&all, bool append = false);
 
       std::vector<dem::RveState>          packings;
       dem::IncrementControl               control;

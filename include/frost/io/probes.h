@@ -33,7 +33,14 @@ namespace frost
       return names.empty();
     }
 
-    /// Attaches every probe to its nearest point and opens @p file on rank 0 (collective).
+    /// Chooses for every probe the point nearest to it now, ties to the smallest id
+    /// (collective). A scene chooses at the start, where the points lie as generated: a
+    /// preparation stage moves them by round-off-sized amounts that would otherwise decide a tie.
+    void
+    select(const mpm::MaterialPoints<dim> &points, MPI_Comm comm);
+
+    /// Attaches every probe to its point (chosen now if select() was not called) and opens
+    /// @p file on rank 0 (collective).
     void
     attach(const mpm::MaterialPoints<dim> &points, const std::string &file, MPI_Comm comm);
 

@@ -3,6 +3,8 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
+#include <string>
+
 namespace frost
 {
   /**
@@ -22,8 +24,14 @@ namespace frost
                      double                      end_time,
                      double                      min_seconds = 2.0);
 
+    /// Prints the line if it is due (or @p force), with @p note (e.g. a model's "RVEs 120 of
+    /// 10800") at its end.
     void
-    update(unsigned int step, double time, double dt, bool force = false);
+    update(unsigned int       step,
+           double             time,
+           double             dt,
+           bool               force = false,
+           const std::string &note  = {});
 
     /// The ETA in seconds for the run at simulated time @p time after @p elapsed seconds of wall
     /// time since construction: the remaining simulated time at the mean rate so far, 0 before any

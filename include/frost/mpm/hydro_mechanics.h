@@ -178,9 +178,10 @@ namespace frost
                         const ParticleGridWeights<dim> &weights,
                         double                          dt);
 
-      /// 6. The effective stress of all points, in one call per model (Eq. 51).
+      /// 6. The effective stress of all points, in one call per model (Eq. 51); the points'
+      /// histories (PropertyLayout::rve, ::deformation_history) as their models keep them.
       void
-      update_stresses(const MaterialPoints<dim>      &points,
+      update_stresses(MaterialPoints<dim>            &points,
                       const ParticleGridWeights<dim> &weights,
                       double                          dt,
                       const PointData<double>        &temperature_increment);
@@ -251,6 +252,7 @@ namespace frost
       PointData<unsigned long long>              ids;
       PointData<physics::StressIncrement<dim>>   increments;
       PointData<dealii::SymmetricTensor<2, dim>> stresses;
+      PointData<physics::PointHistory<dim>>      histories;
       PointData<dealii::Tensor<2, dim>>          velocity_gradient;
       /// The model of each point (StressModels::model_index of its material id).
       PointData<unsigned int> point_model;
@@ -261,6 +263,7 @@ namespace frost
         std::vector<unsigned long long>              ids;
         std::vector<physics::StressIncrement<dim>>   increments;
         std::vector<dealii::SymmetricTensor<2, dim>> stresses;
+        std::vector<physics::PointHistory<dim>>      histories;
       };
       std::vector<Batch>                                              batches;
       std::vector<std::pair<dealii::types::global_dof_index, double>> prescribed;

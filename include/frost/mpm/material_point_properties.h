@@ -42,7 +42,14 @@ namespace frost
       /// Bit f set if the point's domain lay on boundary face f of the grid at generation: the
       /// point carries that face's traction (sum of 2^f, stored as a double).
       static constexpr unsigned int boundary_faces = pressure_gradient + dim;
-      static constexpr unsigned int n_properties   = boundary_faces + 1;
+      /// 1 if a DEM RVE gives the point's effective stress, 0 if a continuum law does (set by the
+      /// point's stress model: physics::PointHistory).
+      static constexpr unsigned int rve = boundary_faces + 1;
+      /// The displacement-gradient increments a DEM RVE at the point would have been driven by
+      /// since the start, summed (thermal strain out, Eq. 51), dim x dim by rows (its model
+      /// keeps it: physics::PointHistory).
+      static constexpr unsigned int deformation_history = rve + 1;
+      static constexpr unsigned int n_properties        = deformation_history + dim * dim;
     };
   } // namespace mpm
 } // namespace frost

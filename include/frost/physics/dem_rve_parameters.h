@@ -23,6 +23,51 @@ namespace frost
      * Defaults are the paper's Tables 1 and 3 (medium bond) with the calibrated 2D convention of
      * doc/dem.md.
      */
+    /**
+     * Subsection "DEM RVE/Where needed": when a point of the model 'DEM RVE where needed' leaves
+     * its continuum law for a DEM RVE of its own (issue 18, doc/coupling.md). A point is promoted
+     * when any listed criterion fires at it, or at a point within the neighbourhood distance; it
+     * keeps its RVE from then on.
+     */
+    struct PromotionParameters
+    {
+      enum class Criterion
+      {
+        temperature,    ///< T below the freezing point (0 C) plus the band
+        ice_saturation, ///< S_c above the threshold
+        strain,         ///< the norm of the accumulated strain above the threshold
+        stress_ratio,   ///< q / p above the threshold (or p <= 0)
+        region          ///< the region expression nonzero at the point
+      };
+      std::vector<Criterion> criteria;
+      double                 temperature_band      = 0.5;
+      double                 ice_saturation        = 0;
+      double                 strain                = 1e-3;
+      double                 stress_ratio          = 0.5;
+      std::string            region                = "0";
+      double                 neighbourhood         = 0;
+      double                 drive_strain          = 1e-5;
+      unsigned int           relaxation_steps      = 100;
+      unsigned int           tangent_steps         = 100;
+
+      bool
+      has(const Criterion c) const
+      {
+        for (const auto k : criteria)
+          if (k == c)
+            return true;
+        return false;
+      }
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      /// Parses the subsection; throws frost::InputError for a threshold out of range.
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+
     struct DemRveParameters
     {
       dem::ContactParameters contact;
@@ -46,6 +91,8 @@ namespace frost
       std::string packing_file;
       /// Where to save the prepared packing ("" = do not save).
       std::string save_packing_file;
+      /// When a point of 'DEM RVE where needed' is given its RVE.
+      PromotionParameters where_needed;
 
       /// The files of 'Packing file' (a comma-separated list; empty if none).
       std::vector<std::string>

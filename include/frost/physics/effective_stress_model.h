@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
@@ -24,6 +25,24 @@ namespace frost
       double                 temperature_increment = 0;   ///< Delta T (C)
       double                 temperature           = 0;   ///< T after the step (C)
       double                 ice_saturation        = 0;   ///< S_c after the step
+      dealii::Point<dim>     position;                    ///< where the point is (m)
+    };
+
+
+    /**
+     * What a point carries for its stress model from step to step (mpm::PropertyLayout::rve and
+     * ::deformation_history): it migrates, is checkpointed and is written out with the point, so
+     * that a model that changes per point (the DEM RVE where needed) keeps no per-point state of
+     * its own. A model without such state leaves it as it is.
+     */
+    template <int dim>
+    struct PointHistory
+    {
+      /// 1 if a DEM RVE gives the point's effective stress, 0 if a continuum law does.
+      double rve = 0;
+      /// The sum of the increments a DEM RVE at the point would have been driven by since the
+      /// start: dt grad v_s with the thermal strain taken out (Eq. 51).
+      dealii::Tensor<2, dim> deformation;
     };
 
 
@@ -55,24 +74,31 @@ namespace frost
 
       /**
        * Collective. Advances the effective stress (tension positive) of the points @p ids by
-       * their increments. The three vectors have one entry per point.
+       * their increments, and their @p histories as the model keeps them. The four vectors have
+       * one entry per point.
        */
       virtual void
       update_stresses(const std::vector<unsigned long long>        &ids,
                       const std::vector<StressIncrement<dim>>      &increments,
-                      std::vector<dealii::SymmetricTensor<2, dim>> &stresses) = 0;
+                      std::vector<dealii::SymmetricTensor<2, dim>> &stresses,
+                      std::vector<PointHistory<dim>>               &histories) = 0;
 
       /**
-       * Collective. The effective stress the model starts the points @p ids from. The default
-       * keeps what @p stresses holds (the points' initial stress); a model with its own state (the
-       * DEM RVE) returns that state's stress, so that points and model start consistent.
+       * Collective. The effective stress the model starts the points @p ids from; @p points give
+       * their positions, temperatures and ice saturations (no increments). The default keeps
+       * what @p stresses holds (the points' initial stress); a model with its own state (the DEM
+       * RVE) returns that state's stress, so that points and model start consistent.
        */
       virtual void
       initial_stresses(const std::vector<unsigned long long>        &ids,
-                       std::vector<dealii::SymmetricTensor<2, dim>> &stresses)
+                       const std::vector<StressIncrement<dim>>      &points,
+                       std::vector<dealii::SymmetricTensor<2, dim>> &stresses,
+                       std::vector<PointHistory<dim>>               &histories)
       {
         (void)ids;
+        (void)points;
         (void)stresses;
+        (void)histories;
       }
 
       /// Largest constrained (p-wave) modulus the model can show, for the critical time step.
@@ -120,6 +146,14 @@ namespace frost
       virtual void
       stop_timing()
       {
+      }
+
+      /// What the progress line adds for the model, e.g. "RVEs 1234" (the same on every rank; ""
+      /// for nothing).
+      virtual std::string
+      progress_note() const
+      {
+        return {};
       }
 
       /// The model's own record, one row per probe interval, e.g. "rves.csv"; "" if it keeps
@@ -193,7 +227,8 @@ namespace frost
       void
       update_stresses(const std::vector<unsigned long long>        &ids,
                       const std::vector<StressIncrement<dim>>      &increments,
-                      std::vector<dealii::SymmetricTensor<2, dim>> &stresses) override;
+                      std::vector<dealii::SymmetricTensor<2, dim>> &stresses,
+                      std::vector<PointHistory<dim>>               &histories) override;
 
       double
       p_wave_modulus() const override

@@ -135,15 +135,18 @@ namespace frost
 } // namespace frost
 
 
-/// Registers the model @p name with its factories. The registration runs when the library is
+/// Registers the model @p name with its factories (functions of a StressModelContext giving a
+/// std::unique_ptr; nullptr for a dimension the model does not support), at namespace scope in the
+/// model's source file (a file may register several). The registration runs when the library is
 /// loaded (a static initialiser); Frost's library is shared, so every model file's registration
 /// runs. A static build would have to keep the object files of the models (whole-archive).
-/// (expressions of a StressModelContext `context`
-/// giving a std::unique_ptr; nullptr for a dimension the model does not support). Use once, at
-/// namespace scope in the model's source file.
-#define FROST_REGISTER_STRESS_MODEL(name, description, make_2d, make_3d)                 \
+#define FROST_REGISTER_STRESS_MODEL(name, description, make_2d, make_3d) \
+  FROST_REGISTER_STRESS_MODEL_AT(__LINE__, name, description, make_2d, make_3d)
+#define FROST_REGISTER_STRESS_MODEL_AT(line, name, description, make_2d, make_3d) \
+  FROST_REGISTER_STRESS_MODEL_NAMED(line, name, description, make_2d, make_3d)
+#define FROST_REGISTER_STRESS_MODEL_NAMED(line, name, description, make_2d, make_3d)     \
   namespace                                                                              \
   {                                                                                      \
-    const bool frost_stress_model_registered =                                           \
+    const bool frost_stress_model_registered_##line =                                    \
         ::frost::physics::StressModelRegistry::add(name, description, make_2d, make_3d); \
   }
