@@ -531,14 +531,14 @@ namespace frost
           {
             for (std::size_t k = range.begin(); k < range.end(); ++k)
             {
-              Job                &job   = jobs[k];
-              Entry              &e     = *job.e;
-              const double       *H     = job.q.grad_v;
-              const unsigned int  m     = static_cast<unsigned int>(job.q.dT);
-              const double        w     = m > 0 ? 1.0 / m : 0.0;
-              const dem::Mat2     grad_u{H[0] * w, H[1] * w, H[2] * w, H[3] * w};
-              const double        S_0   = e.rve->state().ice_saturation;
-              dem::Health         health = dem::Health::ok;
+              Job               &job = jobs[k];
+              Entry             &e   = *job.e;
+              const double      *H   = job.q.grad_v;
+              const unsigned int m   = static_cast<unsigned int>(job.q.dT);
+              const double       w   = m > 0 ? 1.0 / m : 0.0;
+              const dem::Mat2    grad_u{H[0] * w, H[1] * w, H[2] * w, H[3] * w};
+              const double       S_0    = e.rve->state().ice_saturation;
+              dem::Health        health = dem::Health::ok;
               try
               {
                 // The history in m equal increments (S_c along), each checked as a step's.

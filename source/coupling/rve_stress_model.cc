@@ -165,8 +165,8 @@ namespace frost
           throw InputError("Entry 'DEM RVE/Where needed/Criteria' must include temperature or ice "
                            "saturation with 'Material/Phase change = true': the continuum law of "
                            "a point without its RVE knows no ice (no heave, no bonds).");
-        auto model = std::make_unique<RveWhereNeeded>(make_pool(context), where);
-        const auto &C = model->tangent(0).C;
+        auto        model = std::make_unique<RveWhereNeeded>(make_pool(context), where);
+        const auto &C     = model->tangent(0).C;
         char        line[300];
         std::snprintf(line,
                       sizeof(line),

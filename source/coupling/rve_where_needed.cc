@@ -83,8 +83,8 @@ namespace frost
           case C::stress_ratio:
           {
             const double p = -0.5 * (s[0][0] + s[1][1]);
-            const double q = std::sqrt(0.25 * (s[0][0] - s[1][1]) * (s[0][0] - s[1][1]) +
-                                       s[0][1] * s[0][1]);
+            const double q =
+                std::sqrt(0.25 * (s[0][0] - s[1][1]) * (s[0][0] - s[1][1]) + s[0][1] * s[0][1]);
             if (!(p > 0) || q > where.stress_ratio * p)
               return true;
             break;
@@ -174,7 +174,7 @@ namespace frost
         histories[rve_points[r]].rve = 1;
       }
       const MPI_Comm comm = pool->communicator();
-      stats.n_points = dealii::Utilities::MPI::sum(static_cast<unsigned long long>(n), comm);
+      stats.n_points      = dealii::Utilities::MPI::sum(static_cast<unsigned long long>(n), comm);
       stats.n_rves =
           dealii::Utilities::MPI::sum(static_cast<unsigned long long>(rve_ids.size()), comm);
       stats.at_start  = stats.n_rves;
@@ -204,10 +204,10 @@ namespace frost
       const std::size_t n_packings = tangents.size();
       for (std::size_t k = 0; k < n; ++k)
       {
-        const auto                  &inc = increments[k];
-        const dealii::Tensor<2, 2>  &L   = inc.velocity_gradient_increment;
-        const double                 e_T = beta_s * inc.temperature_increment;
-        dealii::Tensor<2, 2>         grad_u = L;
+        const auto                 &inc    = increments[k];
+        const dealii::Tensor<2, 2> &L      = inc.velocity_gradient_increment;
+        const double                e_T    = beta_s * inc.temperature_increment;
+        dealii::Tensor<2, 2>        grad_u = L;
         grad_u[0][0] -= e_T;
         grad_u[1][1] -= e_T;
         histories[k].deformation += grad_u;
@@ -219,15 +219,15 @@ namespace frost
           rve_points.push_back(k);
           continue;
         }
-        const auto                  &C  = tangents[ids[k] % n_packings].C;
-        const auto                   de = dealii::symmetrize(grad_u);
-        const double                 e[3] = {de[0][0], de[1][1], de[0][1]};
+        const auto                   &C    = tangents[ids[k] % n_packings].C;
+        const auto                    de   = dealii::symmetrize(grad_u);
+        const double                  e[3] = {de[0][0], de[1][1], de[0][1]};
         dealii::SymmetricTensor<2, 2> ds;
-        ds[0][0]                         = C[0][0] * e[0] + C[0][1] * e[1] + C[0][2] * e[2];
-        ds[1][1]                         = C[1][0] * e[0] + C[1][1] * e[1] + C[1][2] * e[2];
-        ds[0][1]                         = C[2][0] * e[0] + C[2][1] * e[1] + C[2][2] * e[2];
-        const dealii::Tensor<2, 2>   W   = 0.5 * (L - dealii::transpose(L));
-        const dealii::Tensor<2, 2>   s   = stresses[k];
+        ds[0][0]                     = C[0][0] * e[0] + C[0][1] * e[1] + C[0][2] * e[2];
+        ds[1][1]                     = C[1][0] * e[0] + C[1][1] * e[1] + C[1][2] * e[2];
+        ds[0][1]                     = C[2][0] * e[0] + C[2][1] * e[1] + C[2][2] * e[2];
+        const dealii::Tensor<2, 2> W = 0.5 * (L - dealii::transpose(L));
+        const dealii::Tensor<2, 2> s = stresses[k];
         stresses[k] += ds + dealii::symmetrize(W * s - s * W);
       }
       pool->update_stresses(rve_ids, rve_increments, rve_stresses);
@@ -289,7 +289,8 @@ namespace frost
       }
       jump_sum += dealii::Utilities::MPI::sum(sum, comm);
       for (const auto &j : all_gather_concatenated(comm, std::vector<Jump>{largest}))
-        if (j.size > stats.max_jump || (j.size == stats.max_jump && j.size > 0 && j.id < stats.max_jump_id))
+        if (j.size > stats.max_jump ||
+            (j.size == stats.max_jump && j.size > 0 && j.id < stats.max_jump_id))
         {
           stats.max_jump    = j.size;
           stats.max_jump_id = j.id;

@@ -77,7 +77,7 @@ namespace frost
       void
       store_history(const physics::PointHistory<dim> &h, Properties &props)
       {
-        using Layout      = PropertyLayout<dim>;
+        using Layout       = PropertyLayout<dim>;
         props[Layout::rve] = h.rve;
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)

@@ -48,8 +48,8 @@ namespace frost
                              k    = index - fields[f].first;
           if (size == 1)
             return fields[f].second;
-          static const char *full[] = {
-              "xx", "xy", "yx", "yy", "xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"};
+          static const char *full[] =
+              {"xx", "xy", "yx", "yy", "xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"};
           if (size == dim * dim)
             return std::string(fields[f].second) + " " + full[(dim == 2 ? 0 : 4) + k];
           return std::string(fields[f].second) + " " +

@@ -27,7 +27,7 @@ namespace frost
       prm.enter_subsection("Where needed");
       prm.declare_entry(
           "Criteria",
-          "temperature",
+          "ice saturation",
           dealii::Patterns::MultipleSelection(criterion_names),
           "For 'Material/Effective stress model = DEM RVE where needed': what gives a point its "
           "own DEM RVE (any of them; the point keeps it from then on). temperature: T below 0 C "
@@ -42,9 +42,11 @@ namespace frost
                         "Degrees C above the freezing point (0 C) below which a point is promoted "
                         "(criterion temperature), so that its RVE exists before its pores freeze.");
       prm.declare_entry("Ice saturation",
-                        "0",
+                        "0.01",
                         Double(0, 1),
-                        "S_c above which a point is promoted (criterion ice saturation).");
+                        "S_c above which a point is promoted (criterion ice saturation). Explicit "
+                        "heat conduction cools every point a little within a few steps, and any "
+                        "cooling below 0 C forms some ice: 0 promotes the whole soil at once.");
       prm.declare_entry("Accumulated strain",
                         "1e-3",
                         Double(0),
@@ -60,7 +62,7 @@ namespace frost
                         "Expression of x, y: a point where it is nonzero is promoted (criterion "
                         "region), e.g. 'x < 2 && y > 6'.");
       prm.declare_entry("Neighbourhood distance",
-                        "0",
+                        "0.5",
                         Double(0),
                         "A point is also promoted when a criterion fires at a point within this "
                         "distance (m), so that the RVE zone leads a moving front; 0: only where "
@@ -91,11 +93,11 @@ namespace frost
       prm.enter_subsection("Where needed");
       criteria.clear();
       for (const auto &name : dealii::Utilities::split_string_list(prm.get("Criteria")))
-        criteria.push_back(name == "temperature"    ? Criterion::temperature :
-                           name == "ice saturation" ? Criterion::ice_saturation :
-                           name == "strain"         ? Criterion::strain :
-                           name == "stress ratio"   ? Criterion::stress_ratio :
-                                                      Criterion::region);
+        criteria.push_back(name == "temperature"      ? Criterion::temperature
+                           : name == "ice saturation" ? Criterion::ice_saturation
+                           : name == "strain"         ? Criterion::strain
+                           : name == "stress ratio"   ? Criterion::stress_ratio
+                                                      : Criterion::region);
       temperature_band = prm.get_double("Temperature band");
       ice_saturation   = prm.get_double("Ice saturation");
       strain           = prm.get_double("Accumulated strain");

@@ -83,11 +83,12 @@ main(int argc, char **argv)
                                                   MPI_COMM_SELF);
   coupling::RveWhereNeeded model(std::move(pool), where);
   const auto              &C = model.tangent(0).C;
-  std::printf("tangent (slow loading, 100 DEM steps), MPa: C_11 %.1f C_22 %.1f C_12 %.1f C_33 %.1f\n",
-              C[0][0] / 1e6,
-              C[1][1] / 1e6,
-              0.5 * (C[0][1] + C[1][0]) / 1e6,
-              C[2][2] / 1e6);
+  std::printf(
+      "tangent (slow loading, 100 DEM steps), MPa: C_11 %.1f C_22 %.1f C_12 %.1f C_33 %.1f\n",
+      C[0][0] / 1e6,
+      C[1][1] / 1e6,
+      0.5 * (C[0][1] + C[1][0]) / 1e6,
+      C[2][2] / 1e6);
 
   // Points 0-2 take the histories; 3 lies 0.3 m from point 0 and 4 0.8 m away; both are at rest.
   Points p;
@@ -113,7 +114,7 @@ main(int argc, char **argv)
 
   // One small increment of each point: the continuum law.
   p.clear_increments();
-  const double e = 1e-6;
+  const double e                             = 1e-6;
   p.inc[0].velocity_gradient_increment[1][1] = -e; // compression along y
   p.inc[1].velocity_gradient_increment[0][1] = e;  // simple shear: e_xy = e / 2, spin
   p.inc[2].velocity_gradient_increment[0][0] = e;  // extension along x
@@ -185,8 +186,7 @@ main(int argc, char **argv)
       h.deformation = dealii::Tensor<2, 2>();
   p.clear_increments();
   model.update_stresses(p.ids, p.inc, p.stress, p.history);
-  frost_tests::check(p.history[0].rve == 1 && p.history[3].rve == 1 &&
-                         model.rve_pool().size() == 4,
+  frost_tests::check(p.history[0].rve == 1 && p.history[3].rve == 1 && model.rve_pool().size() == 4,
                      "promotion is one-way: a point whose criterion stops firing keeps its RVE");
   return frost_tests::finish();
 }

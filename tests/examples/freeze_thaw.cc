@@ -1,18 +1,23 @@
 // examples/freeze_thaw, reduced_medium.prm (0.5 m cells, 100-grain RVEs) for the first quarter of
 // its first cycle (to t = 0.25 s, the source cooling to -5 C), run from the example's folder as
 // its README says. What the example shows there:
-// - the front at y = 6 m lies between M1 and M2, 1 m and 2 m from the source: the independent
-//   enthalpy reference of the same thermal problem puts it at 1.39 m at t = 0.25 s (doc/mpm.md,
-//   "The thermal part of the Sec. 7 scene in 2D"); so M1 is frozen (S_l < 1/2), M2 is not;
+// - the front at y = 6 m (S_l = 1/2 along the row of points there, from the snapshot) lies
+//   between 1 m and 2 m from the source: the independent enthalpy reference of the same thermal
+//   problem puts it at 1.39 m at t = 0.25 s (doc/mpm.md, "The thermal part of the Sec. 7 scene
+//   in 2D"); M1 is frozen (S_l < 1/2);
 // - the ground heaves, most next to the source (S0 above S1, both up);
 // - ice bonds form in the RVEs;
 // - the grain mass is conserved exactly.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../mpm/consolidation_tools.h"
 
@@ -27,7 +32,7 @@ main()
                       << "subsection Simulation control\n  set End time = 0.25\nend\n"
                       << "subsection Output\n  set Directory = " << results << "\n"
                       << "  set Overwrite = true\n  set Output interval = 0\n"
-                      << "  set Snapshot times =\n  set Progress = false\n"
+                      << "  set Snapshot times = 0.25\n  set Progress = false\n"
                       << "  set Timer summary = false\nend\n";
   const auto r =
       frost_tests::run_command("cd '" + folder + "' && " + FROST_EXECUTABLE + " '" + file + "'");
@@ -42,9 +47,28 @@ main()
               S_l_2,
               1e3 * at("S0:uy"),
               1e3 * at("S1:uy"));
-  frost_tests::check(S_l_1 < 0.5 && S_l_2 > 0.5,
+  // The front along the row of points nearest y = 6 m: where S_l passes 1/2, interpolated
+  // between the points (the probes M1 and M2 each lie midway between two points, and which of the
+  // two a probe follows is a tie).
+  const auto snap = consolidation::read_csv(results + "/particles_t=0.25.csv");
+  double     row  = 1e300;
+  for (const double y : snap.at("y"))
+    if (std::abs(y - 6) < std::abs(row - 6))
+      row = y;
+  std::vector<std::pair<double, double>> line;
+  for (std::size_t k = 0; k < snap.at("y").size(); ++k)
+    if (std::abs(snap.at("y")[k] - row) < 0.05)
+      line.emplace_back(snap.at("x")[k], snap.at("Sl")[k]);
+  std::sort(line.begin(), line.end());
+  double front = -1;
+  for (std::size_t k = 0; k + 1 < line.size() && front < 0; ++k)
+    if (line[k].second < 0.5 && line[k + 1].second >= 0.5)
+      front = line[k].first + (0.5 - line[k].second) / (line[k + 1].second - line[k].second) *
+                                  (line[k + 1].first - line[k].first);
+  std::printf("front (S_l = 1/2) along y = %.2f m: %.2f m from the source\n", row, front);
+  frost_tests::check(front > 1 && front < 2 && S_l_1 < 0.5,
                      "the front at y = 6 m lies between 1 and 2 m from the source (reference: "
-                     "1.39 m)");
+                     "1.39 m), M1 frozen");
   frost_tests::check(at("S0:uy") > at("S1:uy") && at("S1:uy") > 0,
                      "the ground heaves, most next to the source");
 

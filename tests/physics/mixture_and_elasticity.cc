@@ -48,7 +48,7 @@ main()
   s[2][1][1]                                 = -1e5;
   s[2][0][1]                                 = 3e4;
   const dealii::SymmetricTensor<2, 2> before = s[2];
-  std::vector<PointHistory<2>> histories(3);
+  std::vector<PointHistory<2>>        histories(3);
   model.update_stresses(ids, inc, s, histories);
 
   frost_tests::check_close("oedometer: d sigma_yy = -(lambda + 2 G) 1e-4",

@@ -160,7 +160,7 @@ namespace frost
       /// Whether a criterion fires at a point after its step (@p s: its stress, @p h: its
       /// history).
       bool
-      fires(const physics::StressIncrement<2>     &point,
+      fires(const physics::StressIncrement<2>   &point,
             const dealii::SymmetricTensor<2, 2> &s,
             const physics::PointHistory<2>      &h) const;
 
@@ -176,14 +176,14 @@ namespace frost
       void
       rebalance_if_grown();
 
-      std::unique_ptr<RvePool>                   pool;
-      physics::PromotionParameters               where;
-      std::unique_ptr<Expression<2>>             region;
-      std::vector<ElasticTangent>                tangents;
-      double                                     beta_s;
-      PromotionStatistics                        stats;
-      double                                     jump_sum         = 0;
-      std::uint64_t                              rves_at_balance  = 0;
+      std::unique_ptr<RvePool>       pool;
+      physics::PromotionParameters   where;
+      std::unique_ptr<Expression<2>> region;
+      std::vector<ElasticTangent>    tangents;
+      double                         beta_s;
+      PromotionStatistics            stats;
+      double                         jump_sum        = 0;
+      std::uint64_t                  rves_at_balance = 0;
       // Scratch of one call.
       std::vector<unsigned long long>            rve_ids;
       std::vector<physics::StressIncrement<2>>   rve_increments;

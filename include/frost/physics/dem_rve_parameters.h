@@ -39,16 +39,16 @@ namespace frost
         stress_ratio,   ///< q / p above the threshold (or p <= 0)
         region          ///< the region expression nonzero at the point
       };
-      std::vector<Criterion> criteria;
-      double                 temperature_band      = 0.5;
-      double                 ice_saturation        = 0;
-      double                 strain                = 1e-3;
-      double                 stress_ratio          = 0.5;
-      std::string            region                = "0";
-      double                 neighbourhood         = 0;
-      double                 drive_strain          = 1e-5;
-      unsigned int           relaxation_steps      = 100;
-      unsigned int           tangent_steps         = 100;
+      std::vector<Criterion> criteria         = {Criterion::ice_saturation};
+      double                 temperature_band = 0.5;
+      double                 ice_saturation   = 0.01;
+      double                 strain           = 1e-3;
+      double                 stress_ratio     = 0.5;
+      std::string            region           = "0";
+      double                 neighbourhood    = 0.5;
+      double                 drive_strain     = 1e-5;
+      unsigned int           relaxation_steps = 100;
+      unsigned int           tangent_steps    = 100;
 
       bool
       has(const Criterion c) const
