@@ -25,9 +25,11 @@ declare -A variants=(
   [cells_0.5]="subsection Grid\n  set Upper corner = 12, 9.5\n  set Cells = 24, 19\nend\nsubsection Simulation control\n  set Time step = 5e-4\nend"
   [dt_4e-4]="subsection Simulation control\n  set Time step = 4e-4\nend"
   [dem_steps_2]="subsection DEM RVE\n  subsection Increment\n    set DEM steps per increment = 2\n  end\nend"
+  [where_needed]="subsection Material\n  set Effective stress model = DEM RVE where needed\nend"
+  [where_needed_1m]="subsection Material\n  set Effective stress model = DEM RVE where needed\nend\nsubsection DEM RVE\n  subsection Where needed\n    set Neighbourhood distance = 1\n  end\nend"
 )
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(grains_100 grains_200 points_1 cells_0.5 dt_4e-4 dem_steps_2)
+[ ${#names[@]} -gt 0 ] || names=(grains_100 grains_200 points_1 cells_0.5 dt_4e-4 dem_steps_2 where_needed where_needed_1m)
 for name in "${names[@]}"; do
   prm=$study/$name.prm
   printf 'include %s.prm\n%b\nsubsection Simulation control\n  set End time = %s\nend\nsubsection Checkpoint\n  set Interval = 0\nend\nsubsection Output\n  set Directory = %s/%s\n  set Progress = false\nend\n' \
@@ -45,8 +47,13 @@ def load(d):
     p = np.genfromtxt(d + "/probes.csv", delimiter=",", names=True, deletechars="")
     return p[p["time"] <= end + 1e-9]
 ref = load("output-" + sys.argv[2])
-print("| variant | wall time (s) | run | S0 heave: largest deviation / largest heave | M0 pore pressure: mean and largest deviation (kPa) |")
-print("|---|---|---|---|---|")
+import re
+def dem_steps(name):
+    # "RVEs: N (F failed), S DEM steps in this run" of the run's summary: the DEM work.
+    m = re.search(r"RVEs: \d+ \(\d+ failed\), (\d+) DEM steps", open(sys.argv[3] + "/" + name + ".log").read())
+    return int(m.group(1)) if m else 0
+print("| variant | wall time (s) | run | S0 heave: largest deviation / largest heave | M0 pore pressure: mean and largest deviation (kPa) | RVE steps |")
+print("|---|---|---|---|---|---|")
 for line in open(sys.argv[3] + "/wall.txt"):
     name, wall, status = line.split()
     run = load(sys.argv[3] + "/" + name)
@@ -56,5 +63,5 @@ for line in open(sys.argv[3] + "/wall.txt"):
     du = np.max(np.abs(u - r["S0:uy"])) / np.max(np.abs(ref["S0:uy"]))
     dp = np.abs(p - r["M0:p"]) / 1e3
     what = status if status == "completed" else "stopped at t = %g s" % run["time"][-1]
-    print(f"| {name} | {float(wall):.0f} | {what} | {100 * du:.1f}% | {dp.mean():.0f} / {dp.max():.0f} |")
+    print(f"| {name} | {float(wall):.0f} | {what} | {100 * du:.1f}% | {dp.mean():.0f} / {dp.max():.0f} | {dem_steps(name):.3e} |")
 PY

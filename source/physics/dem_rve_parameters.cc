@@ -1,3 +1,4 @@
+#include <frost/base/expression.h>
 #include <frost/base/input_error.h>
 #include <frost/dem/state_file.h>
 #include <frost/physics/dem_rve_parameters.h>
@@ -108,6 +109,8 @@ namespace frost
       relaxation_steps = prm.get_integer("Relaxation steps");
       tangent_steps    = prm.get_integer("Tangent DEM steps");
       prm.leave_subsection();
+      // Parsed here, so that a bad region stops the run before a packing is prepared.
+      Expression<2>(region, "DEM RVE/Where needed/Region");
       if (!(drive_strain > 0))
         throw InputError("Entry 'DEM RVE/Where needed/Drive strain per increment' must be "
                          "positive (have " +
