@@ -139,6 +139,22 @@ namespace frost
     }
 
 
+    std::array<double, 3>
+    RvePool::measure_ice_stress(const dem::RveState         &packing,
+                                const double                 S_c,
+                                const dem::IncrementControl &increment) const
+    {
+      dem::Rve             idle(packing), frozen(packing);
+      const double         S_0 = packing.ice_saturation;
+      const dem::RveResult a   = frozen.apply(dem::Mat2{}, S_c, increment);
+      const dem::RveResult b   = idle.apply(dem::Mat2{}, S_0, increment);
+      const double         dS  = S_c - S_0;
+      return {(a.stress.xx - b.stress.xx) / dS,
+              (a.stress.yy - b.stress.yy) / dS,
+              0.5 * (a.stress.xy + a.stress.yx - b.stress.xy - b.stress.yx) / dS};
+    }
+
+
     RvePool::Entry &
     RvePool::entry(const unsigned long long id)
     {

@@ -167,16 +167,20 @@ namespace frost
                            "a point without its RVE knows no ice (no heave, no bonds).");
         auto        model = std::make_unique<RveWhereNeeded>(make_pool(context), where);
         const auto &C     = model->tangent(0).C;
-        char        line[300];
+        char        line[400];
         std::snprintf(line,
                       sizeof(line),
                       "Continuum law until promotion: the packing's tangent under slow loading "
-                      "(%u DEM steps), C_11 %.4e, C_22 %.4e, C_12 %.4e, C_33 %.4e Pa\n",
+                      "(%u DEM steps), C_11 %.4e, C_22 %.4e, C_12 %.4e, C_33 %.4e Pa; ice "
+                      "stress per unit S_c %.4e, %.4e, %.4e Pa\n",
                       where.tangent_steps,
                       C[0][0],
                       C[1][1],
                       0.5 * (C[0][1] + C[1][0]),
-                      C[2][2]);
+                      C[2][2],
+                      model->ice_stress(0)[0],
+                      model->ice_stress(0)[1],
+                      model->ice_stress(0)[2]);
         context.log << line;
         return model;
       }

@@ -39,7 +39,13 @@ namespace frost
       // point that deforms over many MPM steps.
       const dem::IncrementControl slow{where.tangent_steps, where.tangent_steps};
       for (const auto &packing : this->pool->starting_packings())
+      {
         tangents.push_back(this->pool->measure_tangent(packing, 1e-6, false, slow));
+        ice_stresses.push_back(
+            this->pool->measure_ice_stress(packing,
+                                           packing.ice_saturation + ice_stress_saturation,
+                                           slow));
+      }
     }
 
 
@@ -155,7 +161,10 @@ namespace frost
       const std::size_t n = ids.size();
       fire.assign(n, 0);
       for (std::size_t k = 0; k < n; ++k)
-        fire[k] = fires(points[k], stresses[k], histories[k]);
+      {
+        histories[k].ice_saturation = points[k].ice_saturation;
+        fire[k]                     = fires(points[k], stresses[k], histories[k]);
+      }
       promote = fire;
       add_neighbours(points, histories, fire, promote);
       rve_ids.clear();
@@ -211,6 +220,8 @@ namespace frost
         grad_u[0][0] -= e_T;
         grad_u[1][1] -= e_T;
         histories[k].deformation += grad_u;
+        const double dS_c           = inc.ice_saturation - histories[k].ice_saturation;
+        histories[k].ice_saturation = inc.ice_saturation;
         if (histories[k].rve != 0)
         {
           rve_ids.push_back(ids[k]);
@@ -223,9 +234,14 @@ namespace frost
         const auto                    de   = dealii::symmetrize(grad_u);
         const double                  e[3] = {de[0][0], de[1][1], de[0][1]};
         dealii::SymmetricTensor<2, 2> ds;
-        ds[0][0]                     = C[0][0] * e[0] + C[0][1] * e[1] + C[0][2] * e[2];
-        ds[1][1]                     = C[1][0] * e[0] + C[1][1] * e[1] + C[1][2] * e[2];
-        ds[0][1]                     = C[2][0] * e[0] + C[2][1] * e[1] + C[2][2] * e[2];
+        ds[0][0] = C[0][0] * e[0] + C[0][1] * e[1] + C[0][2] * e[2];
+        ds[1][1] = C[1][0] * e[0] + C[1][1] * e[1] + C[1][2] * e[2];
+        ds[0][1] = C[2][0] * e[0] + C[2][1] * e[1] + C[2][2] * e[2];
+        // The ice of Eq. 45 expands the grains: its stress per unit S_c, measured on the packing.
+        const auto &h = ice_stresses[ids[k] % n_packings];
+        ds[0][0] += h[0] * dS_c;
+        ds[1][1] += h[1] * dS_c;
+        ds[0][1] += h[2] * dS_c;
         const dealii::Tensor<2, 2> W = 0.5 * (L - dealii::transpose(L));
         const dealii::Tensor<2, 2> s = stresses[k];
         stresses[k] += ds + dealii::symmetrize(W * s - s * W);

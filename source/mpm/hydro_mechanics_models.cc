@@ -69,6 +69,7 @@ namespace frost
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
             h.deformation[i][j] = props[Layout::deformation_history + dim * i + j];
+        h.ice_saturation = props[Layout::history_ice_saturation];
         return h;
       }
 
@@ -82,6 +83,7 @@ namespace frost
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
             props[Layout::deformation_history + dim * i + j] = h.deformation[i][j];
+        props[Layout::history_ice_saturation] = h.ice_saturation;
       }
     } // namespace
 

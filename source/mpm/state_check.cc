@@ -38,6 +38,7 @@ namespace frost
           {L::boundary_faces, "boundary faces"},
           {L::rve, "rve"},
           {L::deformation_history, "deformation history"},
+          {L::history_ice_saturation, "history ice saturation"},
           {L::n_properties, ""}};
       static const char *vector[]    = {"x", "y", "z"};
       static const char *symmetric[] = {"xx", "yy", "xy", "xx", "yy", "zz", "xy", "xz", "yz"};

@@ -5,10 +5,13 @@
 // - a point is promoted when its accumulated strain passes the threshold, and not before; a point
 //   within the neighbourhood distance of a firing point is promoted with it, one further away is
 //   not; promotion is one-way (the criterion stops firing, the RVE stays);
+// - the ice of Eq. 45 compresses a point at a fixed strain: its stress changes by h dS_c, h the
+//   packing's measured ice stress per unit S_c (negative: compression);
+// - a point is promoted when its S_c passes the threshold (0.0155, S_c rising by 1e-3 per step);
 // - the stress jump at promotion after a small-strain history (strains of 1e-4: compression,
-//   shear, expansion) is at most a quarter of the stress change the history caused: the promoted
-//   RVE, driven through the point's history, carries the stress the continuum law predicted to
-//   that accuracy;
+//   shear, expansion) or a small ice history (S_c = 0.016) is at most a quarter of the stress
+//   change the history caused: the promoted RVE, driven through the point's history, carries the
+//   stress the continuum law predicted to that accuracy;
 // - the pool holds only the promoted RVEs.
 #include <frost/coupling/rve_pool.h>
 #include <frost/coupling/rve_where_needed.h>
@@ -17,6 +20,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <dem_test_tools.h>
@@ -72,9 +76,11 @@ main(int argc, char **argv)
   dem::RveState packing = dem_test::compacted_packing(60, 4);
   dem::equilibrate_isotropically(packing, 1e5, 1e-4, 2.5e7);
   physics::PromotionParameters where;
-  where.criteria      = {physics::PromotionParameters::Criterion::strain};
-  where.strain        = 5e-5;
-  where.neighbourhood = 0.5;
+  where.criteria       = {physics::PromotionParameters::Criterion::strain,
+                          physics::PromotionParameters::Criterion::ice_saturation};
+  where.strain         = 5e-5;
+  where.ice_saturation = 0.0155;
+  where.neighbourhood  = 0.5;
   dem::IncrementControl control;
   auto pool = std::make_unique<coupling::RvePool>(std::vector<dem::RveState>{packing},
                                                   control,
@@ -90,13 +96,20 @@ main(int argc, char **argv)
       0.5 * (C[0][1] + C[1][0]) / 1e6,
       C[2][2] / 1e6);
 
-  // Points 0-2 take the histories; 3 lies 0.3 m from point 0 and 4 0.8 m away; both are at rest.
-  Points p;
+  const auto &h = model.ice_stress(0);
+  std::printf("ice stress per unit S_c, MPa: %.2f %.2f %.2f\n", h[0] / 1e6, h[1] / 1e6, h[2] / 1e6);
+  frost_tests::check(h[0] < 0 && h[1] < 0, "the ice's stress is compressive in both directions");
+
+  // Points 0-2 take the strain histories; 3 lies 0.3 m from point 0 and 4 0.8 m away; both are
+  // at rest; point 5, far away, freezes at a fixed strain.
+  const unsigned int n = 6;
+  Points             p;
   p.add(0, 0, 0);
   p.add(1, 5, 0);
   p.add(2, 10, 0);
   p.add(3, 0.3, 0);
   p.add(4, 0.8, 0);
+  p.add(5, 20, 0);
   // The points start from the packing's stress, as a scene's initial stress balances it.
   const dem::Mat2 packing_stress = dem::Rve(packing).stress();
   for (auto &s : p.stress)
@@ -119,6 +132,7 @@ main(int argc, char **argv)
   p.inc[1].velocity_gradient_increment[0][1] = e;  // simple shear: e_xy = e / 2, spin
   p.inc[2].velocity_gradient_increment[0][0] = e;  // extension along x
   p.inc[2].velocity_gradient_increment[1][1] = e;
+  p.inc[5].ice_saturation                    = 1e-3;
   model.update_stresses(p.ids, p.inc, p.stress, p.history);
   {
     const double expect_0[3] = {-C[0][1] * e, -C[1][1] * e, -C[2][1] * e};
@@ -136,25 +150,37 @@ main(int argc, char **argv)
       worst = std::max(worst,
                        std::abs(p.stress[1][i][j] - s0[1][i][j] - expect_1[c]) -
                            2 * e * norm(dealii::deviator(s0[1])));
+      worst = std::max(worst, std::abs(p.stress[5][i][j] - s0[5][i][j] - h[c] * 1e-3) / 1e3);
     }
     frost_tests::check(worst <= 1e-9 * C[1][1] * e,
-                       "a point without its RVE follows C e of its packing's tangent (largest "
+                       "a point without its RVE follows C e + h dS_c of its packing's tangent and "
+                       "ice stress (largest "
                        "deviation " +
                            frost_tests::sig(worst, 3) + " Pa)");
   }
 
-  // 99 more such increments: strains of 1e-4, past the threshold 5e-5 at about the 50th.
-  std::vector<unsigned int> promoted_at(5, 0);
+  // 99 more such increments: strains of 1e-4, past the threshold 5e-5 at about the 50th; S_c
+  // rising to 0.02 and staying.
+  std::vector<unsigned int>                  promoted_at(n, 0);
+  std::vector<dealii::SymmetricTensor<2, 2>> before_promotion(n), jump(n);
+  auto                                       previous = s0;
   for (unsigned int step = 2; step <= 100; ++step)
   {
-    const auto before = p.stress;
+    const auto before       = p.stress;
+    p.inc[5].ice_saturation = std::min(2e-2, 1e-3 * step);
     model.update_stresses(p.ids, p.inc, p.stress, p.history);
-    for (unsigned int k = 0; k < 5; ++k)
+    for (unsigned int k = 0; k < n; ++k)
       if (p.history[k].rve != 0 && promoted_at[k] == 0)
-        promoted_at[k] = step;
-    (void)before;
+      {
+        promoted_at[k]      = step;
+        before_promotion[k] = before[k];
+        // The jump: how far the promotion step's change departs from the continuum law's, which
+        // repeats the step before (the same increment).
+        jump[k] = (p.stress[k] - before[k]) - (before[k] - previous[k]);
+      }
+    previous = before;
   }
-  for (unsigned int k = 0; k < 3; ++k)
+  for (unsigned int k : {0, 1, 2, 5})
     std::printf("point %u promoted at step %u\n", k, promoted_at[k]);
   const bool by_strain = promoted_at[0] >= 49 && promoted_at[0] <= 51 && promoted_at[2] > 0 &&
                          promoted_at[2] < promoted_at[0] && promoted_at[1] > promoted_at[0];
@@ -164,29 +190,37 @@ main(int argc, char **argv)
   frost_tests::check(promoted_at[3] == promoted_at[0] && promoted_at[4] == 0,
                      "the point 0.3 m from a promoted point is promoted with it, the one 0.8 m "
                      "away is not (neighbourhood 0.5 m)");
-  frost_tests::check(model.rve_pool().size() == 4,
-                     "the pool holds the 4 promoted RVEs only (of 5 points)");
+  frost_tests::check(promoted_at[5] == 16,
+                     "the freezing point is promoted when its S_c passes 0.0155 (step 16)");
+  frost_tests::check(model.rve_pool().size() == 5,
+                     "the pool holds the 5 promoted RVEs only (of 6 points)");
 
   // The stress jump at promotion, against the stress change of the history.
-  const auto  &st = model.statistics();
-  const double change =
-      std::min({norm(p.stress[0] - s0[0]), norm(p.stress[1] - s0[1]), norm(p.stress[2] - s0[2])});
-  std::printf("stress jump at promotion: mean %.0f Pa, largest %.0f Pa; smallest stress change "
-              "of a history %.0f Pa\n",
-              st.mean_jump,
-              st.max_jump,
-              change);
-  frost_tests::check(st.promoted == 4 && st.max_jump > 0 && st.max_jump <= 0.25 * change,
+  const auto &st    = model.statistics();
+  double      worst = 0, largest = 0;
+  for (unsigned int k : {0, 1, 2, 5})
+  {
+    std::printf("point %u: stress jump at promotion %.0f Pa after a stress change of %.0f Pa\n",
+                k,
+                norm(jump[k]),
+                norm(before_promotion[k] - s0[k]));
+    worst   = std::max(worst, norm(jump[k]) / norm(before_promotion[k] - s0[k]));
+    largest = std::max(largest, norm(jump[k]));
+  }
+  std::printf("the model reports: mean %.0f Pa, largest %.0f Pa\n", st.mean_jump, st.max_jump);
+  frost_tests::check(st.promoted == 5 && std::abs(st.max_jump - largest) <= 0.01 * largest + 1,
+                     "the model reports the largest stress jump (within 1%: its own measure, "
+                     "against the continuum stress of the step)");
+  frost_tests::check(worst > 0 && worst <= 0.25,
                      "the stress jump at promotion is at most a quarter of the stress change of "
-                     "the small-strain history");
-
+                     "each small strain or ice history");
   // One-way: the history is undone (no criterion fires any more), the RVEs stay.
-  for (auto &h : p.history)
-    if (h.rve != 0)
-      h.deformation = dealii::Tensor<2, 2>();
+  for (auto &history : p.history)
+    if (history.rve != 0)
+      history.deformation = dealii::Tensor<2, 2>();
   p.clear_increments();
   model.update_stresses(p.ids, p.inc, p.stress, p.history);
-  frost_tests::check(p.history[0].rve == 1 && p.history[3].rve == 1 && model.rve_pool().size() == 4,
+  frost_tests::check(p.history[0].rve == 1 && p.history[3].rve == 1 && model.rve_pool().size() == 5,
                      "promotion is one-way: a point whose criterion stops firing keeps its RVE");
   return frost_tests::finish();
 }

@@ -6,6 +6,7 @@
 #include <frost/physics/effective_stress_model.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -173,6 +174,16 @@ namespace frost
                       double                       strain,
                       bool                         frozen,
                       const dem::IncrementControl &increment) const;
+
+      /**
+       * The stress the ice of Eq. 45 puts into @p packing at a fixed cell, per unit of S_c: the
+       * response to S_c rising from the packing's to @p S_c, spread as @p increment says, minus
+       * the drift at the packing's S_c, over the rise (xx, yy, xy).
+       */
+      std::array<double, 3>
+      measure_ice_stress(const dem::RveState         &packing,
+                         double                       S_c,
+                         const dem::IncrementControl &increment) const;
 
       /// The packings the RVEs start from.
       const std::vector<dem::RveState> &

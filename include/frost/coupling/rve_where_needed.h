@@ -32,13 +32,13 @@ namespace frost
 
     /**
      * The effective-stress model 'DEM RVE where needed' (issue 18, doc/coupling.md): a point runs
-     * a linear thermo-elastic law whose tangent is that of its own packing (measured on it, as the
-     * pool measures its stiffness), until a criterion of 'DEM RVE/Where needed' fires at it or
-     * near it. It is then promoted, once and for good, to a DEM RVE of the pool, started from the
-     * same packing and driven through the point's accumulated deformation (its
-     * physics::PointHistory), so that the RVE starts from the point's history. Only promoted
-     * points cost DEM work or memory: the pool holds, steps, balances, checkpoints and reports
-     * their RVEs alone.
+     * a linear thermo-elastic law with ice expansion, whose tangent and ice stress are measured
+     * on its own packing (as the pool measures its stiffness), until a criterion of 'DEM
+     * RVE/Where needed' fires at it or near it. It is then promoted, once and for good, to a DEM
+     * RVE of the pool, started from the same packing and driven through the point's accumulated
+     * deformation (its physics::PointHistory), so that the RVE starts from the point's history.
+     * Only promoted points cost DEM work or memory: the pool holds, steps, balances, checkpoints
+     * and reports their RVEs alone.
      *
      * The point's history (whether it has its RVE, its accumulated deformation) travels with the
      * point; the model keeps only its statistics, so a restart and a migration need nothing
@@ -75,12 +75,22 @@ namespace frost
         return "DEM RVE where needed";
       }
 
-      /// The continuum law of the points whose RVE would start from packing @p k.
+      /// The continuum law of the points whose RVE would start from packing @p k: its tangent.
       const ElasticTangent &
       tangent(const unsigned int k) const
       {
         return tangents[k];
       }
+
+      /// The continuum law of packing @p k: the stress of its ice per unit S_c (xx, yy, xy).
+      const std::array<double, 3> &
+      ice_stress(const unsigned int k) const
+      {
+        return ice_stresses[k];
+      }
+
+      /// The S_c the ice stress is measured at (from 0).
+      static constexpr double ice_stress_saturation = 0.01;
 
       const RvePool &
       rve_pool() const
@@ -176,14 +186,15 @@ namespace frost
       void
       rebalance_if_grown();
 
-      std::unique_ptr<RvePool>       pool;
-      physics::PromotionParameters   where;
-      std::unique_ptr<Expression<2>> region;
-      std::vector<ElasticTangent>    tangents;
-      double                         beta_s;
-      PromotionStatistics            stats;
-      double                         jump_sum        = 0;
-      std::uint64_t                  rves_at_balance = 0;
+      std::unique_ptr<RvePool>           pool;
+      physics::PromotionParameters       where;
+      std::unique_ptr<Expression<2>>     region;
+      std::vector<ElasticTangent>        tangents;
+      std::vector<std::array<double, 3>> ice_stresses;
+      double                             beta_s;
+      PromotionStatistics                stats;
+      double                             jump_sum        = 0;
+      std::uint64_t                      rves_at_balance = 0;
       // Scratch of one call.
       std::vector<unsigned long long>            rve_ids;
       std::vector<physics::StressIncrement<2>>   rve_increments;

@@ -44,7 +44,8 @@ namespace frost
    */
   namespace checkpoint
   {
-    constexpr std::uint32_t format_version = 1;
+    /// 2: the points carry their model history (issue 18: 6 more properties in 2D).
+    constexpr std::uint32_t format_version = 2;
 
     /// Writes @p header (rank 0's; ignored elsewhere) and this rank's part to @p directory
     /// (collective). @p step stamps every file. The part is the concatenation of @p part_pieces,

@@ -49,7 +49,9 @@ namespace frost
       /// since the start, summed (thermal strain out, Eq. 51), dim x dim by rows (its model
       /// keeps it: physics::PointHistory).
       static constexpr unsigned int deformation_history = rve + 1;
-      static constexpr unsigned int n_properties        = deformation_history + dim * dim;
+      /// S_c at the point's last stress update (physics::PointHistory::ice_saturation).
+      static constexpr unsigned int history_ice_saturation = deformation_history + dim * dim;
+      static constexpr unsigned int n_properties           = history_ice_saturation + 1;
     };
   } // namespace mpm
 } // namespace frost

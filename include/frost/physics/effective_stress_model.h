@@ -43,6 +43,9 @@ namespace frost
       /// The sum of the increments a DEM RVE at the point would have been driven by since the
       /// start: dt grad v_s with the thermal strain taken out (Eq. 51).
       dealii::Tensor<2, dim> deformation;
+      /// The ice saturation S_c at the point's last stress update (a continuum law's ice
+      /// expansion follows its change).
+      double ice_saturation = 0;
     };
 
 
