@@ -149,9 +149,9 @@ namespace frost
       const dem::RveResult a   = frozen.apply(dem::Mat2{}, S_c, increment);
       const dem::RveResult b   = idle.apply(dem::Mat2{}, S_0, increment);
       const double         dS  = S_c - S_0;
-      return {(a.stress.xx - b.stress.xx) / dS,
-              (a.stress.yy - b.stress.yy) / dS,
-              0.5 * (a.stress.xy + a.stress.yx - b.stress.xy - b.stress.yx) / dS};
+      return {{(a.stress.xx - b.stress.xx) / dS,
+               (a.stress.yy - b.stress.yy) / dS,
+               0.5 * (a.stress.xy + a.stress.yx - b.stress.xy - b.stress.yx) / dS}};
     }
 
 
