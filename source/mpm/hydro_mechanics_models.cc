@@ -96,13 +96,7 @@ namespace frost
       // is called (collective), with the points of its materials.
       using Layout = PropertyLayout<dim>;
       for (auto &b : batches)
-      {
-        b.points.clear();
-        b.ids.clear();
-        b.increments.clear();
-        b.stresses.clear();
-        b.histories.clear();
-      }
+        b.clear();
       unsigned int p = 0;
       for (const auto &particle : points.particle_handler)
       {
@@ -187,13 +181,7 @@ namespace frost
         // Several models: each gets its points (every model is called: the calls are
         // collective).
         for (auto &b : batches)
-        {
-          b.points.clear();
-          b.ids.clear();
-          b.increments.clear();
-          b.stresses.clear();
-          b.histories.clear();
-        }
+          b.clear();
         for (unsigned int p = 0; p < weights.n_points(); ++p)
         {
           auto &b = batches[point_model[p]];

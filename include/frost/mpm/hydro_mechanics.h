@@ -264,6 +264,16 @@ namespace frost
         std::vector<physics::StressIncrement<dim>>   increments;
         std::vector<dealii::SymmetricTensor<2, dim>> stresses;
         std::vector<physics::PointHistory<dim>>      histories;
+
+        void
+        clear()
+        {
+          points.clear();
+          ids.clear();
+          increments.clear();
+          stresses.clear();
+          histories.clear();
+        }
       };
       std::vector<Batch>                                              batches;
       std::vector<std::pair<dealii::types::global_dof_index, double>> prescribed;
