@@ -1,6 +1,7 @@
 #include <frost/base/input_error.h>
 #include <frost/mpm/cell_loop.h>
 #include <frost/mpm/heat_transfer.h>
+#include <frost/mpm/point_loops.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -274,38 +275,46 @@ namespace frost
       using Layout              = PropertyLayout<dim>;
       const bool apic           = parameters.transfer == ThermalParameters::Transfer::apic;
       const bool volume_weights = enthalpy_form;
+      const auto point_data     = access(points, weights);
       const auto transfer       = [&]()
       {
         capacity       = 0;
         temperature    = 0;
         nodal_porosity = 0;
-        for (const auto &[p, particle] : numbered(points, weights))
-        {
-          const auto   props = particle.get_properties();
-          const double T = props[Layout::temperature], phi = props[Layout::porosity];
-          // Weights: the heat capacity, so that the heat content is transferred
-          // exactly; with phase change the volume, so that T_I is the mean
-          // temperature of the node's soil and V_I e(T_I; phi_I) its energy (e is
-          // affine in phi).
-          const double V  = props[Layout::volume];
-          const double VC = volume_weights ? V : V * material.apparent_heat_capacity(T, phi);
-          // APIC: the point's temperature field T_p + grad T_p . (x - x_p), sampled
-          // at the node. sum_I S_I (x_I - x_p) = 0, so the weighted sum of T is
-          // transferred exactly.
-          dealii::Tensor<1, dim> grad_T;
-          if (apic)
-            for (unsigned int d = 0; d < dim; ++d)
-              grad_T[d] = props[Layout::temperature_gradient + d];
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-          {
-            const auto   i   = weights.node[e];
-            const double T_i = apic ? T + grad_T * weights.offset[e] : T;
-            capacity(i) += capacity_sums(0, weights.value[e] * VC);
-            temperature(i) += capacity_sums(1, weights.value[e] * VC * T_i);
-            if (volume_weights)
-              nodal_porosity(i) += capacity_sums(2, weights.value[e] * V * phi);
-          }
-        }
+        std::vector<NodalVector *> fields{&capacity, &temperature};
+        if (volume_weights)
+          fields.push_back(&nodal_porosity);
+        capacity_scatter.run(weights,
+                             capacity_sums,
+                             fields,
+                             [&](const unsigned int p, NodalScatter::Sink &sink)
+                             {
+                               const auto   props = point_data.properties(p);
+                               const double T     = props[Layout::temperature],
+                                            phi   = props[Layout::porosity];
+                               // Weights: the heat capacity, so that the heat content is
+                               // transferred exactly; with phase change the volume, so that T_I is
+                               // the mean temperature of the node's soil and V_I e(T_I; phi_I) its
+                               // energy (e is affine in phi).
+                               const double V = props[Layout::volume];
+                               const double VC =
+                                   volume_weights ? V : V * material.apparent_heat_capacity(T, phi);
+                               // APIC: the point's temperature field T_p + grad T_p . (x - x_p),
+                               // sampled at the node. sum_I S_I (x_I - x_p) = 0, so the weighted
+                               // sum of T is transferred exactly.
+                               dealii::Tensor<1, dim> grad_T;
+                               if (apic)
+                                 for (unsigned int d = 0; d < dim; ++d)
+                                   grad_T[d] = props[Layout::temperature_gradient + d];
+                               for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                               {
+                                 const double T_i = apic ? T + grad_T * weights.offset[e] : T;
+                                 sink.add(0, e, weights.value[e] * VC);
+                                 sink.add(1, e, weights.value[e] * VC * T_i);
+                                 if (volume_weights)
+                                   sink.add(2, e, weights.value[e] * V * phi);
+                               }
+                             });
         capacity.compress(dealii::VectorOperation::add);
         temperature.compress(dealii::VectorOperation::add);
         if (volume_weights)
@@ -329,28 +338,34 @@ namespace frost
                                          const double                             dt,
                                          const PointData<dealii::Tensor<1, dim>> *relative_velocity)
     {
-      using Layout         = PropertyLayout<dim>;
-      const auto flow_pass = [&]()
+      using Layout          = PropertyLayout<dim>;
+      const auto point_data = access(points, weights);
+      const auto flow_pass  = [&]()
       {
         heat_flow = 0;
-        for (const auto &[p, particle] : numbered(points, weights))
-        {
-          const auto             props = particle.get_properties();
-          const double           phi   = props[Layout::porosity];
-          const double           V     = props[Layout::volume];
-          const double           kappa = material.conductivity(props[Layout::temperature], phi);
-          dealii::Tensor<1, dim> grad_T;
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            grad_T += conduction_temperature(weights.node[e]) * weights.gradient[e];
-          double convection = 0;
-          if (relative_velocity != nullptr)
-            convection = phi * props[Layout::liquid_saturation] * material.phases.rho_l *
-                         material.phases.c_l * ((*relative_velocity)[p] * grad_T);
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            heat_flow(weights.node[e]) -= flow_sums(
-                0,
-                V * (kappa * (weights.gradient[e] * grad_T) + weights.value[e] * convection));
-        }
+        flow_scatter.run(
+            weights,
+            flow_sums,
+            {&heat_flow},
+            [&](const unsigned int p, NodalScatter::Sink &sink)
+            {
+              const auto             props = point_data.properties(p);
+              const double           phi   = props[Layout::porosity];
+              const double           V     = props[Layout::volume];
+              const double           kappa = material.conductivity(props[Layout::temperature], phi);
+              dealii::Tensor<1, dim> grad_T;
+              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                grad_T += conduction_temperature(weights.node[e]) * weights.gradient[e];
+              double convection = 0;
+              if (relative_velocity != nullptr)
+                convection = phi * props[Layout::liquid_saturation] * material.phases.rho_l *
+                             material.phases.c_l * ((*relative_velocity)[p] * grad_T);
+              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                sink.add(
+                    0,
+                    e,
+                    -V * (kappa * (weights.gradient[e] * grad_T) + weights.value[e] * convection));
+            });
         if (!flux.empty())
         {
           const unsigned int                           n_dofs = grid.fe.n_dofs_per_cell();
@@ -402,43 +417,47 @@ namespace frost
                                              const ParticleGridWeights<dim> &weights) const
     {
       // APIC (field and gradient) or FLIP increments blended with PIC values; liquid saturation.
-      using Layout      = PropertyLayout<dim>;
-      const bool   apic = parameters.transfer == ThermalParameters::Transfer::apic;
-      const double flip = parameters.flip_fraction;
-      for (const auto &[p, particle] : numbered(points, weights))
-      {
-        auto   props = particle.get_properties();
-        double T     = 0;
-        if (apic)
-        {
-          dealii::Tensor<1, dim> grad_T;
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+      using Layout            = PropertyLayout<dim>;
+      const bool   apic       = parameters.transfer == ThermalParameters::Transfer::apic;
+      const double flip       = parameters.flip_fraction;
+      const auto   point_data = access(points, weights);
+      for_each_point_on_threads(
+          weights,
+          [&](const unsigned int p)
           {
-            T += weights.value[e] * new_temperature(weights.node[e]);
-            grad_T += new_temperature(weights.node[e]) * weights.gradient[e];
-          }
-          for (unsigned int d = 0; d < dim; ++d)
-            props[Layout::temperature_gradient + d] = grad_T[d];
-        }
-        else
-        {
-          // FLIP increments from free nodes; a node with a fixed temperature hands
-          // its value (PIC), so the points next to it are drawn to the boundary
-          // temperature.
-          const double T_p   = props[Layout::temperature];
-          double       T_pic = 0, T_flip = 0;
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-          {
-            const auto   i   = weights.node[e];
-            const double T_i = new_temperature(i);
-            T_pic += weights.value[e] * T_i;
-            T_flip += weights.value[e] * (fixed_marker(i) > 0 ? T_i : T_p + T_i - temperature(i));
-          }
-          T = flip * T_flip + (1 - flip) * T_pic;
-        }
-        props[Layout::temperature]       = T;
-        props[Layout::liquid_saturation] = material.liquid_saturation(T);
-      }
+            auto   props = point_data.properties(p);
+            double T     = 0;
+            if (apic)
+            {
+              dealii::Tensor<1, dim> grad_T;
+              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+              {
+                T += weights.value[e] * new_temperature(weights.node[e]);
+                grad_T += new_temperature(weights.node[e]) * weights.gradient[e];
+              }
+              for (unsigned int d = 0; d < dim; ++d)
+                props[Layout::temperature_gradient + d] = grad_T[d];
+            }
+            else
+            {
+              // FLIP increments from free nodes; a node with a fixed temperature hands
+              // its value (PIC), so the points next to it are drawn to the boundary
+              // temperature.
+              const double T_p   = props[Layout::temperature];
+              double       T_pic = 0, T_flip = 0;
+              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+              {
+                const auto   i   = weights.node[e];
+                const double T_i = new_temperature(i);
+                T_pic += weights.value[e] * T_i;
+                T_flip +=
+                    weights.value[e] * (fixed_marker(i) > 0 ? T_i : T_p + T_i - temperature(i));
+              }
+              T = flip * T_flip + (1 - flip) * T_pic;
+            }
+            props[Layout::temperature]       = T;
+            props[Layout::liquid_saturation] = material.liquid_saturation(T);
+          });
     }
 
 

@@ -1,5 +1,6 @@
 #include <frost/mpm/cell_loop.h>
 #include <frost/mpm/hydro_mechanics.h>
+#include <frost/mpm/point_loops.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
@@ -335,6 +336,7 @@ namespace frost
         for (auto &v : *a)
           reinit(v);
       auto      &sum           = transfer_sums;
+      const auto point_data    = access(points, weights);
       const auto transfer_pass = [&]()
       {
         for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
@@ -342,55 +344,64 @@ namespace frost
         for (auto *a : {&p_s, &p_l, &f_1})
           for (auto &v : *a)
             v = 0;
-        for (const auto &[p, particle] : numbered(points, weights))
-        {
-          const auto   props = particle.get_properties();
-          const double V     = props[Layout::volume];
-          const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                      props[Layout::liquid_saturation]);
-          const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
-          const double pressure_p = props[Layout::pore_pressure];
-          dealii::Tensor<1, dim> grad_p;
-          for (unsigned int d = 0; d < dim; ++d)
-            grad_p[d] = props[Layout::pressure_gradient + d];
-          dealii::SymmetricTensor<2, dim> sigma;
-          for (unsigned int c = 0; c < Layout::n_sym; ++c)
-            sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
-          for (unsigned int d = 0; d < dim; ++d)
-            sigma[d][d] -= pressure_p; // total stress (Eq. 4)
-          double drag_p = 0;
-          if constexpr (hyd)
-          {
-            const double k_r = std::max(
-                material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
-                1e-30);
-            drag_p = V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r);
-          }
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-          {
-            const auto                    i = weights.node[e];
-            const double                  S = weights.value[e];
-            const dealii::Tensor<1, dim> &G = weights.gradient[e];
-            m_s(i) += sum(0, S * m_sp);
-            m_l(i) += sum(1, S * m_lp);
-            // APIC: the point's pressure field sampled at the node.
-            const double p_at_node =
-                hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
-            nodal_p(i) += sum(2, S * (m_sp + m_lp) * p_at_node);
-            nodal_nl(i) += sum(3, S * (m_sp + m_lp) * n.n_l);
-            const dealii::Tensor<1, dim> sigma_G = sigma * G;
-            for (unsigned int d = 0; d < dim; ++d)
+        std::vector<NodalVector *> fields{&m_s, &m_l, &nodal_p, &nodal_nl, &drag};
+        for (auto *a : {&p_s, &p_l, &f_1})
+          for (auto &v : *a)
+            fields.push_back(&v);
+        transfer_scatter.run(
+            weights,
+            sum,
+            fields,
+            [&](const unsigned int p, NodalScatter::Sink &sink)
             {
-              p_s[d](i) += sum(5 + d, S * m_sp * props[Layout::solid_velocity + d]);
-              p_l[d](i) += sum(5 + dim + d, S * m_lp * props[Layout::liquid_velocity + d]);
-              if constexpr (mech)
-                f_1[d](i) += sum(5 + 2 * dim + d,
-                                 -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
-            }
-            if constexpr (hyd)
-              drag(i) += sum(4, S * drag_p);
-          }
-        }
+              const auto   props = point_data.properties(p);
+              const double V     = props[Layout::volume];
+              const auto   n     = physics::VolumeFractions::of(props[Layout::porosity],
+                                                          props[Layout::liquid_saturation]);
+              const double m_sp = props[Layout::solid_mass], m_lp = props[Layout::liquid_mass];
+              const double pressure_p = props[Layout::pore_pressure];
+              dealii::Tensor<1, dim> grad_p;
+              for (unsigned int d = 0; d < dim; ++d)
+                grad_p[d] = props[Layout::pressure_gradient + d];
+              dealii::SymmetricTensor<2, dim> sigma;
+              for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                sigma.access_raw_entry(c) = props[Layout::effective_stress + c];
+              for (unsigned int d = 0; d < dim; ++d)
+                sigma[d][d] -= pressure_p; // total stress (Eq. 4)
+              double drag_p = 0;
+              if constexpr (hyd)
+              {
+                const double k_r = std::max(
+                    material.freezing_curve.relative_permeability(props[Layout::liquid_saturation]),
+                    1e-30);
+                drag_p =
+                    V * n.n_l * n.n_l * phases.rho_l * material.conductivity_gravity / (k_a * k_r);
+              }
+              for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+              {
+                const double                  S = weights.value[e];
+                const dealii::Tensor<1, dim> &G = weights.gradient[e];
+                sink.add(0, e, S * m_sp);
+                sink.add(1, e, S * m_lp);
+                // APIC: the point's pressure field sampled at the node.
+                const double p_at_node =
+                    hydraulics.apic ? pressure_p + grad_p * weights.offset[e] : pressure_p;
+                sink.add(2, e, S * (m_sp + m_lp) * p_at_node);
+                sink.add(3, e, S * (m_sp + m_lp) * n.n_l);
+                const dealii::Tensor<1, dim> sigma_G = sigma * G;
+                for (unsigned int d = 0; d < dim; ++d)
+                {
+                  sink.add(5 + d, e, S * m_sp * props[Layout::solid_velocity + d]);
+                  sink.add(5 + dim + d, e, S * m_lp * props[Layout::liquid_velocity + d]);
+                  if constexpr (mech)
+                    sink.add(5 + 2 * dim + d,
+                             e,
+                             -V * sigma_G[d] + S * (m_sp + m_lp) * mechanics.gravity[d]);
+                }
+                if constexpr (hyd)
+                  sink.add(4, e, S * drag_p);
+              }
+            });
         if constexpr (mech)
           add_point_tractions(points, weights, time);
         for (NodalVector *v : {&m_s, &m_l, &drag, &nodal_p, &nodal_nl})
@@ -422,28 +433,33 @@ namespace frost
       // sealed face holds the liquid whatever its pressure, and a drained one (p = 0) draws it
       // out.
       using Layout           = PropertyLayout<dim>;
+      const auto point_data  = access(points, weights);
       const auto liquid_pass = [&]()
       {
         for (auto &v : f_2)
           v = 0;
-        for (const auto &[q, particle] : numbered(points, weights))
-        {
-          const auto             props = particle.get_properties();
-          const double           V     = props[Layout::volume];
-          const double           n_l   = props[Layout::porosity] * props[Layout::liquid_saturation];
-          dealii::Tensor<1, dim> grad_p;
-          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-            grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
-          for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
-          {
-            const auto   i = weights.node[e];
-            const double S = weights.value[e];
-            for (unsigned int d = 0; d < dim; ++d)
-              f_2[d](i) += liquid_sums(
-                  d,
-                  S * (-V * n_l * grad_p[d] + props[Layout::liquid_mass] * mechanics.gravity[d]));
-          }
-        }
+        liquid_scatter.run(weights,
+                           liquid_sums,
+                           pointers_to(f_2),
+                           [&](const unsigned int q, NodalScatter::Sink &sink)
+                           {
+                             const auto   props = point_data.properties(q);
+                             const double V     = props[Layout::volume];
+                             const double n_l =
+                                 props[Layout::porosity] * props[Layout::liquid_saturation];
+                             dealii::Tensor<1, dim> grad_p;
+                             for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+                               grad_p += nodal_p(weights.node[e]) * weights.gradient[e];
+                             for (unsigned int e = weights.begin(q); e < weights.end(q); ++e)
+                             {
+                               const double S = weights.value[e];
+                               for (unsigned int d = 0; d < dim; ++d)
+                                 sink.add(d,
+                                          e,
+                                          S * (-V * n_l * grad_p[d] +
+                                               props[Layout::liquid_mass] * mechanics.gravity[d]));
+                             }
+                           });
         add_liquid_tractions(points, time);
         for (auto &v : f_2)
           v.compress(dealii::VectorOperation::add);
@@ -520,48 +536,53 @@ namespace frost
       const double zeta    = phases.zeta();
       const bool   thermal = !temperature_increment.empty();
       ppe_points.reinit(weights);
-      for (const auto &[p, particle] : numbered(points, weights))
-      {
-        const auto   props = particle.get_properties();
-        const double T     = props[Layout::temperature];
-        const auto   n =
-            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
-        const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
-        auto        &data   = ppe_points[p];
-        data.volume         = props[Layout::volume];
-        // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less n_l
-        // (n_s + n_c - zeta n_c as printed).
-        const double solid_factor =
-            material.solid_divergence_factor(props[Layout::porosity],
-                                             props[Layout::liquid_saturation]);
-        data.diffusion =
-            dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
-        data.storage                  = n.n_l / (phases.K_l * dt);
-        double                 div_vs = 0;
-        dealii::Tensor<1, dim> relative;
-        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-        {
-          const auto i = weights.node[e];
-          for (unsigned int d = 0; d < dim; ++d)
+      const auto point_data = access(points, weights);
+      for_each_point_on_threads(
+          weights,
+          [&](const unsigned int p)
           {
-            div_vs += weights.gradient[e][d] * v_s[d](i);
-            relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
-          }
-        }
-        data.source = -solid_factor * div_vs;
-        if (thermal)
-        {
-          // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
-          // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
-          // water would not get back the volume it gave up on freezing (freeze_thaw_mass). The
-          // heat step has already set S_l(T^{k+1}).
-          const double dT   = temperature_increment[p];
-          const double dS_l = props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
-          const double phi  = props[Layout::porosity];
-          data.source -= (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
-        }
-        data.flux = n.n_l * relative;
-      }
+            const auto   props  = point_data.properties(p);
+            const double T      = props[Layout::temperature];
+            const auto   n      = physics::VolumeFractions::of(props[Layout::porosity],
+                                                        props[Layout::liquid_saturation]);
+            const double rho_sc = n.n_s * phases.rho_s + n.n_c * phases.rho_c;
+            auto        &data   = ppe_points[p];
+            data.volume         = props[Layout::volume];
+            // Eq. 17: the solid velocity enters the mass balance with the factor of Eq. 2 less n_l
+            // (n_s + n_c - zeta n_c as printed).
+            const double solid_factor =
+                material.solid_divergence_factor(props[Layout::porosity],
+                                                 props[Layout::liquid_saturation]);
+            data.diffusion =
+                dt * (n.n_l / phases.rho_l + (solid_factor - n.n_l) * (n.n_s + n.n_c) / rho_sc);
+            data.storage                  = n.n_l / (phases.K_l * dt);
+            double                 div_vs = 0;
+            dealii::Tensor<1, dim> relative;
+            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            {
+              const auto i = weights.node[e];
+              for (unsigned int d = 0; d < dim; ++d)
+              {
+                div_vs += weights.gradient[e][d] * v_s[d](i);
+                relative[d] += weights.value[e] * (v_l[d](i) - v_s[d](i));
+              }
+            }
+            data.source = -solid_factor * div_vs;
+            if (thermal)
+            {
+              // Eq. 17's (dS_l/dT) (T^{k+1} - T^k) as the change of S_l over the step (the secant
+              // of Eq. 3): the tangent overshoots where the SFCC bends, just below 0 C, and the
+              // water would not get back the volume it gave up on freezing (freeze_thaw_mass). The
+              // heat step has already set S_l(T^{k+1}).
+              const double dT = temperature_increment[p];
+              const double dS_l =
+                  props[Layout::liquid_saturation] - material.liquid_saturation(T - dT);
+              const double phi = props[Layout::porosity];
+              data.source -=
+                  (zeta * phi * dS_l - physics::mixture_expansivity(phases, n) * dT) / dt;
+            }
+            data.flux = n.n_l * relative;
+          });
       // A drained node gets p-hat minus the points' pressure projected to it. With FLIP the
       // lumped projection of a field that varies within a cell is not its nodal value, and
       // imposing p-hat on it every step would bend the pressure of the points next to the
@@ -596,31 +617,39 @@ namespace frost
     {
       // Eqs. 18-19: m_s dv_s = -dt K_13 dp, m_l dv_l = -dt K_23 dp.
       using Layout              = PropertyLayout<dim>;
+      const auto point_data     = access(points, weights);
       const auto corrector_pass = [&]()
       {
         for (auto *a : {&g_s, &g_l})
           for (auto &v : *a)
             v = 0;
-        for (const auto &[p, particle] : numbered(points, weights))
-        {
-          const auto             props = particle.get_properties();
-          const auto             n     = physics::VolumeFractions::of(props[Layout::porosity],
-                                                      props[Layout::liquid_saturation]);
-          const double           V     = props[Layout::volume];
-          dealii::Tensor<1, dim> grad_dp;
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-            grad_dp += dp(weights.node[e]) * weights.gradient[e];
-          for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-          {
-            const auto   i = weights.node[e];
-            const double S = weights.value[e];
-            for (unsigned int d = 0; d < dim; ++d)
-            {
-              g_s[d](i) += corrector_sums(d, V * (n.n_s + n.n_c) * S * grad_dp[d]);
-              g_l[d](i) += corrector_sums(dim + d, V * n.n_l * S * grad_dp[d]);
-            }
-          }
-        }
+        std::vector<NodalVector *> fields;
+        for (auto *a : {&g_s, &g_l})
+          for (auto &v : *a)
+            fields.push_back(&v);
+        corrector_scatter.run(weights,
+                              corrector_sums,
+                              fields,
+                              [&](const unsigned int p, NodalScatter::Sink &sink)
+                              {
+                                const auto props = point_data.properties(p);
+                                const auto n =
+                                    physics::VolumeFractions::of(props[Layout::porosity],
+                                                                 props[Layout::liquid_saturation]);
+                                const double           V = props[Layout::volume];
+                                dealii::Tensor<1, dim> grad_dp;
+                                for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                                  grad_dp += dp(weights.node[e]) * weights.gradient[e];
+                                for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+                                {
+                                  const double S = weights.value[e];
+                                  for (unsigned int d = 0; d < dim; ++d)
+                                  {
+                                    sink.add(d, e, V * (n.n_s + n.n_c) * S * grad_dp[d]);
+                                    sink.add(dim + d, e, V * n.n_l * S * grad_dp[d]);
+                                  }
+                                }
+                              });
         for (auto *a : {&g_s, &g_l})
           for (auto &v : *a)
             v.compress(dealii::VectorOperation::add);
@@ -654,64 +683,67 @@ namespace frost
       using Layout      = PropertyLayout<dim>;
       const double flip = mechanics.flip_fraction;
       velocity_gradient.reinit(weights);
-      for (const auto &[p, particle] : numbered(points, weights))
-      {
-        auto                   props = particle.get_properties();
-        dealii::Tensor<1, dim> vs, vl, dvs, dvl;
-        dealii::Tensor<2, dim> L;
-        double                 dp_p = 0, p_new = 0;
-        dealii::Tensor<1, dim> grad_p_new;
-        for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
-        {
-          const auto   i = weights.node[e];
-          const double S = weights.value[e];
-          for (unsigned int d = 0; d < dim; ++d)
+      const auto point_data = access(points, weights);
+      for_each_point_on_threads(
+          weights,
+          [&](const unsigned int p)
           {
-            vs[d] += S * v_s[d](i);
-            vl[d] += S * v_l[d](i);
-            dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
-            dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
-            for (unsigned int k = 0; k < dim; ++k)
-              L[d][k] += v_s[d](i) * weights.gradient[e][k];
-          }
-          if constexpr (hyd)
-          {
-            dp_p += S * dp(i);
-            p_new += S * (nodal_p(i) + dp(i));
-            grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
-          }
-        }
-        velocity_gradient[p] = L;
-        if constexpr (hyd)
-        {
-          if (hydraulics.apic)
-          {
-            props[Layout::pore_pressure] = p_new;
+            auto                   props = point_data.properties(p);
+            dealii::Tensor<1, dim> vs, vl, dvs, dvl;
+            dealii::Tensor<2, dim> L;
+            double                 dp_p = 0, p_new = 0;
+            dealii::Tensor<1, dim> grad_p_new;
+            for (unsigned int e = weights.begin(p); e < weights.end(p); ++e)
+            {
+              const auto   i = weights.node[e];
+              const double S = weights.value[e];
+              for (unsigned int d = 0; d < dim; ++d)
+              {
+                vs[d] += S * v_s[d](i);
+                vl[d] += S * v_l[d](i);
+                dvs[d] += S * (v_s[d](i) - v_s_old[d](i));
+                dvl[d] += S * (v_l[d](i) - v_l_old[d](i));
+                for (unsigned int k = 0; k < dim; ++k)
+                  L[d][k] += v_s[d](i) * weights.gradient[e][k];
+              }
+              if constexpr (hyd)
+              {
+                dp_p += S * dp(i);
+                p_new += S * (nodal_p(i) + dp(i));
+                grad_p_new += (nodal_p(i) + dp(i)) * weights.gradient[e];
+              }
+            }
+            velocity_gradient[p] = L;
+            if constexpr (hyd)
+            {
+              if (hydraulics.apic)
+              {
+                props[Layout::pore_pressure] = p_new;
+                for (unsigned int d = 0; d < dim; ++d)
+                  props[Layout::pressure_gradient + d] = grad_p_new[d];
+              }
+              else
+                props[Layout::pore_pressure] += dp_p;
+            }
+            dealii::Point<dim> x = point_data.location(p);
             for (unsigned int d = 0; d < dim; ++d)
-              props[Layout::pressure_gradient + d] = grad_p_new[d];
-          }
-          else
-            props[Layout::pore_pressure] += dp_p;
-        }
-        dealii::Point<dim> x = particle.get_location();
-        for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double new_vs =
-              flip * (props[Layout::solid_velocity + d] + dvs[d]) + (1 - flip) * vs[d];
-          const double new_vl =
-              hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) + (1 - flip) * vl[d]
-                  : new_vs;
-          props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
-          props[Layout::liquid_velocity + d] = new_vl;
-          if constexpr (mech)
-          {
-            x[d] += dt * vs[d];
-            props[Layout::displacement + d] += dt * vs[d];
-          }
-        }
-        if constexpr (mech)
-          particle.set_location(x);
-      }
+            {
+              const double new_vs =
+                  flip * (props[Layout::solid_velocity + d] + dvs[d]) + (1 - flip) * vs[d];
+              const double new_vl =
+                  hyd ? flip * (props[Layout::liquid_velocity + d] + dvl[d]) + (1 - flip) * vl[d]
+                      : new_vs;
+              props[Layout::solid_velocity + d]  = mech ? new_vs : 0.0;
+              props[Layout::liquid_velocity + d] = new_vl;
+              if constexpr (mech)
+              {
+                x[d] += dt * vs[d];
+                props[Layout::displacement + d] += dt * vs[d];
+              }
+            }
+            if constexpr (mech)
+              point_data.set_location(p, x);
+          });
     }
 
 
@@ -724,34 +756,37 @@ namespace frost
     {
       // The new stresses, strain, volume, porosity and GIMP domain from the deformation, then
       // the masses of the phases.
-      using Layout       = PropertyLayout<dim>;
-      const auto &phases = material.phases;
-      for (const auto &[p, particle] : numbered(points, weights))
-      {
-        auto props = particle.get_properties();
-        if constexpr (mech)
-        {
-          const dealii::Tensor<2, dim> dF =
-              dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
-          const double J = dealii::determinant(dF);
-          for (unsigned int c = 0; c < Layout::n_sym; ++c)
-            props[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
-          const auto de = dealii::symmetrize(dt * velocity_gradient[p]);
-          for (unsigned int c = 0; c < Layout::n_sym; ++c)
-            props[Layout::strain + c] += de.access_raw_entry(c);
-          props[Layout::volume] *= J;
-          // Grains are incompressible: n_s V stays, the pores take the volume
-          // change.
-          props[Layout::porosity] = 1 - (1 - props[Layout::porosity]) / J;
-          for (unsigned int d = 0; d < dim; ++d)
-            props[Layout::domain_half_length + d] *= dF[d][d];
-        }
-        const auto n =
-            physics::VolumeFractions::of(props[Layout::porosity], props[Layout::liquid_saturation]);
-        props[Layout::solid_mass] =
-            (n.n_s * phases.rho_s + n.n_c * phases.rho_c) * props[Layout::volume];
-        props[Layout::liquid_mass] = n.n_l * phases.rho_l * props[Layout::volume];
-      }
+      using Layout           = PropertyLayout<dim>;
+      const auto &phases     = material.phases;
+      const auto  point_data = access(points, weights);
+      for_each_point_on_threads(
+          weights,
+          [&](const unsigned int p)
+          {
+            auto props = point_data.properties(p);
+            if constexpr (mech)
+            {
+              const dealii::Tensor<2, dim> dF =
+                  dealii::unit_symmetric_tensor<dim>() + dt * velocity_gradient[p];
+              const double J = dealii::determinant(dF);
+              for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                props[Layout::effective_stress + c] = stresses[p].access_raw_entry(c);
+              const auto de = dealii::symmetrize(dt * velocity_gradient[p]);
+              for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                props[Layout::strain + c] += de.access_raw_entry(c);
+              props[Layout::volume] *= J;
+              // Grains are incompressible: n_s V stays, the pores take the volume
+              // change.
+              props[Layout::porosity] = 1 - (1 - props[Layout::porosity]) / J;
+              for (unsigned int d = 0; d < dim; ++d)
+                props[Layout::domain_half_length + d] *= dF[d][d];
+            }
+            const auto n = physics::VolumeFractions::of(props[Layout::porosity],
+                                                        props[Layout::liquid_saturation]);
+            props[Layout::solid_mass] =
+                (n.n_s * phases.rho_s + n.n_c * phases.rho_c) * props[Layout::volume];
+            props[Layout::liquid_mass] = n.n_l * phases.rho_l * props[Layout::volume];
+          });
     }
 
 

@@ -1,3 +1,4 @@
+#include <frost/mpm/point_loops.h>
 #include <frost/mpm/pressure_poisson.h>
 
 #include <deal.II/base/exceptions.h>
@@ -13,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace frost
 {
@@ -45,6 +48,16 @@ namespace frost
     {
       dealii::DynamicSparsityPattern pattern(grid.locally_relevant_dofs);
       weights.add_couplings(pattern);
+      // The rows of the relevant nodes as this rank's points fill them, before the pattern is
+      // distributed to the rows' owners.
+      local_row_start.assign(1, 0);
+      local_column.clear();
+      for (const auto i : weights.relevant_nodes)
+      {
+        for (auto entry = pattern.begin(i); entry != pattern.end(i); ++entry)
+          local_column.push_back(entry->column());
+        local_row_start.push_back(local_column.size());
+      }
       dealii::SparsityTools::distribute_sparsity_pattern(pattern,
                                                          grid.locally_owned_dofs,
                                                          grid.comm,
@@ -379,6 +392,81 @@ namespace frost
 
     template <int dim>
     void
+    PressurePoisson<dim>::assemble_exactly(const ParticleGridWeights<dim>          &weights,
+                                           const PointData<PressurePointData<dim>> &points)
+    {
+      AssertDimension(local_row_start.size(), weights.relevant_nodes.size() + 1);
+      ++assembly_pass;
+      const std::size_t n_rows = weights.relevant_nodes.size(), n_entries = local_column.size();
+      tbb::parallel_for(
+          tbb::blocked_range<unsigned int>(0, points.size(), points_per_task),
+          [&](const tbb::blocked_range<unsigned int> &range)
+          {
+            AssemblySink &sink = assembly_sinks.local();
+            if (sink.pass != assembly_pass)
+            {
+              sink.sums.start_from(sums);
+              sink.matrix.assign(n_entries, 0.0);
+              sink.rhs.assign(n_rows, 0.0);
+              sink.pass = assembly_pass;
+            }
+            for (unsigned int p = range.begin(); p < range.end(); ++p)
+            {
+              const unsigned int b = weights.begin(p), n = weights.end(p) - b;
+              const auto        &data = points[p];
+              for (unsigned int i = 0; i < n; ++i)
+              {
+                const double                  S_i   = weights.value[b + i];
+                const dealii::Tensor<1, dim> &G_i   = weights.gradient[b + i];
+                const unsigned int            row   = weights.local_node[b + i];
+                const auto                   *first = local_column.data() + local_row_start[row];
+                const auto                   *last = local_column.data() + local_row_start[row + 1];
+                for (unsigned int j = 0; j < n; ++j)
+                {
+                  const auto *entry = std::lower_bound(first, last, weights.node[b + j]);
+                  Assert(entry != last && *entry == weights.node[b + j],
+                         dealii::ExcInternalError());
+                  sink.matrix[entry - local_column.data()] +=
+                      sink.sums(0,
+                                data.volume * (data.diffusion * (G_i * weights.gradient[b + j]) +
+                                               data.storage * S_i * weights.value[b + j]));
+                }
+                sink.rhs[row] += sink.sums(1, data.volume * (S_i * data.source + G_i * data.flux));
+              }
+            }
+          });
+      total_matrix.assign(n_entries, 0.0);
+      total_rhs.assign(n_rows, 0.0);
+      for (AssemblySink &sink : assembly_sinks)
+        if (sink.pass == assembly_pass)
+        {
+          for (std::size_t e = 0; e < n_entries; ++e)
+            total_matrix[e] += sink.matrix[e];
+          for (std::size_t r = 0; r < n_rows; ++r)
+            total_rhs[r] += sink.rhs[r];
+          sums.absorb(sink.sums);
+        }
+      // Rows that this rank's points reached, owned or not (compress sends the others).
+      for (std::size_t r = 0; r < n_rows; ++r)
+      {
+        const unsigned int begin = local_row_start[r], length = local_row_start[r + 1] - begin;
+        bool               any = false;
+        for (unsigned int e = begin; e < begin + length && !any; ++e)
+          any = total_matrix[e] != 0;
+        if (any)
+          matrix.add(weights.relevant_nodes[r],
+                     length,
+                     local_column.data() + begin,
+                     total_matrix.data() + begin,
+                     false,
+                     true);
+      }
+      rhs.add(weights.relevant_nodes, total_rhs);
+    }
+
+
+    template <int dim>
+    void
     PressurePoisson<dim>::solve(
         const ParticleGridWeights<dim>                                        &weights,
         const PointData<PressurePointData<dim>>                               &points,
@@ -426,34 +514,31 @@ namespace frost
         {
           matrix = 0;
           rhs    = 0;
-          for (unsigned int p = 0; p < points.size(); ++p)
-          {
-            const unsigned int b = weights.begin(p), n = weights.end(p) - b;
-            const auto        &data = points[p];
-            local_matrix.reinit(n, n);
-            local_rhs.reinit(n);
-            dofs.assign(weights.node.begin() + b, weights.node.begin() + b + n);
-            for (unsigned int i = 0; i < n; ++i)
+          if (gathered)
+            assemble_exactly(weights, points);
+          else
+            for (unsigned int p = 0; p < points.size(); ++p)
             {
-              const double                  S_i = weights.value[b + i];
-              const dealii::Tensor<1, dim> &G_i = weights.gradient[b + i];
-              for (unsigned int j = 0; j < n; ++j)
-                local_matrix(i, j) =
-                    sums(0,
-                         data.volume * (data.diffusion * (G_i * weights.gradient[b + j]) +
-                                        data.storage * S_i * weights.value[b + j]));
-              local_rhs(i) = sums(1, data.volume * (S_i * data.source + G_i * data.flux));
-            }
-            // Exact sums are assembled as they are and the constraints eliminated on
-            // rank 0; otherwise the constraints are applied here.
-            if (gathered)
-            {
-              matrix.add(dofs, local_matrix, false);
-              rhs.add(dofs, local_rhs);
-            }
-            else
+              const unsigned int b = weights.begin(p), n = weights.end(p) - b;
+              const auto        &data = points[p];
+              local_matrix.reinit(n, n);
+              local_rhs.reinit(n);
+              dofs.assign(weights.node.begin() + b, weights.node.begin() + b + n);
+              for (unsigned int i = 0; i < n; ++i)
+              {
+                const double                  S_i = weights.value[b + i];
+                const dealii::Tensor<1, dim> &G_i = weights.gradient[b + i];
+                for (unsigned int j = 0; j < n; ++j)
+                  local_matrix(i, j) =
+                      sums(0,
+                           data.volume * (data.diffusion * (G_i * weights.gradient[b + j]) +
+                                          data.storage * S_i * weights.value[b + j]));
+                local_rhs(i) = sums(1, data.volume * (S_i * data.source + G_i * data.flux));
+              }
+              // Without exact sums the constraints are applied here; exact sums are
+              // assembled as they are and the constraints eliminated on rank 0.
               constraints.distribute_local_to_global(local_matrix, local_rhs, dofs, matrix, rhs);
-          }
+            }
           matrix.compress(dealii::VectorOperation::add);
           rhs.compress(dealii::VectorOperation::add);
         };

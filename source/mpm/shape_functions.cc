@@ -33,8 +33,12 @@ namespace frost
       gradient.clear();
       offset.clear();
       home_cell.clear();
+      local_node.clear();
       cells.assign(tria.n_active_cells(), CellData());
       relevant = grid.locally_relevant_dofs;
+      relevant_nodes.clear();
+      for (const auto i : relevant)
+        relevant_nodes.push_back(i);
       node_position.assign(relevant.n_elements(), dealii::Point<dim>());
       const auto vertex_cells = dealii::GridTools::vertex_to_cell_map(tria);
       for (const auto &cell : grid.dof_handler.active_cell_iterators())
@@ -155,13 +159,18 @@ namespace frost
       gradient.clear();
       offset.clear();
       home_cell.clear();
+      local_node.clear();
       node.reserve(n * (type == ShapeFunctionType::gimp ? 9 : 4));
       start_numbering();
       ids.reserve(n);
+      point_iterators.clear();
+      point_iterators.reserve(n);
       unsigned int p = 0;
       offsets[0]     = 0;
-      for (const auto &particle : points.particle_handler)
+      for (auto it = points.particle_handler.begin(); it != points.particle_handler.end(); ++it)
       {
+        const auto &particle = *it;
+        point_iterators.push_back(it);
         scratch_node.clear();
         scratch_value.clear();
         scratch_gradient.clear();
@@ -192,7 +201,9 @@ namespace frost
           node.push_back(scratch_node[k]);
           value.push_back(scratch_value[k] * inverse_volume);
           gradient.push_back(scratch_gradient[k] * inverse_volume);
-          offset.push_back(node_position[relevant.index_within_set(scratch_node[k])] - x_p);
+          const unsigned int j = relevant.index_within_set(scratch_node[k]);
+          local_node.push_back(j);
+          offset.push_back(node_position[j] - x_p);
         }
         offsets[++p] = node.size();
       }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <deal.II/base/exceptions.h>
+
 #include <algorithm>
 #include <cmath>
 #include <mpi.h>
@@ -43,6 +45,35 @@ namespace frost
           : enabled(enabled)
           , fields(n_fields)
       {
+      }
+
+      /// No fields, disabled: a per-thread copy before start_from().
+      ExactSums()
+          : ExactSums(0, false)
+      {
+      }
+
+      /**
+       * Makes this a thread's copy of @p master for one pass: the same quanta, nothing tracked
+       * yet. Terms rounded by the copy are rounded exactly as by @p master, so that sums made on
+       * several threads and added up are those of one thread (the sums are exact).
+       */
+      void
+      start_from(const ExactSums &master)
+      {
+        enabled = master.enabled;
+        fields  = master.fields;
+        for (Field &f : fields)
+          f.largest = 0;
+      }
+
+      /// Takes the largest terms a thread's copy (start_from) met in this pass into the tracking.
+      void
+      absorb(const ExactSums &copy)
+      {
+        AssertDimension(copy.fields.size(), fields.size());
+        for (unsigned int k = 0; k < fields.size(); ++k)
+          fields[k].largest = std::max(fields[k].largest, copy.fields[k].largest);
       }
 
       bool

@@ -7,6 +7,7 @@
 #include <frost/mpm/material_points.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/point_data.h>
+#include <frost/mpm/point_loops.h>
 #include <frost/mpm/shape_functions.h>
 #include <frost/physics/enthalpy.h>
 #include <frost/physics/material_parameters.h>
@@ -177,6 +178,8 @@ namespace frost
       std::unique_ptr<ParticleGridWeights<dim>> own_weights;
       /// Exact sums (ExactSums) of the capacity and temperature transfer and of the heat flow.
       ExactSums capacity_sums, flow_sums;
+      /// The per-thread arrays of those sums.
+      NodalScatter capacity_scatter, flow_scatter;
       /// capacity holds C_I, or V_I in enthalpy form; nodal_porosity phi_I (enthalpy form only).
       NodalVector capacity, temperature, conduction_temperature, heat_flow, new_temperature,
           fixed_marker, nodal_porosity;

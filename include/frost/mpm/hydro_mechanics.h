@@ -5,6 +5,7 @@
 #include <frost/mpm/mechanics_parameters.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/point_data.h>
+#include <frost/mpm/point_loops.h>
 #include <frost/mpm/pressure_poisson.h>
 #include <frost/mpm/shape_functions.h>
 #include <frost/physics/effective_stress_model.h>
@@ -244,6 +245,8 @@ namespace frost
       static constexpr unsigned int transfer_fields = 5 + 3 * dim;
       /// Exact sums (ExactSums) of the first transfer, of f_2 and of the corrector's K dp.
       ExactSums transfer_sums, liquid_sums, corrector_sums;
+      /// The per-thread arrays of those sums.
+      NodalScatter transfer_scatter, liquid_scatter, corrector_scatter;
 
       NodalVector                  m_s, m_l, drag, nodal_p, nodal_nl, dp;
       std::array<NodalVector, dim> p_s, p_l, f_1, f_2, v_s_old, v_l_old, v_s, v_l, g_s, g_l;

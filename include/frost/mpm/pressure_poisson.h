@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <tbb/enumerable_thread_specific.h>
 #include <utility>
 #include <vector>
 
@@ -106,6 +107,16 @@ namespace frost
       void
       solve_gathered(const std::vector<double> &fixed_value, std::uint64_t signature);
 
+      /**
+       * Exact sums: the point terms added on all threads into per-thread copies of the pattern's
+       * rows of the locally relevant nodes (#local_row_start, #local_column), then to the matrix
+       * and the right-hand side a row at a time. The sums being exact, the system is bitwise
+       * the one of adding each point's cell matrix to the matrix, on any number of threads.
+       */
+      void
+      assemble_exactly(const ParticleGridWeights<dim>          &weights,
+                       const PointData<PressurePointData<dim>> &points);
+
       /// CG with the AMG of @p system (rebuilt if needed) on @p A x = b; returns the iterations.
       template <class Matrix, class Vector>
       unsigned int
@@ -119,6 +130,20 @@ namespace frost
       std::uint64_t                                              constraint_signature = 0;
       bool                                                       pattern_ready        = false;
       ExactSums                                                  sums;
+
+      // The pattern's rows of the locally relevant nodes, in the order of
+      // ParticleGridWeights::relevant_nodes, with sorted columns (assemble_exactly).
+      std::vector<unsigned int>                    local_row_start;
+      std::vector<dealii::types::global_dof_index> local_column;
+      struct AssemblySink
+      {
+        ExactSums           sums;
+        std::vector<double> matrix, rhs;
+        std::uint64_t       pass = 0;
+      };
+      tbb::enumerable_thread_specific<AssemblySink> assembly_sinks;
+      std::uint64_t                                 assembly_pass = 0;
+      std::vector<double>                           total_matrix, total_rhs;
 
       // The gathered system on rank 0: node k of the position numbering is global node
       // by_position[k]; entry e of the rows rank r sends lands at CSR position

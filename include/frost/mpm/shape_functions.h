@@ -108,6 +108,15 @@ namespace frost
       std::vector<dealii::Tensor<1, dim>>          gradient;  ///< grad S_Ip
       std::vector<dealii::Tensor<1, dim>>          offset;    ///< x_I - x_p (APIC)
       std::vector<unsigned int>                    home_cell; ///< active cell index of each point
+      /// Index of each entry's node among the locally relevant nodes (relevant_nodes), for
+      /// sums into per-thread arrays (NodalScatter).
+      std::vector<unsigned int> local_node;
+      /// The locally relevant nodes in increasing order: relevant_nodes[local_node[e]] == node[e].
+      std::vector<dealii::types::global_dof_index> relevant_nodes;
+      /// The particle of each point: random access for loops over the points on threads
+      /// (PointAccess); a particle iterator alone steps one point at a time.
+      std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator>
+          point_iterators;
 
     private:
       struct CellData
