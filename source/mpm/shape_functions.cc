@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace frost
 {
@@ -70,7 +72,8 @@ namespace frost
                                           const dealii::Point<dim> &x_p,
                                           const dealii::Point<dim> &a,
                                           const dealii::Point<dim> &b,
-                                          const bool                point_only)
+                                          const bool                point_only,
+                                          Scratch                  &scratch) const
     {
       // Per direction: the integrals I0, I1 of the two 1D hat functions over the overlap and the
       // integrals D0, D1 of their derivatives (for a point: values and derivatives).
@@ -100,22 +103,22 @@ namespace frost
           piece *= hi - lo;
         }
       }
-      scratch_volume += point_only ? 1.0 : piece;
+      scratch.volume += point_only ? 1.0 : piece;
 
       auto add = [&](const dealii::types::global_dof_index node,
                      const double                          s,
                      const dealii::Tensor<1, dim>         &g)
       {
-        for (unsigned int k = 0; k < scratch_node.size(); ++k)
-          if (scratch_node[k] == node)
+        for (unsigned int k = 0; k < scratch.node.size(); ++k)
+          if (scratch.node[k] == node)
           {
-            scratch_value[k] += s;
-            scratch_gradient[k] += g;
+            scratch.value[k] += s;
+            scratch.gradient[k] += g;
             return;
           }
-        scratch_node.push_back(node);
-        scratch_value.push_back(s);
-        scratch_gradient.push_back(g);
+        scratch.node.push_back(node);
+        scratch.value.push_back(s);
+        scratch.gradient.push_back(g);
       };
 
       for (unsigned int v = 0; v < cell.dofs.size(); ++v)
@@ -149,7 +152,6 @@ namespace frost
     ParticleGridWeights<dim>::compute(const MaterialPoints<dim> &points,
                                       const ShapeFunctionType    type)
     {
-      using Layout = PropertyLayout<dim>;
       if (cells.empty())
         reinit();
       const unsigned int n = points.particle_handler.n_locally_owned_particles();
@@ -165,48 +167,42 @@ namespace frost
       ids.reserve(n);
       point_iterators.clear();
       point_iterators.reserve(n);
-      unsigned int p = 0;
-      offsets[0]     = 0;
       for (auto it = points.particle_handler.begin(); it != points.particle_handler.end(); ++it)
       {
-        const auto &particle = *it;
         point_iterators.push_back(it);
-        scratch_node.clear();
-        scratch_value.clear();
-        scratch_gradient.clear();
-        scratch_volume           = 0;
-        const auto         props = particle.get_properties();
-        const auto         x_p   = particle.get_location();
-        const unsigned int c     = particle.get_surrounding_cell()->active_cell_index();
-        const CellData    &home  = cells[c];
-        home_cell.push_back(c);
-        ids.push_back(particle.get_id());
-        if (type == ShapeFunctionType::standard)
-          add_overlap(home, x_p, x_p, x_p, true);
-        else
-        {
-          dealii::Point<dim> a = x_p, b = x_p;
-          for (unsigned int d = 0; d < dim; ++d)
-          {
-            a[d] -= props[Layout::domain_half_length + d];
-            b[d] += props[Layout::domain_half_length + d];
-          }
-          add_overlap(home, x_p, a, b, false);
-          for (const unsigned int other : home.neighbors)
-            add_overlap(cells[other], x_p, a, b, false);
-        }
-        const double inverse_volume = 1.0 / scratch_volume;
-        for (unsigned int k = 0; k < scratch_node.size(); ++k)
-        {
-          node.push_back(scratch_node[k]);
-          value.push_back(scratch_value[k] * inverse_volume);
-          gradient.push_back(scratch_gradient[k] * inverse_volume);
-          const unsigned int j = relevant.index_within_set(scratch_node[k]);
-          local_node.push_back(j);
-          offset.push_back(node_position[j] - x_p);
-        }
-        offsets[++p] = node.size();
+        home_cell.push_back(it->get_surrounding_cell()->active_cell_index());
+        ids.push_back(it->get_id());
       }
+      // The entries of blocks of points on threads, then joined in the points' order: the same
+      // arrays as one loop over the points.
+      const unsigned int n_blocks = (n + points_per_task - 1) / points_per_task;
+      if (blocks.size() < n_blocks)
+        blocks.resize(n_blocks);
+      tbb::parallel_for(tbb::blocked_range<unsigned int>(0, n_blocks, 1),
+                        [&](const tbb::blocked_range<unsigned int> &range)
+                        {
+                          for (unsigned int k = range.begin(); k < range.end(); ++k)
+                            compute_block(k * points_per_task,
+                                          std::min(n, (k + 1) * points_per_task),
+                                          type,
+                                          blocks[k]);
+                        });
+      offsets[0] = 0;
+      for (unsigned int k = 0, p = 0; k < n_blocks; ++k)
+      {
+        const Block &block = blocks[k];
+        node.insert(node.end(), block.node.begin(), block.node.end());
+        value.insert(value.end(), block.value.begin(), block.value.end());
+        gradient.insert(gradient.end(), block.gradient.begin(), block.gradient.end());
+        offset.insert(offset.end(), block.offset.begin(), block.offset.end());
+        local_node.insert(local_node.end(), block.local_node.begin(), block.local_node.end());
+        for (const unsigned int count : block.n_entries)
+        {
+          offsets[p + 1] = offsets[p] + count;
+          ++p;
+        }
+      }
+      AssertDimension(offsets[n], node.size());
 
       // Exact sums need fewer than 2^headroom_bits terms at a node (ExactSums).
       if (grid.rank_independent)
@@ -229,6 +225,60 @@ namespace frost
                                "cell or set 'Grid/Rank-independent results = false'."));
       }
     }
+
+    template <int dim>
+    void
+    ParticleGridWeights<dim>::compute_block(const unsigned int      begin,
+                                            const unsigned int      end,
+                                            const ShapeFunctionType type,
+                                            Block                  &block) const
+    {
+      using Layout = PropertyLayout<dim>;
+      block.n_entries.clear();
+      block.node.clear();
+      block.value.clear();
+      block.gradient.clear();
+      block.offset.clear();
+      block.local_node.clear();
+      Scratch &scratch = block.scratch;
+      for (unsigned int p = begin; p < end; ++p)
+      {
+        scratch.node.clear();
+        scratch.value.clear();
+        scratch.gradient.clear();
+        scratch.volume           = 0;
+        auto            particle = point_iterators[p];
+        const auto      props    = particle->get_properties();
+        const auto      x_p      = particle->get_location();
+        const CellData &home     = cells[home_cell[p]];
+        if (type == ShapeFunctionType::standard)
+          add_overlap(home, x_p, x_p, x_p, true, scratch);
+        else
+        {
+          dealii::Point<dim> a = x_p, b = x_p;
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            a[d] -= props[Layout::domain_half_length + d];
+            b[d] += props[Layout::domain_half_length + d];
+          }
+          add_overlap(home, x_p, a, b, false, scratch);
+          for (const unsigned int other : home.neighbors)
+            add_overlap(cells[other], x_p, a, b, false, scratch);
+        }
+        const double inverse_volume = 1.0 / scratch.volume;
+        for (unsigned int k = 0; k < scratch.node.size(); ++k)
+        {
+          block.node.push_back(scratch.node[k]);
+          block.value.push_back(scratch.value[k] * inverse_volume);
+          block.gradient.push_back(scratch.gradient[k] * inverse_volume);
+          const unsigned int j = relevant.index_within_set(scratch.node[k]);
+          block.local_node.push_back(j);
+          block.offset.push_back(node_position[j] - x_p);
+        }
+        block.n_entries.push_back(scratch.node.size());
+      }
+    }
+
 
     template <int dim>
     void

@@ -13,6 +13,12 @@ namespace frost
 {
   namespace mpm
   {
+    /// Points per task of the loops over points on threads: enough work per task to outweigh
+    /// its scheduling, and still several tasks for two cores at the quickstart's 864 points.
+    /// Results do not depend on it.
+    inline constexpr unsigned int points_per_task = 256;
+
+
     /**
      * The numbering of the local material points for one step: point p is the p-th particle in
      * the order of iteration over the particle handler when the numbering was made, and id(p) its

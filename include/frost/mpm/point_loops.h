@@ -86,12 +86,6 @@ namespace frost
     }
 
 
-    /// Points per task of the loops over points on threads: a task of 256 GIMP points takes
-    /// about 50-100 us, well above TBB's cost of a task, and the quickstart's 864 points still
-    /// make several tasks for two cores.
-    constexpr unsigned int points_per_task = 256;
-
-
     /**
      * Calls @p f(p) for every point p of @p numbering, on all threads (TBB). @p f must write
      * only the data of point p (its properties, entry p of a PointData); then the result does

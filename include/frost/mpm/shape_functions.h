@@ -128,24 +128,49 @@ namespace frost
         bool                                         valid = false;
       };
 
-      /// Adds the contributions of the box [a, b] clipped to @p cell into the scratch entries.
+      /// The entries of one point while they are added up.
+      struct Scratch
+      {
+        std::vector<dealii::types::global_dof_index> node;
+        std::vector<double>                          value;
+        std::vector<dealii::Tensor<1, dim>>          gradient;
+        double                                       volume = 0;
+      };
+
+      /// The entries of a block of consecutive points, computed on one thread.
+      struct Block
+      {
+        std::vector<unsigned int>                    n_entries; ///< per point of the block
+        std::vector<dealii::types::global_dof_index> node;
+        std::vector<double>                          value;
+        std::vector<dealii::Tensor<1, dim>>          gradient, offset;
+        std::vector<unsigned int>                    local_node;
+        Scratch                                      scratch;
+      };
+
+      /// Adds the contributions of the box [a, b] clipped to @p cell into @p scratch.
       void
       add_overlap(const CellData           &cell,
                   const dealii::Point<dim> &x_p,
                   const dealii::Point<dim> &a,
                   const dealii::Point<dim> &b,
-                  bool                      point_only);
+                  bool                      point_only,
+                  Scratch                  &scratch) const;
+
+      /// Computes the entries of the points @p begin .. @p end - 1 into @p block.
+      void
+      compute_block(unsigned int      begin,
+                    unsigned int      end,
+                    ShapeFunctionType type,
+                    Block            &block) const;
 
       const BackgroundGrid<dim>      &grid;
       MeshChangedSignal::Connection   mesh_connection;
       std::vector<CellData>           cells;
       std::vector<dealii::Point<dim>> node_position; ///< by local index of relevant DoFs
       dealii::IndexSet                relevant;
-      // Scratch entries of the current point.
-      std::vector<dealii::types::global_dof_index> scratch_node;
-      std::vector<double>                          scratch_value;
-      std::vector<dealii::Tensor<1, dim>>          scratch_gradient;
-      double                                       scratch_volume = 0;
+      /// One per block of points_per_task points, kept between steps (no allocation once sized).
+      std::vector<Block> blocks;
     };
   } // namespace mpm
 } // namespace frost
