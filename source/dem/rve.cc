@@ -33,6 +33,7 @@ namespace frost
     {
       if (s.grains.size() < 2)
         throw std::runtime_error("an RVE needs at least two grains");
+      r_max = *std::max_element(s.grains.r.begin(), s.grains.r.end());
       if (s.time_step <= 0)
         update_time_step();
       law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
@@ -69,7 +70,7 @@ namespace frost
     double
     Rve::largest_radius() const
     {
-      return *std::max_element(s.grains.r.begin(), s.grains.r.end());
+      return r_max;
     }
 
 
@@ -189,12 +190,17 @@ namespace frost
     {
       const double eps_v = std::abs(s.cell.determinant() / s.reference_cell.determinant()) - 1.0;
       Grains      &g     = s.grains;
+      double       r_new = 0;
       for (std::size_t k = 0; k < g.size(); ++k)
+      {
         g.r[k] = equivalent_radius(g.r0[k],
                                    s.initial_porosity,
                                    eps_v,
                                    S_c,
                                    s.parameters.ice_volume_factor);
+        r_new  = std::max(r_new, g.r[k]);
+      }
+      r_max = r_new;
     }
 
 

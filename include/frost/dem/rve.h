@@ -129,6 +129,9 @@ namespace frost
       NeighborSearch search;
       ContactLaw     law;
       double         grain_area = 0; ///< sum of pi r_0^2 (the dry grains do not change)
+      /// The largest current radius, kept with the radii (they change only in update_radii):
+      /// apply() asks for it at every call, and a scan of the grains cost 3% of a coupled step.
+      double r_max = 0;
     };
   } // namespace dem
 } // namespace frost
