@@ -8,12 +8,29 @@ namespace frost
 {
   namespace dem
   {
+    NeighborSearch::Scratch &
+    NeighborSearch::scratch()
+    {
+      static thread_local Scratch s;
+      return s;
+    }
+
+
     void
     NeighborSearch::rebuild(RveState &state)
     {
-      Grains           &g = state.grains;
-      const std::size_t n = g.size();
-      const Mat2       &H = state.cell;
+      Scratch          &w         = scratch();
+      auto             &bin_start = w.bin_start;
+      auto             &bin_of    = w.bin_of;
+      auto             &sorted    = w.sorted;
+      auto             &next      = w.next;
+      auto             &wrap_x    = w.wrap_x;
+      auto             &wrap_y    = w.wrap_y;
+      auto             &kept      = w.kept;
+      auto             &new_pairs = w.new_pairs;
+      Grains           &g         = state.grains;
+      const std::size_t n         = g.size();
+      const Mat2       &H         = state.cell;
 
       double r_max = 0, r_min = 1e300;
       for (std::size_t k = 0; k < n; ++k)
@@ -150,7 +167,8 @@ namespace frost
                   new_pairs.end(),
                   [](const Pair &a, const Pair &b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
       }
-      state.pairs.swap(new_pairs);
+      // A copy, not a swap: the RVE keeps a list of its own size, the thread its work array.
+      state.pairs.assign(new_pairs.begin(), new_pairs.end());
 
       state.list_sx   = g.sx;
       state.list_sy   = g.sy;

@@ -32,10 +32,20 @@ namespace frost
       unsigned long n_rebuilds = 0;
 
     private:
-      std::vector<unsigned int> bin_start, bin_of, sorted, next;
-      std::vector<int>          wrap_x, wrap_y;
-      std::vector<Pair>         kept;
-      std::vector<Pair>         new_pairs;
+      /**
+       * The work arrays of a rebuild: one set per thread, not per RVE. A rebuild overwrites
+       * them before reading them, so they carry nothing from one RVE to another; held by each
+       * of 10,800 RVEs they were a third of a coupled run's memory (doc/dem.md).
+       */
+      struct Scratch
+      {
+        std::vector<unsigned int> bin_start, bin_of, sorted, next;
+        std::vector<int>          wrap_x, wrap_y;
+        std::vector<Pair>         kept;
+        std::vector<Pair>         new_pairs;
+      };
+      static Scratch &
+      scratch();
     };
   } // namespace dem
 } // namespace frost
