@@ -167,8 +167,10 @@ namespace frost
                   new_pairs.end(),
                   [](const Pair &a, const Pair &b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
       }
-      // A copy, not a swap: the RVE keeps a list of its own size, the thread its work array.
-      state.pairs.assign(new_pairs.begin(), new_pairs.end());
+      // A swap, not a copy: the RVE takes the new list's buffer and the thread keeps the old one
+      // for its next rebuild. Copying into the RVE's buffer reallocated it at exact sizes while
+      // the lists grew with the ice, and the peak memory of a cycle grew (doc/dem.md).
+      state.pairs.swap(new_pairs);
 
       state.list_sx   = g.sx;
       state.list_sy   = g.sy;
