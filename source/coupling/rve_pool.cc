@@ -715,6 +715,15 @@ namespace frost
                     dem_s > 0 ? (st.dem_steps - run_dem_steps) / dem_s : 0.0,
                     dem_s > 0 ? (st.grain_steps - run_grain_steps) / dem_s : 0.0);
       out += line;
+      std::snprintf(line,
+                    sizeof(line),
+                    "RVE states: %.1f MB, of which the Verlet lists %.1f MB (%llu pairs, %llu of "
+                    "them broken bonds held until the ice melts)\n",
+                    st.state_bytes / 1e6,
+                    st.pair_bytes / 1e6,
+                    (unsigned long long)st.pairs,
+                    (unsigned long long)st.broken_pairs);
+      out += line;
       return out;
     }
 
@@ -739,6 +748,31 @@ namespace frost
         const auto n0          = packing_of(id).n_steps;
         s.dem_steps += st.n_steps - n0;
         s.grain_steps += (st.n_steps - n0) * st.grains.size();
+        s.pairs += st.pairs.size();
+        for (const dem::Pair &q : st.pairs)
+          s.broken_pairs += (q.flags & dem::pair_broken) ? 1 : 0;
+        const std::uint64_t pair_bytes  = st.pairs.capacity() * sizeof(dem::Pair);
+        const auto         &g           = st.grains;
+        std::uint64_t       grain_bytes = 0;
+        for (const std::vector<double> *v : {&g.sx,
+                                             &g.sy,
+                                             &g.vx,
+                                             &g.vy,
+                                             &g.rotation,
+                                             &g.omega,
+                                             &g.r0,
+                                             &g.r,
+                                             &g.inv_mass,
+                                             &g.inv_inertia,
+                                             &g.fx,
+                                             &g.fy,
+                                             &g.torque,
+                                             &st.list_sx,
+                                             &st.list_sy,
+                                             &st.list_r})
+          grain_bytes += v->capacity() * sizeof(double);
+        s.pair_bytes += pair_bytes;
+        s.state_bytes += pair_bytes + grain_bytes + sizeof(dem::RveState);
       }
       using dealii::Utilities::MPI::sum;
       for (std::uint64_t *v : {&s.n_rves,
@@ -749,7 +783,11 @@ namespace frost
                                &s.broken_shear,
                                &s.melted,
                                &s.dem_steps,
-                               &s.grain_steps})
+                               &s.grain_steps,
+                               &s.pairs,
+                               &s.broken_pairs,
+                               &s.state_bytes,
+                               &s.pair_bytes})
         *v = sum(static_cast<unsigned long long>(*v), comm);
       coordination           = sum(coordination, comm);
       s.mean_coordination    = s.n_rves > 0 ? coordination / s.n_rves : 0.0;

@@ -65,6 +65,11 @@ namespace frost
       double        mean_coordination    = 0;
       double        max_unbalanced_force = 0;
       std::uint64_t dem_steps = 0, grain_steps = 0;
+      /// Candidate pairs in the Verlet lists, and those of them that hold a broken bond (kept,
+      /// even out of range, until the ice melts).
+      std::uint64_t pairs = 0, broken_pairs = 0;
+      /// Bytes the RVE states hold in their arrays (capacity, not size): all, and the pair lists.
+      std::uint64_t state_bytes = 0, pair_bytes = 0;
     };
 
     /**
