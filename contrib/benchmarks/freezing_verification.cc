@@ -11,6 +11,9 @@
 //     phase_change=1 flip=F (FLIP fraction, for transfer=FLIP)
 //     scene=line_source h_reference=0.1 (the thermal part of Sec. 7 in 2D; h, dt, times)
 //     profile=FILE (the points of the first column against the reference, at every time)
+//     levels=N (adaptive refinement up to N levels below h, following the front: S_c band and
+//       temperature gradient above gradient=G C/m, every interval=K steps; columns 8-11: cells,
+//       points, point-steps so far, wall seconds of Frost's steps and adaptations so far)
 //
 // It asserts nothing (a benchmark); the tests in tests/mpm check the bounds.
 #include <array>
@@ -88,6 +91,15 @@ main(int argc, char **argv)
   c.phase_change    = get("phase_change", "1") == "1";
   if (args.count("flip"))
     c.flip_fraction = std::stod(args["flip"]);
+  if (args.count("levels") && std::stoul(args["levels"]) > 0)
+  {
+    using Indicator       = frost::mpm::AdaptiveRefinementParameters::Indicator;
+    c.adaptive.indicators = {Indicator::ice_saturation_band, Indicator::temperature_gradient};
+    c.adaptive.temperature_gradient = std::stod(get("gradient", "5"));
+    c.adaptive.minimum_level        = 0;
+    c.adaptive.maximum_level        = std::stoul(args["levels"]);
+    c.adaptive.interval             = std::stoul(get("interval", "10"));
+  }
   std::vector<double> times;
   {
     std::stringstream in(get("times", "0.05,0.1,0.2,0.5"));
@@ -180,9 +192,18 @@ main(int argc, char **argv)
     std::printf("# Neumann: Lambda = %.6f; columns 5-7: its front (m), the largest |T - T_N| of "
                 "Frost and of the reference at the points (C)\n",
                 stefan.Lambda);
+  if (c.adaptive.enabled())
+    std::printf("# adaptive: up to %u levels below h, S_c band %g-%g and |grad T| > %g C/m, "
+                "every %u steps\n",
+                c.adaptive.maximum_level,
+                c.adaptive.ice_saturation_band[0],
+                c.adaptive.ice_saturation_band[1],
+                c.adaptive.temperature_gradient,
+                c.adaptive.interval);
   for (const auto &s : freezing_column::run(c, times, observe_all))
   {
     std::printf("%8.4f %10.4f %10.4f %10.4f", s.time, s.max_error, s.front, s.front_ref);
+    std::printf(" %8llu %8llu %12.0f %8.2f", s.cells, s.points, s.point_steps, s.seconds);
     if (neumann)
       std::printf(" %10.4f %10.4f %10.4f",
                   stefan.front(s.time),

@@ -42,6 +42,7 @@ namespace frost
           "bitwise the same results on any number of ranks. If false, the equation is solved "
           "distributed (for grids too large for one rank's solver) and results differ between "
           "rank counts by round-off and the solver tolerance (doc/design_decisions.md).");
+      AdaptiveRefinementParameters::declare_parameters(prm);
       prm.leave_subsection();
     }
 
@@ -59,6 +60,7 @@ namespace frost
           dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(prm.get("Cells")));
       global_refinements = prm.get_integer("Global refinements");
       rank_independent   = prm.get_bool("Rank-independent results");
+      adaptive.parse_parameters(prm, global_refinements, dim);
       prm.leave_subsection();
       for (unsigned int d = 0; d < dim; ++d)
       {

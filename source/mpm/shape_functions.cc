@@ -63,6 +63,20 @@ namespace frost
               neighbors.insert(other->active_cell_index());
         data.neighbors.assign(neighbors.begin(), neighbors.end());
       }
+      // The neighbours in the order of their lower corners (y, then x): the order in which a
+      // point's pieces are summed then does not depend on the local numbering of the cells,
+      // which differs between partitions of an adapted forest.
+      for (auto &data : cells)
+        std::sort(data.neighbors.begin(),
+                  data.neighbors.end(),
+                  [&](const unsigned int a, const unsigned int b)
+                  {
+                    const auto &x = cells[a].lower, &y = cells[b].lower;
+                    for (unsigned int d = dim; d-- > 0;)
+                      if (x[d] != y[d])
+                        return x[d] < y[d];
+                    return false;
+                  });
     }
 
 
@@ -138,6 +152,7 @@ namespace frost
         const auto dof = cell.dofs[v];
         if (grid.constraints.is_constrained(dof))
         {
+          scratch.constrained = true;
           for (const auto &[master, w] : *grid.constraints.get_constraint_entries(dof))
             add(master, w * s, w * g);
         }
@@ -247,6 +262,7 @@ namespace frost
         scratch.value.clear();
         scratch.gradient.clear();
         scratch.volume           = 0;
+        scratch.constrained      = false;
         auto            particle = point_iterators[p];
         const auto      props    = particle->get_properties();
         const auto      x_p      = particle->get_location();
@@ -266,7 +282,26 @@ namespace frost
             add_overlap(cells[other], x_p, a, b, false, scratch);
         }
         const double inverse_volume = 1.0 / scratch.volume;
-        for (unsigned int k = 0; k < scratch.node.size(); ++k)
+        // The entries in an order of the nodes' positions, so that the sums over a point's
+        // nodes (grid to point) do not depend on how the DoFs are numbered: next to a hanging
+        // node the order of its masters would otherwise follow the partition.
+        auto &order = scratch.order;
+        order.resize(scratch.node.size());
+        for (unsigned int k = 0; k < order.size(); ++k)
+          order[k] = k;
+        if (scratch.constrained && grid.rank_independent)
+          std::sort(order.begin(),
+                    order.end(),
+                    [&](const unsigned int i, const unsigned int j)
+                    {
+                      const auto &x = node_position[relevant.index_within_set(scratch.node[i])];
+                      const auto &y = node_position[relevant.index_within_set(scratch.node[j])];
+                      for (unsigned int d = dim; d-- > 0;)
+                        if (x[d] != y[d])
+                          return x[d] < y[d];
+                      return false;
+                    });
+        for (const unsigned int k : order)
         {
           block.node.push_back(scratch.node[k]);
           block.value.push_back(scratch.value[k] * inverse_volume);

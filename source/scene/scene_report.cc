@@ -3,6 +3,7 @@
 #include <frost/scene/scene.h>
 #include <frost/scene/scene_state.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace frost
@@ -134,6 +135,23 @@ namespace frost
                     solver.n_solves,
                     solver.n_solves ? double(solver.total_iterations) / solver.n_solves : 0.0,
                     solver.n_amg_setups);
+      s.pcout << line;
+    }
+    if (s.adaptive)
+    {
+      const auto &a = *s.adaptive;
+      std::snprintf(
+          line,
+          sizeof(line),
+          "Adaptive refinement: %u adaptations; now %llu cells (at most %llu) to level "
+          "%u, %llu points (at most %llu)\n",
+          a.n_adaptations,
+          static_cast<unsigned long long>(s.grid.triangulation.n_global_active_cells()),
+          std::max(a.most_cells,
+                   static_cast<unsigned long long>(s.grid.triangulation.n_global_active_cells())),
+          s.grid.triangulation.n_global_levels() - 1,
+          static_cast<unsigned long long>(s.points.n_global_points()),
+          std::max(a.most_points, static_cast<unsigned long long>(s.points.n_global_points())));
       s.pcout << line;
     }
   }

@@ -22,6 +22,8 @@ namespace frost
     auto &s = *state;
     s.grid.create(grid_parameters);
     s.points.generate(point_parameters, material);
+    if (grid_parameters.adaptive.enabled())
+      set_up_adaptive_refinement();
     {
       const std::string what = mpm::find_non_finite<dim>(s.points, {}, nullptr, comm);
       if (!what.empty())
@@ -77,10 +79,11 @@ namespace frost
     s.mesh_connection = s.grid.mesh_changed.connect(
         [this]()
         {
+          // Printed once at the start; checked again quietly.
           if (state->heat)
-            check_heat_time_step();
+            check_heat_time_step(false);
           if (mechanics.enabled)
-            check_stress_time_step();
+            check_stress_time_step(false);
           if (mechanics.enabled && hydraulics.enabled)
             check_pressure_equation_boundaries();
         });
@@ -111,18 +114,90 @@ namespace frost
 
   template <int dim>
   void
-  Scene<dim>::check_heat_time_step() const
+  Scene<dim>::set_up_adaptive_refinement()
+  {
+    using Indicator = mpm::AdaptiveRefinementParameters::Indicator;
+    auto       &s   = *state;
+    const auto &P   = grid_parameters.adaptive;
+    const auto  k   = point_parameters.points_per_direction;
+    for (const auto &model : material.stress_models)
+      if (model.find("DEM RVE") != std::string::npos)
+        throw InputError(
+            "'Grid/Adaptive refinement' with 'Material/Effective stress model = " + model +
+            "' is not available yet: a split point would need a copy of its "
+            "parent's RVE. Use a continuum law, or no indicator.");
+    if (!checkpoint_parameters.restart_from.empty() || checkpoint_parameters.interval > 0)
+      throw InputError("'Grid/Adaptive refinement' with checkpoints ('Checkpoint/Interval' or "
+                       "'Checkpoint/Restart from') is not available yet: a checkpoint does not "
+                       "hold the adapted forest. Set 'Checkpoint/Interval = 0'.");
+    if (k < 2 &&
+        (P.uses(Indicator::temperature_gradient) || P.uses(Indicator::ice_saturation_gradient)))
+      throw InputError("'Grid/Adaptive refinement/Indicators': the gradient indicators compare "
+                       "the points of a cell and need 'Material points/Points per cell "
+                       "direction' of 2 or more (have " +
+                       std::to_string(k) + ").");
+    if (!P.split_points)
+    {
+      // Without splitting, a cell refined n levels below the initial grid holds k / 2^n points
+      // per direction.
+      const unsigned int n = P.maximum_level - grid_parameters.global_refinements;
+      if (n >= 31 || (1u << n) > k)
+        throw InputError("'Grid/Adaptive refinement/Maximum level' = " +
+                         std::to_string(P.maximum_level) + " is " + std::to_string(n) +
+                         " levels below the initial grid ('Grid/Global refinements' = " +
+                         std::to_string(grid_parameters.global_refinements) +
+                         "): with 'Split points = false' its cells would hold fewer than one "
+                         "point each (" +
+                         std::to_string(k) +
+                         " per direction at the initial level). Allowed: at "
+                         "most log2 of 'Points per cell direction' levels, or split points.");
+    }
+    s.adaptive = std::make_unique<mpm::AdaptiveRefinement<dim>>(s.grid, s.points, P, k);
+    // The initial grid: adapted to the generated points, which are then generated anew on it.
+    for (unsigned int cycle = 0; cycle < P.initial_cycles; ++cycle)
+    {
+      const auto [n_refine, n_coarsen] = s.adaptive->flag_cells(control.start_time);
+      if (n_refine + n_coarsen == 0)
+        break;
+      s.adaptive->prepare_flags();
+      s.points.particle_handler.clear();
+      s.grid.triangulation.execute_coarsening_and_refinement();
+      s.grid.on_mesh_changed();
+      s.points.generate(point_parameters, material);
+    }
+  }
+
+
+  template <int dim>
+  unsigned int
+  Scene<dim>::finer_levels() const
+  {
+    const auto &P = grid_parameters.adaptive;
+    if (!P.enabled())
+      return 0;
+    const unsigned int finest = state->grid.triangulation.n_global_levels() - 1;
+    return P.maximum_level > finest ? P.maximum_level - finest : 0;
+  }
+
+
+  template <int dim>
+  void
+  Scene<dim>::check_heat_time_step(const bool report) const
   {
     auto &s = *state;
     char  line[400];
     {
-      const double dt_max = s.heat->critical_time_step();
+      // An adaptive grid may refine to its maximum level: its cells set the limit (h^2).
+      const double finer  = std::pow(0.25, finer_levels());
+      const double dt_max = s.heat->critical_time_step() * finer;
       std::snprintf(line,
                     sizeof(line),
-                    "Explicit heat conduction: critical time step %.4e s (time step %.4e s)\n",
+                    "Explicit heat conduction: critical time step %.4e s (time step %.4e s)%s\n",
                     dt_max,
-                    control.time_step);
-      s.pcout << line;
+                    control.time_step,
+                    finer < 1 ? " at the grid's maximum level" : "");
+      if (report)
+        s.pcout << line;
       if (control.time_step > dt_max && !thermal.allow_unstable_step)
         throw InputError(
             "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
@@ -136,19 +211,22 @@ namespace frost
 
   template <int dim>
   void
-  Scene<dim>::check_stress_time_step() const
+  Scene<dim>::check_stress_time_step(const bool report) const
   {
     auto &s = *state;
     char  line[400];
     {
-      const double dt_max = s.hydro_mechanics->critical_time_step();
+      const double finer  = std::pow(0.5, finer_levels()); // h
+      const double dt_max = s.hydro_mechanics->critical_time_step() * finer;
       std::snprintf(line,
                     sizeof(line),
                     "Explicit stress (p-wave, Eq. 20): critical time step %.4e s (time step "
-                    "%.4e s)\n",
+                    "%.4e s)%s\n",
                     dt_max,
-                    control.time_step);
-      s.pcout << line;
+                    control.time_step,
+                    finer < 1 ? " at the grid's maximum level" : "");
+      if (report)
+        s.pcout << line;
       if (control.time_step > dt_max && !mechanics.allow_unstable_step)
         throw InputError(
             "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
@@ -230,9 +308,13 @@ namespace frost
   template void
   Scene<2>::set_up();
   template void
-  Scene<2>::check_heat_time_step() const;
+  Scene<2>::set_up_adaptive_refinement();
+  template unsigned int
+  Scene<2>::finer_levels() const;
   template void
-  Scene<2>::check_stress_time_step() const;
+  Scene<2>::check_heat_time_step(bool) const;
+  template void
+  Scene<2>::check_stress_time_step(bool) const;
   template void
   Scene<2>::check_pressure_equation_boundaries() const;
 } // namespace frost

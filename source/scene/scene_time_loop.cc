@@ -88,6 +88,11 @@ namespace frost
         s.time = end;
       ++s.step;
       check_state();
+      if (s.adaptive && s.adaptive->due(s.step))
+      {
+        dealii::TimerOutput::Scope t(*s.timer, "adaptive refinement");
+        s.adaptive->adapt(s.time);
+      }
       write_due_records(previous);
       if (output_parameters.progress)
       {

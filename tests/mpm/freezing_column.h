@@ -8,16 +8,19 @@
 // for a year, as in the paper's Sec. 6-7), the heat capacities physical.
 #pragma once
 
+#include <frost/mpm/adaptive_refinement.h>
 #include <frost/mpm/heat_transfer.h>
 #include <frost/mpm/shape_functions.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <freezing_reference.h>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,6 +55,9 @@ namespace freezing_column
     bool                                   phase_change       = true;
     /// Reference resolution (cells over H).
     unsigned int reference_cells = 450;
+    /// Adaptive refinement of Frost's grid (none unless an indicator is given); the levels
+    /// count from the cells of size h.
+    mpm::AdaptiveRefinementParameters adaptive;
   };
 
   inline physics::MaterialParameters
@@ -94,6 +100,10 @@ namespace freezing_column
     double time;
     double max_error;        ///< largest |T_p - T_ref(y_p)| over the points (C)
     double front, front_ref; ///< depth below the top where S_l = 1/2 (m), points and reference
+    /// Cost so far: the cells and points now, and the sum over the steps of the points stepped.
+    unsigned long long cells = 0, points = 0;
+    double             point_steps = 0;
+    double             seconds     = 0; ///< wall time of Frost's steps and adaptations
   };
 
   /// Depth of the first S_l = 1/2 crossing from the top, linear between rows of points (the
@@ -154,8 +164,14 @@ namespace freezing_column
     thermal.flip_fraction     = c.flip_fraction;
     thermal.latent_heat_form  = c.form;
     thermal.fixed_temperature = "top: " + c.top;
-    mpm::HeatTransfer<2>        heat(grid, material, thermal);
-    mpm::ParticleGridWeights<2> weights(grid);
+    mpm::HeatTransfer<2>                        heat(grid, material, thermal);
+    mpm::ParticleGridWeights<2>                 weights(grid);
+    std::unique_ptr<mpm::AdaptiveRefinement<2>> adaptive;
+    if (c.adaptive.enabled())
+      adaptive = std::make_unique<mpm::AdaptiveRefinement<2>>(grid,
+                                                              points,
+                                                              c.adaptive,
+                                                              c.points_per_direction);
     weights.compute(points, c.shape);
 
     frost_reference::Solver reference(reference_material(c),
@@ -168,17 +184,27 @@ namespace freezing_column
 
     using Layout = mpm::PropertyLayout<2>;
     std::vector<Sample> samples;
-    double              t = 0;
+    double              t = 0, point_steps = 0, seconds = 0;
+    unsigned int        n_steps = 0;
     for (const double t_sample : times)
     {
       while (t < t_sample * (1 - 1e-12))
       {
-        const double step = std::min(c.dt, t_sample - t);
+        const double step  = std::min(c.dt, t_sample - t);
+        const auto   start = std::chrono::steady_clock::now();
         heat.step(points, weights, t, step);
         t += step;
+        point_steps += points.n_global_points();
+        if (adaptive && adaptive->due(++n_steps) && adaptive->adapt(t))
+          weights.compute(points, c.shape);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       }
       reference.advance_to(t_sample);
       Sample s{t_sample, 0, points_front(points, c.H), c.H - reference.front(0.5)};
+      s.cells       = grid.triangulation.n_global_active_cells();
+      s.points      = points.n_global_points();
+      s.point_steps = point_steps;
+      s.seconds     = seconds;
       for (const auto &p : points.particle_handler)
         s.max_error = worst(s.max_error,
                             std::abs(p.get_properties()[Layout::temperature] -

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <frost/mpm/adaptive_refinement_parameters.h>
+
 #include <deal.II/base/point.h>
 
 #include <array>
@@ -25,6 +27,8 @@ namespace frost
       std::array<unsigned int, dim> cells{};
       unsigned int                  global_refinements = 0;
       bool                          rank_independent   = true;
+      /// Subsection "Grid/Adaptive refinement".
+      AdaptiveRefinementParameters adaptive;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -135,6 +135,10 @@ namespace frost
         std::vector<double>                          value;
         std::vector<dealii::Tensor<1, dim>>          gradient;
         double                                       volume = 0;
+        /// Whether a hanging node passed its weight on to its masters: the entries are then in
+        /// the order of the masters' DoF indices, which depends on the partition.
+        bool                      constrained = false;
+        std::vector<unsigned int> order; ///< the entries sorted by node position
       };
 
       /// The entries of a block of consecutive points, computed on one thread.

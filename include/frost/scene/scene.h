@@ -61,13 +61,22 @@ namespace frost
     void
     set_up();
 
-    /// The explicit time-step limit of heat conduction.
+    /// Checks 'Grid/Adaptive refinement' against the rest of the scene, then adapts the
+    /// initial grid ('Initial cycles'), generating the points anew on it.
     void
-    check_heat_time_step() const;
+    set_up_adaptive_refinement();
+
+    /// Levels an adaptive grid may still refine below its finest cells (0 without adaptation).
+    unsigned int
+    finer_levels() const;
+
+    /// The explicit time-step limit of heat conduction (at the grid's maximum level).
+    void
+    check_heat_time_step(bool report = true) const;
 
     /// The p-wave time-step limit of the stress update (Eq. 20).
     void
-    check_stress_time_step() const;
+    check_stress_time_step(bool report = true) const;
 
     /// The pressure Poisson equation needs every face the material touches drained or held.
     void

@@ -6,6 +6,7 @@
 #include <frost/io/checkpoint.h>
 #include <frost/io/probes.h>
 #include <frost/io/vtu_output.h>
+#include <frost/mpm/adaptive_refinement.h>
 #include <frost/mpm/background_grid.h>
 #include <frost/mpm/heat_transfer.h>
 #include <frost/mpm/hydro_mechanics.h>
@@ -82,6 +83,8 @@ namespace frost
     mpm::ShapeFunctionType                 shape = mpm::ShapeFunctionType::gimp;
     mpm::PointData<double>                 temperature_increment;
     mpm::PointData<dealii::Tensor<1, dim>> relative_velocity;
+    /// Set when 'Grid/Adaptive refinement' names an indicator.
+    std::unique_ptr<mpm::AdaptiveRefinement<dim>> adaptive;
 
     double              time          = 0;
     unsigned int        step          = 0;

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <frost/base/expression.h>
+#include <frost/mpm/adaptive_refinement_parameters.h>
+#include <frost/mpm/background_grid.h>
+#include <frost/mpm/material_points.h>
+
+#include <boost/signals2/connection.hpp>
+#include <memory>
+
+namespace frost
+{
+  namespace mpm
+  {
+    /**
+     * Adaptive refinement of the background grid during a run (subsection "Grid/Adaptive
+     * refinement"), the deal.II way: the cells are flagged from the points in them, the p4est
+     * forest refines, coarsens and repartitions with cell weights that count the points, the
+     * ParticleHandler carries the points to their new cells and ranks, and the grid's
+     * mesh-change path rebuilds everything cached on it. The points of a refined cell are then
+     * split so that every cell keeps its points per direction.
+     *
+     * The flags of a cell depend only on the points in it, the forest's refinement is
+     * deterministic and the split points' ids are numbered in the order of their parents' ids:
+     * the adapted grid and the points do not depend on the number of ranks.
+     */
+    template <int dim>
+    class AdaptiveRefinement
+    {
+      using Tria = dealii::parallel::distributed::Triangulation<dim>;
+
+    public:
+      /// What one adaptation did (global counts).
+      struct Statistics
+      {
+        unsigned long long refined = 0, coarsened = 0, split = 0;
+        unsigned long long cells = 0, points = 0;
+      };
+
+      /**
+       * @p points_per_direction is 'Material points/Points per cell direction', the target of
+       * the split. Connects the points' cell weights to the forest's repartitioning.
+       */
+      AdaptiveRefinement(BackgroundGrid<dim>                &grid,
+                         MaterialPoints<dim>                &points,
+                         const AdaptiveRefinementParameters &parameters,
+                         unsigned int                        points_per_direction);
+
+      ~AdaptiveRefinement();
+
+      /// Whether the grid adapts after step @p step (counted from the start of the run).
+      bool
+      due(unsigned int step) const
+      {
+        return parameters.enabled() && step % parameters.interval == 0;
+      }
+
+      /**
+       * Flags the locally owned cells by the indicators at @p time. Returns the global numbers
+       * of cells flagged for refinement and coarsening (collective).
+       */
+      std::pair<unsigned long long, unsigned long long>
+      flag_cells(double time);
+
+      /**
+       * Smooths the flags (complete families, 2:1 balance) with the ghost cells' flags those of
+       * their owners, until no rank changes a flag: the forest then adapts as on one rank.
+       * Collective.
+       */
+      void
+      prepare_flags();
+
+      /**
+       * Flags, then (if anything is flagged) refines, coarsens and repartitions, carries the
+       * points, calls BackgroundGrid::on_mesh_changed() and splits the points of the refined
+       * cells. Collective. Returns true if the mesh changed.
+       */
+      bool
+      adapt(double time);
+
+      /// The last adaptation's figures.
+      const Statistics &
+      statistics() const
+      {
+        return last;
+      }
+
+      /// Total adaptations that changed the mesh.
+      unsigned int n_adaptations = 0;
+
+      /// The largest numbers of cells and points after an adaptation (for the final report).
+      unsigned long long most_cells = 0, most_points = 0;
+
+    private:
+      /// Splits every point whose domain is more than sqrt(2) times the target of its cell in
+      /// some direction into 2^dim children; returns the global number of points split.
+      unsigned long long
+      split_points();
+
+      BackgroundGrid<dim>                &grid;
+      MaterialPoints<dim>                &points;
+      const AdaptiveRefinementParameters &parameters;
+      const unsigned int                  points_per_direction;
+      std::unique_ptr<Expression<dim>>    region;
+      boost::signals2::connection         weight_connection;
+      Statistics                          last;
+    };
+  } // namespace mpm
+} // namespace frost

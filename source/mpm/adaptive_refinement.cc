@@ -1,0 +1,358 @@
+#include <frost/base/input_error.h>
+#include <frost/mpm/adaptive_refinement.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace frost
+{
+  namespace mpm
+  {
+    namespace
+    {
+      /// Cost of one point in the forest's repartitioning (deal.II adds a base cost per cell).
+      constexpr unsigned int point_weight = 1000;
+    } // namespace
+
+
+    template <int dim>
+    AdaptiveRefinement<dim>::AdaptiveRefinement(BackgroundGrid<dim>                &grid,
+                                                MaterialPoints<dim>                &points,
+                                                const AdaptiveRefinementParameters &parameters,
+                                                const unsigned int points_per_direction)
+        : grid(grid)
+        , points(points)
+        , parameters(parameters)
+        , points_per_direction(points_per_direction)
+        , region(std::make_unique<Expression<dim>>(parameters.region,
+                                                   "Grid/Adaptive refinement/Region"))
+    {
+      using Tria = dealii::Triangulation<dim>;
+      // The weight of a cell is that of the points it will hold: a refined cell's points are
+      // split, so each child holds as many as its parent did.
+      weight_connection = grid.triangulation.signals.weight.connect(
+          [this](const typename Tria::cell_iterator &cell,
+                 const typename Tria::CellStatus     status) -> unsigned int
+          {
+            std::size_t n = 0;
+            if (status == Tria::CELL_COARSEN)
+            {
+              for (unsigned int c = 0; c < cell->n_children(); ++c)
+                n += this->points.particle_handler.n_particles_in_cell(cell->child(c));
+            }
+            else if (status == Tria::CELL_REFINE)
+            {
+              n = this->points.particle_handler.n_particles_in_cell(cell);
+              if (!this->parameters.split_points)
+                n /= cell->n_children();
+            }
+            else
+              n = this->points.particle_handler.n_particles_in_cell(cell);
+            return static_cast<unsigned int>(n) * point_weight;
+          });
+    }
+
+
+    template <int dim>
+    AdaptiveRefinement<dim>::~AdaptiveRefinement()
+    {
+      weight_connection.disconnect();
+    }
+
+
+    template <int dim>
+    std::pair<unsigned long long, unsigned long long>
+    AdaptiveRefinement<dim>::flag_cells(const double time)
+    {
+      using Layout                = PropertyLayout<dim>;
+      using Indicator             = AdaptiveRefinementParameters::Indicator;
+      const auto        &P        = parameters;
+      unsigned long long n_refine = 0, n_coarsen = 0;
+      for (const auto &cell : grid.triangulation.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        cell->clear_refine_flag();
+        cell->clear_coarsen_flag();
+        // The indicators from the cell's points: extremes, independent of the points' order.
+        double       T_min = std::numeric_limits<double>::infinity(), T_max = -T_min;
+        double       S_min = T_min, S_max = -T_min, strain_max = 0;
+        bool         in_band  = false;
+        unsigned int n_points = 0;
+        for (const auto &particle : points.particle_handler.particles_in_cell(cell))
+        {
+          const auto   props = particle.get_properties();
+          const double T     = props[Layout::temperature];
+          const double S_c   = 1.0 - props[Layout::liquid_saturation];
+          T_min              = std::min(T_min, T);
+          T_max              = std::max(T_max, T);
+          S_min              = std::min(S_min, S_c);
+          S_max              = std::max(S_max, S_c);
+          in_band |= S_c > P.ice_saturation_band[0] && S_c < P.ice_saturation_band[1];
+          double e2 = 0;
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+          {
+            const double e = props[Layout::strain + c];
+            e2 += (c < dim ? 1.0 : 2.0) * e * e;
+          }
+          strain_max = std::max(strain_max, std::sqrt(e2));
+          ++n_points;
+        }
+        const double h      = cell->minimum_vertex_distance();
+        bool         refine = false, keep = false;
+        const auto   consider = [&](const double value, const double threshold)
+        {
+          refine |= value >= threshold;
+          keep |= value >= P.coarsening_fraction * threshold;
+        };
+        if (n_points > 0)
+        {
+          if (P.uses(Indicator::temperature_gradient))
+            consider((T_max - T_min) / h, P.temperature_gradient);
+          if (P.uses(Indicator::ice_saturation_gradient))
+            consider((S_max - S_min) / h, P.ice_saturation_gradient);
+          if (P.uses(Indicator::strain))
+            consider(strain_max, P.strain);
+          if (P.uses(Indicator::ice_saturation_band) && in_band)
+            refine = keep = true;
+        }
+        if (P.uses(Indicator::region) && region->value(cell->center(), time) != 0.0)
+          refine = keep = true;
+        if (refine && cell->level() < static_cast<int>(P.maximum_level))
+        {
+          cell->set_refine_flag();
+          ++n_refine;
+        }
+        else if (!keep && cell->level() > static_cast<int>(P.minimum_level))
+        {
+          cell->set_coarsen_flag();
+          ++n_coarsen;
+        }
+      }
+      return {dealii::Utilities::MPI::sum(n_refine, grid.comm),
+              dealii::Utilities::MPI::sum(n_coarsen, grid.comm)};
+    }
+
+
+    template <int dim>
+    void
+    AdaptiveRefinement<dim>::prepare_flags()
+    {
+      auto &tria       = grid.triangulation;
+      using Cell       = typename dealii::Triangulation<dim>::active_cell_iterator;
+      const auto flags = [](const Cell &cell) -> std::uint8_t
+      { return (cell->refine_flag_set() ? 1 : 0) | (cell->coarsen_flag_set() ? 2 : 0); };
+      std::vector<std::uint8_t> before;
+      for (unsigned int round = 0;; ++round)
+      {
+        dealii::GridTools::exchange_cell_data_to_ghosts<std::uint8_t, Tria>(
+            tria,
+            [&](const Cell &cell) -> dealii::std_cxx17::optional<std::uint8_t>
+            { return flags(cell); },
+            [](const Cell &cell, const std::uint8_t &f)
+            {
+              cell->clear_refine_flag();
+              cell->clear_coarsen_flag();
+              if (f & 1)
+                cell->set_refine_flag();
+              if (f & 2)
+                cell->set_coarsen_flag();
+            });
+        // A ghost cell's family may reach into cells this rank does not see (artificial, no
+        // flags): the owner flagged the ghost for coarsening only with its whole family, so its
+        // unseen siblings coarsen too.
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_ghost() && cell->coarsen_flag_set() && cell->level() > 0)
+          {
+            const auto parent = cell->parent();
+            for (unsigned int c = 0; c < parent->n_children(); ++c)
+            {
+              const auto sibling = parent->child(c);
+              if (sibling->is_active() && sibling->is_artificial())
+                sibling->set_coarsen_flag();
+            }
+          }
+        before.clear();
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_locally_owned())
+            before.push_back(flags(cell));
+        tria.prepare_coarsening_and_refinement();
+        bool        changed = false;
+        std::size_t k       = 0;
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_locally_owned())
+            changed |= flags(cell) != before[k++];
+        if (!dealii::Utilities::MPI::logical_or(changed, grid.comm))
+          break;
+        AssertThrow(round < 100,
+                    dealii::ExcMessage("The refinement flags did not settle in 100 rounds."));
+      }
+    }
+
+
+    template <int dim>
+    bool
+    AdaptiveRefinement<dim>::adapt(const double time)
+    {
+      auto &tria                             = grid.triangulation;
+      last                                   = Statistics();
+      std::tie(last.refined, last.coarsened) = flag_cells(time);
+      bool change                            = last.refined + last.coarsened > 0;
+      if (change)
+      {
+        // The smoothing (complete families, 2:1 across faces) looks at the neighbours' flags:
+        // give the ghost cells their owners' flags and smooth until no rank changes a flag, so
+        // that the adapted forest is that of one rank (deal.II 9.4 smooths with the local flags
+        // only, and a ghost cell looks unflagged).
+        prepare_flags();
+        unsigned long long n_refine = 0, n_coarsen = 0;
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_locally_owned())
+          {
+            n_refine += cell->refine_flag_set() ? 1 : 0;
+            n_coarsen += cell->coarsen_flag_set() ? 1 : 0;
+          }
+        last.refined   = dealii::Utilities::MPI::sum(n_refine, grid.comm);
+        last.coarsened = dealii::Utilities::MPI::sum(n_coarsen, grid.comm);
+        change         = last.refined + last.coarsened > 0;
+      }
+      if (change)
+      {
+        points.particle_handler.prepare_for_coarsening_and_refinement();
+        tria.execute_coarsening_and_refinement();
+        points.particle_handler.unpack_after_coarsening_and_refinement();
+        if (parameters.split_points)
+          for (unsigned long long n = split_points(); n > 0; n = split_points())
+            last.split += n;
+        grid.on_mesh_changed();
+        ++n_adaptations;
+      }
+      last.cells  = tria.n_global_active_cells();
+      last.points = points.n_global_points();
+      most_cells  = std::max(most_cells, last.cells);
+      most_points = std::max(most_points, last.points);
+      return change;
+    }
+
+
+    template <int dim>
+    unsigned long long
+    AdaptiveRefinement<dim>::split_points()
+    {
+      using Layout                      = PropertyLayout<dim>;
+      using Handler                     = dealii::Particles::ParticleHandler<dim>;
+      constexpr unsigned int n_children = 1u << dim;
+      auto                  &handler    = points.particle_handler;
+
+      // The parents: points whose domain exceeds the target of their cell, k^dim points per
+      // cell, by more than sqrt(2) in some direction (between the targets of two levels).
+      std::vector<typename Handler::particle_iterator> parents;
+      std::vector<dealii::types::particle_index>       parent_ids;
+      dealii::types::particle_index                    local_max_id = 0;
+      for (auto it = handler.begin(); it != handler.end(); ++it)
+      {
+        local_max_id     = std::max(local_max_id, it->get_id());
+        const auto cell  = it->get_surrounding_cell();
+        const auto props = it->get_properties();
+        bool       split = false;
+        for (unsigned int d = 0; d < dim; ++d)
+          split |= props[Layout::domain_half_length + d] >
+                   std::sqrt(2.0) * 0.5 * cell->extent_in_direction(d) / points_per_direction;
+        if (split)
+        {
+          parents.push_back(it);
+          parent_ids.push_back(it->get_id());
+        }
+      }
+      // Child 0 keeps its parent's id (probes follow it); the others are numbered after the
+      // largest id in use, in the order of their parents' ids: the same on any number of ranks.
+      const auto gathered = dealii::Utilities::MPI::all_gather(grid.comm, parent_ids);
+      std::vector<dealii::types::particle_index> all_ids;
+      for (const auto &ids : gathered)
+        all_ids.insert(all_ids.end(), ids.begin(), ids.end());
+      if (all_ids.empty())
+        return 0;
+      std::sort(all_ids.begin(), all_ids.end());
+      const unsigned long long next = static_cast<unsigned long long>(dealii::Utilities::MPI::max(
+                                          static_cast<unsigned long long>(local_max_id),
+                                          grid.comm)) +
+                                      1;
+      const unsigned long long needed = next + (n_children - 1) * all_ids.size();
+      if (needed > std::numeric_limits<dealii::types::particle_index>::max())
+        throw RunStopped("Grid/Adaptive refinement: splitting " + std::to_string(all_ids.size()) +
+                             " points would need point ids beyond the largest this deal.II "
+                             "build can hold (" +
+                             std::to_string(static_cast<unsigned long long>(
+                                 std::numeric_limits<dealii::types::particle_index>::max())) +
+                             "). Refine less often or to fewer levels.",
+                         1);
+
+      struct Child
+      {
+        dealii::Point<dim>                                        x, reference;
+        dealii::types::particle_index                             id;
+        typename dealii::Triangulation<dim>::active_cell_iterator cell;
+        std::vector<double>                                       properties;
+      };
+      std::vector<Child> children;
+      children.reserve(parents.size() * n_children);
+      for (const auto &it : parents)
+      {
+        const auto        props = it->get_properties();
+        const auto        x     = it->get_location();
+        const std::size_t rank =
+            std::lower_bound(all_ids.begin(), all_ids.end(), it->get_id()) - all_ids.begin();
+        for (unsigned int c = 0; c < n_children; ++c)
+        {
+          Child child;
+          child.properties.assign(props.begin(), props.end());
+          auto &q            = child.properties;
+          child.x            = x;
+          unsigned int faces = static_cast<unsigned int>(q[Layout::boundary_faces]);
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            const bool   upper = (c >> d) & 1;
+            const double l     = q[Layout::domain_half_length + d];
+            // The centre of the child's half of the parent's domain, kept inside the grid.
+            child.x[d]                        = std::clamp(x[d] + (upper ? 0.5 : -0.5) * l,
+                                    grid.lower[d] + 1e-12 * l,
+                                    grid.upper[d] - 1e-12 * l);
+            q[Layout::domain_half_length + d] = 0.5 * l;
+            // The child's domain lies on the parent's domain faces of its own side only.
+            faces &= ~(1u << (2 * d + (upper ? 0 : 1)));
+          }
+          q[Layout::boundary_faces] = faces;
+          // Extensive quantities are shared: 1 / 2^dim is exact in binary, so the children's
+          // masses, volumes, heat content and momentum add up to the parent's exactly.
+          for (const unsigned int k :
+               {Layout::volume, Layout::initial_volume, Layout::solid_mass, Layout::liquid_mass})
+            q[k] /= n_children;
+          child.reference = it->get_reference_location();
+          child.cell      = it->get_surrounding_cell();
+          child.id        = c == 0 ? it->get_id()
+                                   : static_cast<dealii::types::particle_index>(
+                                  next + (n_children - 1) * rank + (c - 1));
+          children.push_back(std::move(child));
+        }
+      }
+      handler.remove_particles(parents);
+      for (const Child &child : children)
+        handler.insert_particle(child.x,
+                                child.reference,
+                                child.id,
+                                child.cell,
+                                dealii::make_array_view(child.properties));
+      // The children lie in their parent's cell or a neighbour (on this rank or another).
+      handler.sort_particles_into_subdomains_and_cells();
+      handler.update_cached_numbers();
+      return all_ids.size();
+    }
+
+    template class AdaptiveRefinement<2>;
+  } // namespace mpm
+} // namespace frost

@@ -1,0 +1,233 @@
+// Adaptive refinement during a run (issue 19): a saturated column frozen from its top, with heat,
+// phase change, mechanics and hydraulics on, and a grid that refines at the front (S_c band) and
+// where the temperature changes fast, and in a window that moves down through the unfrozen soil
+// (a region expression of t), and coarsens behind them. Every 10 steps the grid adapts:
+// the forest refines, coarsens and repartitions, the ParticleHandler carries the points and the
+// points of refined cells are split.
+//
+// Checked at every adaptation: the points' solid, liquid and grain mass, volume, momentum and
+// energy (heat content with latent heat) are those before it to round-off (relative 1e-13); no
+// point is larger than its cell's target; the grid really changed. Printed at the end: the
+// numbers of cells and points and a hash of every point's bits in the order of their positions.
+// The mpirun=1 and mpirun=2 outputs are the same file: the adapted grid and the run do not depend
+// on the ranks (the flags are smoothed with the ghost cells' owners' flags, the weights summed in
+// an order of the nodes' positions; break either and the hashes differ).
+#include <frost/mpm/adaptive_refinement.h>
+#include <frost/mpm/point_data.h>
+
+#include <deal.II/base/timer.h>
+
+#include <algorithm>
+#include <cstring>
+#include <frost_tests.h>
+#include <iostream>
+
+#include "scene_parts.h"
+
+using namespace frost;
+
+namespace
+{
+  constexpr int dim = 2;
+
+  const char *scene_text = R"(
+subsection Grid
+  set Lower corner = 0, 0
+  set Upper corner = 0.4, 1
+  set Cells        = 4, 10
+  subsection Adaptive refinement
+    set Indicators           = ice saturation band, temperature gradient, region
+    set Ice saturation band  = 0.02, 0.98
+    set Temperature gradient = 50
+    set Region               = abs(y - (0.6 - 30 * t)) < 0.1
+    set Minimum level        = 0
+    set Maximum level        = 2
+    set Interval             = 10
+  end
+end
+subsection Material points
+  set Points per cell direction = 2
+  set Initial temperature       = 0.5
+  set Initial effective stress  = -100e3, -100e3, 0
+end
+subsection Material
+  set Porosity               = 0.3
+  set Phase change           = true
+  set Grain conductivity     = 2.4e6
+  set Water conductivity     = 0.6e6
+  set Ice conductivity       = 2.2e6
+end
+subsection Mechanics
+  set Enabled        = true
+  set Solid velocity = bottom: x = 0, y = 0; left: x = 0; right: x = 0
+  set Traction       = top: 0, -110e3
+end
+subsection Hydraulics
+  set Enabled           = true
+  set Pore pressure     = top: 0
+  set Liquid velocity   = bottom: x = 0, y = 0; left: x = 0; right: x = 0
+end
+subsection Heat transfer
+  set Enabled           = true
+  set Fixed temperature = top: -10
+end
+)";
+
+  using Layout = mpm::PropertyLayout<dim>;
+
+  /// The sums an adaptation must keep.
+  struct Sums
+  {
+    double solid = 0, liquid = 0, grains = 0, volume = 0, energy = 0;
+    double momentum[dim] = {};
+  };
+
+  Sums
+  sums(const scene_parts::Scene<dim> &scene)
+  {
+    Sums s;
+    for (const auto &particle : scene.points.particle_handler)
+    {
+      const auto p = particle.get_properties();
+      s.solid += p[Layout::solid_mass];
+      s.liquid += p[Layout::liquid_mass];
+      s.grains += (1 - p[Layout::porosity]) * p[Layout::volume];
+      s.volume += p[Layout::volume];
+      for (unsigned int d = 0; d < dim; ++d)
+        s.momentum[d] += p[Layout::solid_mass] * p[Layout::solid_velocity + d] +
+                         p[Layout::liquid_mass] * p[Layout::liquid_velocity + d];
+    }
+    using dealii::Utilities::MPI::sum;
+    for (double *v : {&s.solid, &s.liquid, &s.grains, &s.volume, &s.momentum[0], &s.momentum[1]})
+      *v = sum(*v, MPI_COMM_WORLD);
+    s.energy = scene.heat->energy(scene.points);
+    return s;
+  }
+
+  /// The largest relative change of a kept sum (momentum relative to the mass times the largest
+  /// speed scale, 1 m/s being far above the column's).
+  double
+  change(const Sums &a, const Sums &b)
+  {
+    const auto rel  = [](double x, double y) { return std::abs(x - y) / std::abs(x); };
+    double     most = std::max({rel(a.solid, b.solid),
+                                rel(a.liquid, b.liquid),
+                                rel(a.grains, b.grains),
+                                rel(a.volume, b.volume),
+                                rel(a.energy, b.energy)});
+    for (unsigned int d = 0; d < dim; ++d)
+      most = std::max(most, std::abs(a.momentum[d] - b.momentum[d]) / (a.solid + a.liquid));
+    return most;
+  }
+
+  /// FNV-1a over the bits of every point (location, properties) in the order of the locations.
+  /// The ids are left out: they count the cells in the partition's order (MaterialPoints), so
+  /// they differ between 1 and 2 ranks while the points do not.
+  unsigned long long
+  state_hash(const mpm::MaterialPoints<dim> &points)
+  {
+    std::vector<double> local;
+    for (const auto &particle : points.particle_handler)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        local.push_back(particle.get_location()[d]);
+      for (const double v : particle.get_properties())
+        local.push_back(v);
+    }
+    const auto                  all    = dealii::Utilities::MPI::gather(MPI_COMM_WORLD, local, 0);
+    const std::size_t           stride = dim + Layout::n_properties;
+    std::vector<const double *> rows;
+    for (const auto &part : all)
+      for (std::size_t k = 0; k < part.size(); k += stride)
+        rows.push_back(&part[k]);
+    std::sort(rows.begin(),
+              rows.end(),
+              [](const double *a, const double *b)
+              { return std::lexicographical_compare(a, a + dim, b, b + dim); });
+    unsigned long long h = 1469598103934665603ull;
+    for (const double *row : rows)
+    {
+      const auto *bytes = reinterpret_cast<const unsigned char *>(row);
+      for (std::size_t k = 0; k < stride * sizeof(double); ++k)
+        h = (h ^ bytes[k]) * 1099511628211ull;
+    }
+    return h;
+  }
+} // namespace
+
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  scene_parts::Scene<dim>                  scene(scene_text);
+  auto                                    &grid   = scene.grid;
+  auto                                    &points = scene.points;
+  const auto                              &P      = scene.parameters.grid.adaptive;
+  mpm::AdaptiveRefinement<dim>             adaptive(grid, points, P, 2);
+  mpm::ParticleGridWeights<dim>            weights(grid);
+  dealii::TimerOutput                      timer(MPI_COMM_WORLD,
+                            std::cout,
+                            dealii::TimerOutput::never,
+                            dealii::TimerOutput::wall_times);
+  const double                             dt = 5e-5;
+  mpm::PointData<double>                   dT;
+  double                                   worst   = 0;
+  unsigned long long                       refined = 0, coarsened = 0, split = 0, oversized = 0;
+  unsigned int                             changes = 0, finest = 0;
+  const auto                               cells_0 = grid.triangulation.n_global_active_cells();
+  for (unsigned int step = 1; step <= 200; ++step)
+  {
+    weights.compute(points, mpm::ShapeFunctionType::gimp);
+    dT.reinit(weights);
+    mpm::for_each_point(points,
+                        weights,
+                        [&](const unsigned int p, const auto &particle)
+                        { dT[p] = particle.get_properties()[Layout::temperature]; });
+    scene.heat->step(points, weights, step * dt, dt);
+    mpm::for_each_point(points,
+                        weights,
+                        [&](const unsigned int p, const auto &particle)
+                        { dT[p] = particle.get_properties()[Layout::temperature] - dT[p]; });
+    scene.hydro->step(points, weights, step * dt, dt, dT, timer);
+    points.particle_handler.sort_particles_into_subdomains_and_cells();
+    if (adaptive.due(step))
+    {
+      const Sums before = sums(scene);
+      if (adaptive.adapt(step * dt))
+        ++changes;
+      worst = std::max(worst, change(before, sums(scene)));
+      refined += adaptive.statistics().refined;
+      coarsened += adaptive.statistics().coarsened;
+      split += adaptive.statistics().split;
+      finest = std::max(finest, grid.triangulation.n_global_levels() - 1);
+      for (const auto &particle : points.particle_handler)
+        for (unsigned int d = 0; d < dim; ++d)
+          oversized +=
+              particle.get_properties()[Layout::domain_half_length + d] >
+              std::sqrt(2.0) * 0.5 * particle.get_surrounding_cell()->extent_in_direction(d) / 2;
+    }
+  }
+  oversized             = dealii::Utilities::MPI::sum(oversized, MPI_COMM_WORLD);
+  const auto hash_value = state_hash(points); // collective
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+    return 0;
+  frost_tests::check(changes >= 3 && refined > 0 && coarsened > 0 && split > 0 &&
+                         finest == P.maximum_level,
+                     "the grid adapted " + std::to_string(changes) +
+                         " times, refining and coarsening, down to level " +
+                         std::to_string(finest) + ", and points were split");
+  frost_tests::check(worst < 1e-13,
+                     "each adaptation keeps mass, grain mass, volume, momentum and energy "
+                     "(largest relative change " +
+                         std::string(worst < 1e-13 ? "below 1e-13" : frost_tests::sig(worst, 3)) +
+                         ")");
+  frost_tests::check(oversized == 0, "after each adaptation no point exceeds its cell's target");
+  std::cout << "cells " << cells_0 << " -> " << grid.triangulation.n_global_active_cells()
+            << ", points " << points.n_global_points() << ", refined " << refined << ", coarsened "
+            << coarsened << ", split " << split << std::endl;
+  char hash[40];
+  std::snprintf(hash, sizeof(hash), "%016llx", hash_value);
+  std::cout << "state hash " << hash << std::endl;
+  return frost_tests::finish();
+}
