@@ -13,7 +13,9 @@
 //     profile=FILE (the points of the first column against the reference, at every time)
 //     levels=N (adaptive refinement up to N levels below h, following the front: S_c band and
 //       temperature gradient above gradient=G C/m, every interval=K steps; columns 8-11: cells,
-//       points, point-steps so far, wall seconds of Frost's steps and adaptations so far)
+//       points, point-steps so far, wall seconds of Frost's steps and adaptations so far;
+//       band=LO,HI: the S_c band (0.02,0.98); fixed=0: the top cells not kept at the finest level,
+//       'Refine at fixed temperatures')
 //
 // It asserts nothing (a benchmark); the tests in tests/mpm check the bounds.
 #include <array>
@@ -99,6 +101,15 @@ main(int argc, char **argv)
     c.adaptive.minimum_level        = 0;
     c.adaptive.maximum_level        = std::stoul(args["levels"]);
     c.adaptive.interval             = std::stoul(get("interval", "10"));
+    // fixed=0: the top cells are not kept at the maximum level ('Refine at fixed
+    // temperatures = false'): they are split during the run (doc/mpm.md).
+    c.adaptive.refine_at_fixed_temperatures = get("fixed", "1") == "1";
+    if (args.count("band"))
+    {
+      const auto comma               = args["band"].find(',');
+      c.adaptive.ice_saturation_band = {
+          {std::stod(args["band"].substr(0, comma)), std::stod(args["band"].substr(comma + 1))}};
+    }
   }
   std::vector<double> times;
   {

@@ -67,7 +67,7 @@ namespace frost
 
     template <int dim>
     std::pair<unsigned long long, unsigned long long>
-    AdaptiveRefinement<dim>::flag_cells(const double time)
+    AdaptiveRefinement<dim>::flag_cells(const double time, const bool pinned_only)
     {
       using Layout                = PropertyLayout<dim>;
       using Indicator             = AdaptiveRefinementParameters::Indicator;
@@ -79,6 +79,16 @@ namespace frost
           continue;
         cell->clear_refine_flag();
         cell->clear_coarsen_flag();
+        const bool is_pinned = pinned && pinned(cell);
+        if (pinned_only || is_pinned)
+        {
+          if (is_pinned && cell->level() < static_cast<int>(P.maximum_level))
+          {
+            cell->set_refine_flag();
+            ++n_refine;
+          }
+          continue;
+        }
         // The indicators from the cell's points: extremes, independent of the points' order.
         double       T_min = std::numeric_limits<double>::infinity(), T_max = -T_min;
         double       S_min = T_min, S_max = -T_min, strain_max = 0;
@@ -136,6 +146,30 @@ namespace frost
       }
       return {dealii::Utilities::MPI::sum(n_refine, grid.comm),
               dealii::Utilities::MPI::sum(n_coarsen, grid.comm)};
+    }
+
+
+    template <int dim>
+    void
+    AdaptiveRefinement<dim>::pin(
+        std::function<bool(const typename dealii::Triangulation<dim>::active_cell_iterator &)>
+            pinned_cells)
+    {
+      pinned = std::move(pinned_cells);
+    }
+
+
+    template <int dim>
+    bool
+    AdaptiveRefinement<dim>::pinned_below_maximum() const
+    {
+      bool below = false;
+      if (pinned)
+        for (const auto &cell : grid.triangulation.active_cell_iterators())
+          if (cell->is_locally_owned() &&
+              cell->level() < static_cast<int>(parameters.maximum_level))
+            below |= pinned(cell);
+      return dealii::Utilities::MPI::logical_or(below, grid.comm);
     }
 
 

@@ -106,6 +106,14 @@ namespace frost
                         "Split each point of a refined cell into 2^dim, so that every cell keeps "
                         "'Points per cell direction'. The children share the parent's mass, "
                         "volume, heat content and water mass exactly and copy its state.");
+      prm.declare_entry("Refine at fixed temperatures",
+                        "true",
+                        Bool(),
+                        "Keep the cells with a node of 'Heat transfer/Fixed temperature' at the "
+                        "maximum level, refined before the first step, whatever the indicators: a "
+                        "point split there during the run keeps the temperature its cell had, "
+                        "and the fixed node then cools (or heats) its children a second time "
+                        "(doc/mpm.md).");
       prm.leave_subsection();
     }
 
@@ -127,16 +135,17 @@ namespace frost
       temperature_gradient = prm.get_double("Temperature gradient");
       const auto band      = dealii::Utilities::string_to_double(
           dealii::Utilities::split_string_list(prm.get("Ice saturation band")));
-      ice_saturation_band     = {{band[0], band[1]}};
-      ice_saturation_gradient = prm.get_double("Ice saturation gradient");
-      strain                  = prm.get_double("Strain");
-      region                  = prm.get("Region");
-      minimum_level           = prm.get_integer("Minimum level");
-      maximum_level           = prm.get_integer("Maximum level");
-      coarsening_fraction     = prm.get_double("Coarsening fraction");
-      interval                = prm.get_integer("Interval");
-      initial_cycles          = prm.get_integer("Initial cycles");
-      split_points            = prm.get_bool("Split points");
+      ice_saturation_band          = {{band[0], band[1]}};
+      ice_saturation_gradient      = prm.get_double("Ice saturation gradient");
+      strain                       = prm.get_double("Strain");
+      region                       = prm.get("Region");
+      minimum_level                = prm.get_integer("Minimum level");
+      maximum_level                = prm.get_integer("Maximum level");
+      coarsening_fraction          = prm.get_double("Coarsening fraction");
+      interval                     = prm.get_integer("Interval");
+      initial_cycles               = prm.get_integer("Initial cycles");
+      split_points                 = prm.get_bool("Split points");
+      refine_at_fixed_temperatures = prm.get_bool("Refine at fixed temperatures");
       prm.leave_subsection();
 
       const std::string where = "Grid/Adaptive refinement/";

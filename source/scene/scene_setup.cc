@@ -1,6 +1,7 @@
 // Scene set-up: the grid, the points, the physics the scene switches on, and every check that
 // can refuse the scene, all before the output directory is made.
 #include <frost/base/input_error.h>
+#include <frost/mpm/boundary_conditions.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/state_check.h>
 #include <frost/physics/stress_model_registry.h>
@@ -153,10 +154,33 @@ namespace frost
                          "most log2 of 'Points per cell direction' levels, or split points.");
     }
     s.adaptive = std::make_unique<mpm::AdaptiveRefinement<dim>>(s.grid, s.points, P, k);
-    // The initial grid: adapted to the generated points, which are then generated anew on it.
-    for (unsigned int cycle = 0; cycle < P.initial_cycles; ++cycle)
+    if (thermal.enabled && P.refine_at_fixed_temperatures && !thermal.fixed_temperature.empty())
     {
-      const auto [n_refine, n_coarsen] = s.adaptive->flag_cells(control.start_time);
+      // The cells with a node that HeatTransfer fixes (the same regions; the tolerance of a
+      // segment from the cell's own size, at least HeatTransfer's).
+      auto fixed = std::make_shared<std::vector<mpm::ScalarCondition<dim>>>(
+          mpm::parse_scalar_conditions<dim>(thermal.fixed_temperature,
+                                            "Heat transfer/Fixed temperature",
+                                            true));
+      s.adaptive->pin(
+          [fixed, &grid = s.grid](const auto &cell)
+          {
+            const double h = cell->minimum_vertex_distance();
+            for (const auto &condition : *fixed)
+              for (const unsigned int v : cell->vertex_indices())
+                if (condition.region.contains(cell->vertex(v), grid, h))
+                  return true;
+            return false;
+          });
+    }
+    // The initial grid: adapted to the generated points, which are then generated anew on it;
+    // after the initial cycles, as many more as the cells at a fixed temperature need.
+    for (unsigned int cycle = 0;; ++cycle)
+    {
+      const bool pinned_only = cycle >= P.initial_cycles;
+      if (pinned_only && !s.adaptive->pinned_below_maximum())
+        break;
+      const auto [n_refine, n_coarsen] = s.adaptive->flag_cells(control.start_time, pinned_only);
       if (n_refine + n_coarsen == 0)
         break;
       s.adaptive->prepare_flags();

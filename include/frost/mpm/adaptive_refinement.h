@@ -6,6 +6,7 @@
 #include <frost/mpm/material_points.h>
 
 #include <boost/signals2/connection.hpp>
+#include <functional>
 #include <memory>
 
 namespace frost
@@ -56,11 +57,22 @@ namespace frost
       }
 
       /**
-       * Flags the locally owned cells by the indicators at @p time. Returns the global numbers
-       * of cells flagged for refinement and coarsening (collective).
+       * Flags the locally owned cells by the indicators at @p time (@p pinned_only: only the
+       * pinned cells below the maximum level, for refinement). Returns the global numbers of
+       * cells flagged for refinement and coarsening (collective).
        */
       std::pair<unsigned long long, unsigned long long>
-      flag_cells(double time);
+      flag_cells(double time, bool pinned_only = false);
+
+      /// A cell for which @p pinned is true is kept at the maximum level, whatever the
+      /// indicators (with 'Refine at fixed temperatures': the cells at a fixed temperature).
+      void
+      pin(std::function<bool(const typename dealii::Triangulation<dim>::active_cell_iterator &)>
+              pinned);
+
+      /// Whether some pinned cell is below the maximum level (collective).
+      bool
+      pinned_below_maximum() const;
 
       /**
        * Smooths the flags (complete families, 2:1 balance) with the ghost cells' flags those of
@@ -102,8 +114,9 @@ namespace frost
       const AdaptiveRefinementParameters &parameters;
       const unsigned int                  points_per_direction;
       std::unique_ptr<Expression<dim>>    region;
-      boost::signals2::connection         weight_connection;
-      Statistics                          last;
+      std::function<bool(const typename dealii::Triangulation<dim>::active_cell_iterator &)> pinned;
+      boost::signals2::connection weight_connection;
+      Statistics                  last;
     };
   } // namespace mpm
 } // namespace frost
