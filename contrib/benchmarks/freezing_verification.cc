@@ -14,8 +14,8 @@
 //     levels=N (adaptive refinement up to N levels below h, following the front: S_c band and
 //       temperature gradient above gradient=G C/m, every interval=K steps; columns 8-11: cells,
 //       points, point-steps so far, wall seconds of Frost's steps and adaptations so far;
-//       band=LO,HI: the S_c band (0.02,0.98); fixed=0: the top cells not kept at the finest level,
-//       'Refine at fixed temperatures')
+//       band=LO,HI: the S_c band (0.02,0.98); merge=1: 'Merge points'; fixed=0: the top cells not
+//       kept at the finest level, 'Refine at fixed temperatures')
 //
 // It asserts nothing (a benchmark); the tests in tests/mpm check the bounds.
 #include <array>
@@ -104,6 +104,7 @@ main(int argc, char **argv)
     // fixed=0: the top cells are not kept at the maximum level ('Refine at fixed
     // temperatures = false'): they are split during the run (doc/mpm.md).
     c.adaptive.refine_at_fixed_temperatures = get("fixed", "1") == "1";
+    c.adaptive.merge_points                 = get("merge", "0") == "1";
     if (args.count("band"))
     {
       const auto comma               = args["band"].find(',');

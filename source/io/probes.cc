@@ -131,6 +131,23 @@ namespace frost
 
 
   template <int dim>
+  void
+  Probes<dim>::rename(
+      const std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>>
+          &renamed)
+  {
+    for (auto &id : ids)
+    {
+      const auto it = std::lower_bound(renamed.begin(),
+                                       renamed.end(),
+                                       std::make_pair(id, dealii::types::particle_index(0)));
+      if (it != renamed.end() && it->first == id)
+        id = it->second;
+    }
+  }
+
+
+  template <int dim>
   std::vector<double>
   Probes<dim>::values(const mpm::MaterialPoints<dim> &points, const MPI_Comm comm) const
   {

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <set>
 
 namespace frost
 {
@@ -160,6 +162,14 @@ namespace frost
 
 
     template <int dim>
+    void
+    AdaptiveRefinement<dim>::set_material(const physics::MaterialParameters &material)
+    {
+      enthalpy = std::make_unique<physics::Enthalpy>(material);
+    }
+
+
+    template <int dim>
     bool
     AdaptiveRefinement<dim>::pinned_below_maximum() const
     {
@@ -236,7 +246,8 @@ namespace frost
       auto &tria                             = grid.triangulation;
       last                                   = Statistics();
       std::tie(last.refined, last.coarsened) = flag_cells(time);
-      bool change                            = last.refined + last.coarsened > 0;
+      renamed.clear();
+      bool change = last.refined + last.coarsened > 0;
       if (change)
       {
         // The smoothing (complete families, 2:1 across faces) looks at the neighbours' flags:
@@ -260,6 +271,8 @@ namespace frost
         points.particle_handler.prepare_for_coarsening_and_refinement();
         tria.execute_coarsening_and_refinement();
         points.particle_handler.unpack_after_coarsening_and_refinement();
+        if (parameters.merge_points && last.coarsened > 0)
+          last.merged = merge_points();
         if (parameters.split_points)
           for (unsigned long long n = split_points(); n > 0; n = split_points())
             last.split += n;
@@ -386,6 +399,205 @@ namespace frost
       handler.update_cached_numbers();
       return all_ids.size();
     }
+
+    template <int dim>
+    unsigned long long
+    AdaptiveRefinement<dim>::merge_points()
+    {
+      using Layout                      = PropertyLayout<dim>;
+      using Handler                     = dealii::Particles::ParticleHandler<dim>;
+      constexpr unsigned int n_children = 1u << dim;
+      auto                  &handler    = points.particle_handler;
+      const unsigned int     k          = points_per_direction;
+
+      // The small points of each slot (a 1/k-th of its cell per direction), in the order of
+      // their positions: the sums below do not depend on the partition or the ids.
+      std::vector<typename Handler::particle_iterator> removed;
+      struct Merged
+      {
+        dealii::Point<dim>                                        x;
+        dealii::types::particle_index                             id;
+        typename dealii::Triangulation<dim>::active_cell_iterator cell;
+        std::vector<double>                                       properties;
+      };
+      std::vector<Merged> merged;
+      std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>>
+                                                                               local_renamed;
+      std::map<unsigned int, std::vector<typename Handler::particle_iterator>> slots;
+      for (const auto &cell : grid.triangulation.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        slots.clear();
+        const auto lower = cell->vertex(0);
+        for (auto it = handler.particles_in_cell(cell).begin();
+             it != handler.particles_in_cell(cell).end();
+             ++it)
+        {
+          const auto   props = it->get_properties();
+          bool         small = props[Layout::rve] == 0;
+          unsigned int slot  = 0;
+          for (unsigned int d = dim; d-- > 0;)
+          {
+            const double width = cell->extent_in_direction(d) / k;
+            small &= props[Layout::domain_half_length + d] * std::sqrt(2.0) < 0.5 * width;
+            const int s =
+                std::clamp(static_cast<int>(std::floor((it->get_location()[d] - lower[d]) / width)),
+                           0,
+                           static_cast<int>(k) - 1);
+            slot = slot * k + s;
+          }
+          if (small)
+            slots[slot].push_back(it);
+        }
+        for (auto &[slot, group] : slots)
+        {
+          if (group.size() != n_children)
+            continue;
+          const double material_id = group[0]->get_properties()[Layout::material_id];
+          bool         same        = true;
+          for (const auto &it : group)
+            same &= it->get_properties()[Layout::material_id] == material_id;
+          if (!same)
+            continue;
+          std::sort(group.begin(),
+                    group.end(),
+                    [](const auto &a, const auto &b)
+                    {
+                      const auto x = a->get_location(), y = b->get_location();
+                      for (unsigned int d = dim; d-- > 0;)
+                        if (x[d] != y[d])
+                          return x[d] < y[d];
+                      return false;
+                    });
+          Merged m;
+          m.properties.assign(Layout::n_properties, 0.0);
+          auto  &q = m.properties;
+          double V = 0, V0 = 0, m_s = 0, m_l = 0, grains = 0, pores = 0, water = 0, energy = 0;
+          dealii::Tensor<1, dim> x_mass, p_s, p_l, u;
+          double                 mass  = 0;
+          unsigned int           faces = 0;
+          m.id                         = group[0]->get_id();
+          for (const auto &it : group)
+            m.id = std::min(m.id, it->get_id());
+          for (const auto &it : group)
+            if (it->get_id() != m.id)
+              local_renamed.emplace_back(it->get_id(), m.id);
+          for (const auto &it : group)
+          {
+            const auto   props = it->get_properties();
+            const double v = props[Layout::volume], phi = props[Layout::porosity];
+            const double ms = props[Layout::solid_mass], ml = props[Layout::liquid_mass];
+            V += v;
+            V0 += props[Layout::initial_volume];
+            m_s += ms;
+            m_l += ml;
+            grains += (1 - phi) * v;
+            pores += phi * v;
+            water += phi * v * props[Layout::liquid_saturation];
+            if (enthalpy)
+              energy += v * enthalpy->energy(props[Layout::temperature], phi);
+            mass += ms + ml;
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              x_mass[d] += (ms + ml) * it->get_location()[d];
+              p_s[d] += ms * props[Layout::solid_velocity + d];
+              p_l[d] += ml * props[Layout::liquid_velocity + d];
+              u[d] += ms * props[Layout::displacement + d];
+              q[Layout::domain_half_length + d] += props[Layout::domain_half_length + d];
+            }
+            // Volume-weighted: stresses, strains, gradients, pressure, histories.
+            for (const unsigned int c : {Layout::pore_pressure})
+              q[c] += v * props[c];
+            for (unsigned int c = 0; c < Layout::n_sym; ++c)
+            {
+              q[Layout::effective_stress + c] += v * props[Layout::effective_stress + c];
+              q[Layout::strain + c] += v * props[Layout::strain + c];
+            }
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              q[Layout::temperature_gradient + d] += v * props[Layout::temperature_gradient + d];
+              q[Layout::pressure_gradient + d] += v * props[Layout::pressure_gradient + d];
+            }
+            for (unsigned int c = 0; c < dim * dim; ++c)
+              q[Layout::deformation_history + c] += v * props[Layout::deformation_history + c];
+            q[Layout::history_ice_saturation] += v * props[Layout::history_ice_saturation];
+            q[Layout::temperature] += v * props[Layout::temperature];
+            faces |= static_cast<unsigned int>(props[Layout::boundary_faces]);
+            removed.push_back(it);
+          }
+          q[Layout::material_id]       = material_id;
+          q[Layout::volume]            = V;
+          q[Layout::initial_volume]    = V0;
+          q[Layout::solid_mass]        = m_s;
+          q[Layout::liquid_mass]       = m_l;
+          q[Layout::porosity]          = 1 - grains / V;
+          q[Layout::liquid_saturation] = pores > 0 ? water / pores : 1.0;
+          q[Layout::boundary_faces]    = faces;
+          q[Layout::pore_pressure] /= V;
+          for (unsigned int c = 0; c < Layout::n_sym; ++c)
+          {
+            q[Layout::effective_stress + c] /= V;
+            q[Layout::strain + c] /= V;
+          }
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            q[Layout::temperature_gradient + d] /= V;
+            q[Layout::pressure_gradient + d] /= V;
+            // The domains of 2^dim children of one parent: twice their mean half-length.
+            q[Layout::domain_half_length + d] *= 2.0 / n_children;
+            q[Layout::solid_velocity + d]  = m_s > 0 ? p_s[d] / m_s : 0.0;
+            q[Layout::liquid_velocity + d] = m_l > 0 ? p_l[d] / m_l : 0.0;
+            q[Layout::displacement + d]    = m_s > 0 ? u[d] / m_s : 0.0;
+            m.x[d]                         = x_mass[d] / mass;
+          }
+          for (unsigned int c = 0; c < dim * dim; ++c)
+            q[Layout::deformation_history + c] /= V;
+          q[Layout::history_ice_saturation] /= V;
+          q[Layout::temperature] /= V;
+          if (enthalpy)
+          {
+            // The temperature of the summed energy; one more Newton step on top of the
+            // inversion's 1e-13 brings it to round-off.
+            const double phi = q[Layout::porosity], e = energy / V;
+            double       T = enthalpy->temperature(e, phi, q[Layout::temperature]);
+            T += (e - enthalpy->energy(T, phi)) / enthalpy->apparent_capacity(T, phi);
+            q[Layout::temperature] = T;
+          }
+          m.cell = cell;
+          merged.push_back(std::move(m));
+        }
+      }
+      renamed.clear();
+      for (const auto &part : dealii::Utilities::MPI::all_gather(grid.comm, local_renamed))
+        renamed.insert(renamed.end(), part.begin(), part.end());
+      std::sort(renamed.begin(), renamed.end());
+      const unsigned long long n_merged =
+          dealii::Utilities::MPI::sum(static_cast<unsigned long long>(removed.size()), grid.comm);
+      if (n_merged == 0)
+        return 0;
+      {
+        // Removed in the handler's order, as for the split.
+        std::set<dealii::types::particle_index> ids;
+        for (const auto &it : removed)
+          ids.insert(it->get_id());
+        removed.clear();
+        for (auto it = handler.begin(); it != handler.end(); ++it)
+          if (ids.count(it->get_id()))
+            removed.push_back(it);
+      }
+      handler.remove_particles(removed);
+      for (const Merged &m : merged)
+        handler.insert_particle(m.x,
+                                grid.mapping.transform_real_to_unit_cell(m.cell, m.x),
+                                m.id,
+                                m.cell,
+                                dealii::make_array_view(m.properties));
+      handler.sort_particles_into_subdomains_and_cells();
+      handler.update_cached_numbers();
+      return n_merged - n_merged / n_children;
+    }
+
 
     template class AdaptiveRefinement<2>;
   } // namespace mpm

@@ -106,6 +106,14 @@ namespace frost
                         "Split each point of a refined cell into 2^dim, so that every cell keeps "
                         "'Points per cell direction'. The children share the parent's mass, "
                         "volume, heat content and water mass exactly and copy its state.");
+      prm.declare_entry("Merge points",
+                        "false",
+                        Bool(),
+                        "When cells are coarsened, merge the 2^dim points of each 1/k-th of a "
+                        "coarse cell (k = 'Points per cell direction') into one, so that every "
+                        "cell keeps its target: masses, volumes, grain volume, momentum and "
+                        "energy (with latent heat) are summed, the other fields averaged. Off by "
+                        "default: with it, results differ between 1 and 2 ranks (doc/mpm.md).");
       prm.declare_entry("Refine at fixed temperatures",
                         "true",
                         Bool(),

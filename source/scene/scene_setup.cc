@@ -154,6 +154,7 @@ namespace frost
                          "most log2 of 'Points per cell direction' levels, or split points.");
     }
     s.adaptive = std::make_unique<mpm::AdaptiveRefinement<dim>>(s.grid, s.points, P, k);
+    s.adaptive->set_material(material);
     if (thermal.enabled && P.refine_at_fixed_temperatures && !thermal.fixed_temperature.empty())
     {
       // The cells with a node that HeatTransfer fixes (the same regions; the tolerance of a

@@ -91,7 +91,8 @@ namespace frost
       if (s.adaptive && s.adaptive->due(s.step))
       {
         dealii::TimerOutput::Scope t(*s.timer, "adaptive refinement");
-        s.adaptive->adapt(s.time);
+        if (s.adaptive->adapt(s.time))
+          s.probes.rename(s.adaptive->renamed);
       }
       write_due_records(previous);
       if (output_parameters.progress)

@@ -175,6 +175,8 @@ namespace freezing_column
     // As the scene does it: with 'Refine at fixed temperatures' the cells at the top pinned;
     // initial cycles, then as many more as the pinned cells need, each adapting the grid to the
     // generated points and generating them anew.
+    if (adaptive)
+      adaptive->set_material(material);
     if (adaptive && c.adaptive.refine_at_fixed_temperatures)
       adaptive->pin([H = c.H](const auto &cell)
                     { return std::abs(cell->vertex(cell->n_vertices() - 1)[1] - H) < 1e-9 * H; });

@@ -44,6 +44,12 @@ namespace frost
     void
     attach(const mpm::MaterialPoints<dim> &points, const std::string &file, MPI_Comm comm);
 
+    /// Follows the points that @p renamed (old id, new id, sorted) merged others into.
+    void
+    rename(
+        const std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>>
+            &renamed);
+
     /// Continues from a checkpoint: the probes follow @p ids again, and rank 0 rewrites @p file
     /// with @p content (the rows written before the checkpoint) and appends to it.
     void

@@ -4,6 +4,7 @@
 #include <frost/mpm/adaptive_refinement_parameters.h>
 #include <frost/mpm/background_grid.h>
 #include <frost/mpm/material_points.h>
+#include <frost/physics/enthalpy.h>
 
 #include <boost/signals2/connection.hpp>
 #include <functional>
@@ -34,7 +35,7 @@ namespace frost
       /// What one adaptation did (global counts).
       struct Statistics
       {
-        unsigned long long refined = 0, coarsened = 0, split = 0;
+        unsigned long long refined = 0, coarsened = 0, split = 0, merged = 0;
         unsigned long long cells = 0, points = 0;
       };
 
@@ -70,6 +71,14 @@ namespace frost
       pin(std::function<bool(const typename dealii::Triangulation<dim>::active_cell_iterator &)>
               pinned);
 
+      /**
+       * The material whose energy e(T, phi) a merged point keeps (Eq. 7 with Eq. 3, latent heat
+       * included): its temperature is the one whose energy is the sum of the merged points'.
+       * Without it a merged point takes the volume-weighted mean temperature.
+       */
+      void
+      set_material(const physics::MaterialParameters &material);
+
       /// Whether some pinned cell is below the maximum level (collective).
       bool
       pinned_below_maximum() const;
@@ -100,6 +109,10 @@ namespace frost
       /// Total adaptations that changed the mesh.
       unsigned int n_adaptations = 0;
 
+      /// The ids merged away by the last adaptation, each with the id of the point it went into
+      /// (the same on every rank, sorted): probes that followed them follow the merged point.
+      std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>> renamed;
+
       /// The largest numbers of cells and points after an adaptation (for the final report).
       unsigned long long most_cells = 0, most_points = 0;
 
@@ -109,14 +122,21 @@ namespace frost
       unsigned long long
       split_points();
 
+      /// Merges the points of each 1/k-th of a cell (per direction) into one where there are
+      /// 2^dim of them, each smaller than the cell's target by more than sqrt(2) in every
+      /// direction (after coarsening); returns the global number of points merged away.
+      unsigned long long
+      merge_points();
+
       BackgroundGrid<dim>                &grid;
       MaterialPoints<dim>                &points;
       const AdaptiveRefinementParameters &parameters;
       const unsigned int                  points_per_direction;
       std::unique_ptr<Expression<dim>>    region;
       std::function<bool(const typename dealii::Triangulation<dim>::active_cell_iterator &)> pinned;
-      boost::signals2::connection weight_connection;
-      Statistics                  last;
+      boost::signals2::connection        weight_connection;
+      Statistics                         last;
+      std::unique_ptr<physics::Enthalpy> enthalpy;
     };
   } // namespace mpm
 } // namespace frost

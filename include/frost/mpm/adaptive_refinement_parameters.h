@@ -45,6 +45,7 @@ namespace frost
       unsigned int initial_cycles      = 0;
       /// Points of a refined cell are split to keep 'Points per cell direction'.
       bool split_points = true;
+      bool merge_points = false;
       /// Keep the cells at a fixed temperature at the maximum level from the start.
       bool refine_at_fixed_temperatures = true;
 
