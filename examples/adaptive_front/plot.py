@@ -1,0 +1,42 @@
+"""The grid following the front: the cells of output-adaptive/solution-*.vtu drawn with their
+mesh lines and coloured by the mean of their nodal temperatures, at t = 0, 0.25, 0.5 and
+0.75 s, with the points where S_l < 1/2 (frozen) marked. Writes output-adaptive/adaptive_front.png."""
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.collections import PolyCollection
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cyclic_thermal"))
+import vtu  # noqa: E402
+
+folder = sys.argv[1] if len(sys.argv) > 1 else "output-adaptive"
+frames = [0, 2, 4, 6]  # Output interval 0.125 s
+fig, axes = plt.subplots(1, len(frames), figsize=(3.2 * len(frames), 4.6), sharey=True)
+for ax, k in zip(axes, frames):
+    xyz, fields = vtu.read_piece(os.path.join(folder, "solution-%05d.0000.vtu" % k))
+    # deal.II writes each cell's four vertices in turn (lexicographic order).
+    corners = xyz[:, :2].reshape(-1, 4, 2)
+    T = np.asarray(fields["T"]).reshape(-1, 4).mean(axis=1)
+    quads = corners[:, [0, 1, 3, 2], :]
+    collection = PolyCollection(quads, array=T, cmap="coolwarm", edgecolors="k", linewidths=0.3)
+    collection.set_clim(-5, 5)
+    ax.add_collection(collection)
+    p, pf = vtu.read_piece(os.path.join(folder, "particles-%05d.0000.vtu" % k))
+    frozen = np.asarray(pf["Sl"]) < 0.5
+    ax.plot(p[frozen, 0], p[frozen, 1], ".", color="navy", markersize=1.2)
+    ax.plot([0, 0], [3, 9], color="lime", linewidth=2)
+    ax.set_xlim(0, 6)
+    ax.set_ylim(0, 9.5)
+    ax.set_aspect("equal")
+    ax.set_title("t = %.2f s: %d cells" % (0.125 * k, len(T)))
+    ax.set_xlabel("x (m)")
+axes[0].set_ylabel("y (m)")
+fig.colorbar(collection, ax=axes, shrink=0.8, label="mean nodal T of the cell (C)")
+out = os.path.join(folder, "adaptive_front.png")
+fig.savefig(out, dpi=110, bbox_inches="tight")
+print("wrote", out)
