@@ -86,7 +86,7 @@ namespace frost
           if (mechanics.enabled)
             check_stress_time_step(false);
           if (mechanics.enabled && hydraulics.enabled)
-            check_pressure_equation_boundaries();
+            check_pressure_equation_boundaries(false);
         });
 
     if (!s.restart)
@@ -266,7 +266,7 @@ namespace frost
 
   template <int dim>
   void
-  Scene<dim>::check_pressure_equation_boundaries() const
+  Scene<dim>::check_pressure_equation_boundaries(const bool initial) const
   {
     using Layout = mpm::PropertyLayout<dim>;
     auto &s      = *state;
@@ -276,6 +276,8 @@ namespace frost
     // solid velocity prescribed (doc/mpm.md).
     // The same holds for a free surface inside the grid (room for heave): it faces grid face f
     // where a point's domain face carries the surface flag f but does not lie on that face.
+    // Checked on the initial configuration only: after a mesh change during the run (adaptive
+    // refinement) a surface that settled or heaved off its grid face is not a new free surface.
     std::vector<unsigned int> touched(2 * dim, 0), free_surface(2 * dim, 0);
     for (const auto &cell : s.grid.triangulation.active_cell_iterators())
       if (cell->is_locally_owned() && s.points.particle_handler.n_particles_in_cell(cell) > 0)
@@ -293,7 +295,7 @@ namespace frost
           const unsigned int d = f / 2;
           const double       l = props[Layout::domain_half_length + d];
           const double edge = f % 2 == 0 ? x[d] - l - s.grid.lower[d] : s.grid.upper[d] - x[d] - l;
-          if (edge > 1e-9 * l)
+          if (initial && edge > 1e-9 * l)
             free_surface[f] = 1;
         }
     }
@@ -341,5 +343,5 @@ namespace frost
   template void
   Scene<2>::check_stress_time_step(bool) const;
   template void
-  Scene<2>::check_pressure_equation_boundaries() const;
+  Scene<2>::check_pressure_equation_boundaries(bool) const;
 } // namespace frost

@@ -80,7 +80,7 @@ namespace frost
 
     /// The pressure Poisson equation needs every face the material touches drained or held.
     void
-    check_pressure_equation_boundaries() const;
+    check_pressure_equation_boundaries(bool initial = true) const;
 
     /// Reads and checks the checkpoint of 'Checkpoint/Restart from' (before anything is written).
     void
