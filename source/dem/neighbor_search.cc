@@ -167,10 +167,20 @@ namespace frost
                   new_pairs.end(),
                   [](const Pair &a, const Pair &b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
       }
-      // A swap, not a copy: the RVE takes the new list's buffer and the thread keeps the old one
-      // for its next rebuild. Copying into the RVE's buffer reallocated it at exact sizes while
-      // the lists grew with the ice, and the peak memory of a cycle grew (doc/dem.md).
-      state.pairs.swap(new_pairs);
+      // Into the RVE's own buffer, reallocated only when it is too small or more than 1.5 times
+      // the list, then with 1/8 of headroom: the lists grow with the ice a little at a time, and
+      // neither an allocation at every rebuild nor the thread's buffer of the largest list seen
+      // (a swap left each RVE with a capacity of up to twice its list; doc/dem.md).
+      const std::size_t n_pairs = new_pairs.size();
+      if (state.pairs.capacity() < n_pairs || 2 * state.pairs.capacity() > 3 * n_pairs + 64)
+      {
+        std::vector<Pair> fitted;
+        fitted.reserve(n_pairs + n_pairs / 8 + 8);
+        fitted.assign(new_pairs.begin(), new_pairs.end());
+        state.pairs.swap(fitted);
+      }
+      else
+        state.pairs.assign(new_pairs.begin(), new_pairs.end());
 
       state.list_sx   = g.sx;
       state.list_sy   = g.sy;
