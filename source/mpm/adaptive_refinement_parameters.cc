@@ -112,8 +112,8 @@ namespace frost
                         "When cells are coarsened, merge the 2^dim points of each 1/k-th of a "
                         "coarse cell (k = 'Points per cell direction') into one, so that every "
                         "cell keeps its target: masses, volumes, grain volume, momentum and "
-                        "energy (with latent heat) are summed, the other fields averaged. Off by "
-                        "default: with it, results differ between 1 and 2 ranks (doc/mpm.md).");
+                        "energy (with latent heat) are summed, the other fields averaged "
+                        "(doc/mpm.md). Points with an RVE are not merged.");
       prm.declare_entry("Refine at fixed temperatures",
                         "true",
                         Bool(),

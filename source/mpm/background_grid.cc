@@ -124,6 +124,10 @@ namespace frost
       constraints.clear();
       constraints.reinit(locally_relevant_dofs);
       dealii::DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+      // A point's GIMP domain reaches into the ghost cells, and a node between a ghost and an
+      // artificial cell may hang where this rank cannot see it: the owners' constraints of all
+      // relevant nodes, so that every rank weighs such a node as its owner does.
+      constraints.make_consistent_in_parallel(locally_owned_dofs, locally_relevant_dofs, comm);
       constraints.close();
     }
 

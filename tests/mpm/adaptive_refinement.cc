@@ -10,9 +10,9 @@
 // point is larger than its cell's target; the grid really changed. Printed at the end: the
 // numbers of cells and points and a hash of every point's bits in the order of their positions.
 // The run is made twice: without merging and with 'Merge points' (the points of coarsened cells
-// merged 2^dim into one); the hash is printed for the first only, since with merging the results
-// differ between 1 and 2 ranks from the step after the last adaptation on (not explained yet;
-// doc/mpm.md).
+// merged 2^dim into one). Both hashes were also the same on 4 ranks (by hand) once the hanging-node
+// constraints were made consistent between the ranks; before, they differed from step 121 (without
+// merging) and 191 (with), on 4 and 2 ranks.
 // The mpirun=1 and mpirun=2 outputs are the same file: the adapted grid and the run do not depend
 // on the ranks (the flags are smoothed with the ghost cells' owners' flags, the weights summed in
 // an order of the nodes' positions; break either and the hashes differ).
@@ -162,7 +162,7 @@ end
 
 namespace
 {
-  /// The run, with or without merging; prints on rank 0 (the state hash without merging only).
+  /// The run, with or without merging; prints on rank 0.
   void
   run(const bool merge)
   {
@@ -240,8 +240,6 @@ namespace
               << ", points " << points.n_global_points() << ", refined " << refined
               << ", coarsened " << coarsened << ", split " << split << ", merged " << merged
               << std::endl;
-    if (merge)
-      return;
     char hash[40];
     std::snprintf(hash, sizeof(hash), "%016llx", hash_value);
     std::cout << with << "state hash " << hash << std::endl;
