@@ -1,5 +1,6 @@
 #include <frost/base/input_error.h>
 #include <frost/mpm/adaptive_refinement.h>
+#include <frost/mpm/point_order.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
@@ -19,6 +20,37 @@ namespace frost
     {
       /// Cost of one point in the forest's repartitioning (deal.II adds a base cost per cell).
       constexpr unsigned int point_weight = 1000;
+
+      /// A point made by a split or a merge, before it is inserted.
+      template <int dim>
+      struct NewPoint
+      {
+        dealii::Point<dim>                                        x, reference;
+        dealii::types::particle_index                             id;
+        typename dealii::Triangulation<dim>::active_cell_iterator cell;
+        std::vector<double>                                       properties;
+      };
+
+      /// Replaces the points @p removed by @p added; the added ones lie in their cell or a
+      /// neighbour (on this rank or another), where the sort takes them.
+      template <int dim>
+      void
+      replace_points(
+          dealii::Particles::ParticleHandler<dim> &handler,
+          const std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator>
+                                           &removed,
+          const std::vector<NewPoint<dim>> &added)
+      {
+        handler.remove_particles(removed);
+        for (const NewPoint<dim> &p : added)
+          handler.insert_particle(p.x,
+                                  p.reference,
+                                  p.id,
+                                  p.cell,
+                                  dealii::make_array_view(p.properties));
+        handler.sort_particles_into_subdomains_and_cells();
+        handler.update_cached_numbers();
+      }
     } // namespace
 
 
@@ -158,6 +190,28 @@ namespace frost
             pinned_cells)
     {
       pinned = std::move(pinned_cells);
+    }
+
+
+    template <int dim>
+    void
+    AdaptiveRefinement<dim>::adapt_initial_grid(const double                 time,
+                                                const std::function<void()> &generate)
+    {
+      for (unsigned int cycle = 0;; ++cycle)
+      {
+        const bool pinned_only = cycle >= parameters.initial_cycles;
+        if (pinned_only && !pinned_below_maximum())
+          break;
+        const auto [n_refine, n_coarsen] = flag_cells(time, pinned_only);
+        if (n_refine + n_coarsen == 0)
+          break;
+        prepare_flags();
+        points.particle_handler.clear();
+        grid.triangulation.execute_coarsening_and_refinement();
+        grid.on_mesh_changed();
+        generate();
+      }
     }
 
 
@@ -339,14 +393,7 @@ namespace frost
                              "). Refine less often or to fewer levels.",
                          1);
 
-      struct Child
-      {
-        dealii::Point<dim>                                        x, reference;
-        dealii::types::particle_index                             id;
-        typename dealii::Triangulation<dim>::active_cell_iterator cell;
-        std::vector<double>                                       properties;
-      };
-      std::vector<Child> children;
+      std::vector<NewPoint<dim>> children;
       children.reserve(parents.size() * n_children);
       for (const auto &it : parents)
       {
@@ -356,7 +403,7 @@ namespace frost
             std::lower_bound(all_ids.begin(), all_ids.end(), it->get_id()) - all_ids.begin();
         for (unsigned int c = 0; c < n_children; ++c)
         {
-          Child child;
+          NewPoint<dim> child;
           child.properties.assign(props.begin(), props.end());
           auto &q            = child.properties;
           child.x            = x;
@@ -387,16 +434,7 @@ namespace frost
           children.push_back(std::move(child));
         }
       }
-      handler.remove_particles(parents);
-      for (const Child &child : children)
-        handler.insert_particle(child.x,
-                                child.reference,
-                                child.id,
-                                child.cell,
-                                dealii::make_array_view(child.properties));
-      // The children lie in their parent's cell or a neighbour (on this rank or another).
-      handler.sort_particles_into_subdomains_and_cells();
-      handler.update_cached_numbers();
+      replace_points(handler, parents, children);
       return all_ids.size();
     }
 
@@ -413,14 +451,7 @@ namespace frost
       // The small points of each slot (a 1/k-th of its cell per direction), in the order of
       // their positions: the sums below do not depend on the partition or the ids.
       std::vector<typename Handler::particle_iterator> removed;
-      struct Merged
-      {
-        dealii::Point<dim>                                        x;
-        dealii::types::particle_index                             id;
-        typename dealii::Triangulation<dim>::active_cell_iterator cell;
-        std::vector<double>                                       properties;
-      };
-      std::vector<Merged> merged;
+      std::vector<NewPoint<dim>>                       merged;
       std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>>
                                                                                local_renamed;
       std::map<unsigned int, std::vector<typename Handler::particle_iterator>> slots;
@@ -463,14 +494,8 @@ namespace frost
           std::sort(group.begin(),
                     group.end(),
                     [](const auto &a, const auto &b)
-                    {
-                      const auto x = a->get_location(), y = b->get_location();
-                      for (unsigned int d = dim; d-- > 0;)
-                        if (x[d] != y[d])
-                          return x[d] < y[d];
-                      return false;
-                    });
-          Merged m;
+                    { return position_less(a->get_location(), b->get_location()); });
+          NewPoint<dim> m;
           m.properties.assign(Layout::n_properties, 0.0);
           auto  &q = m.properties;
           double V = 0, V0 = 0, m_s = 0, m_l = 0, grains = 0, pores = 0, water = 0, energy = 0;
@@ -564,7 +589,8 @@ namespace frost
             T += (e - enthalpy->energy(T, phi)) / enthalpy->apparent_capacity(T, phi);
             q[Layout::temperature] = T;
           }
-          m.cell = cell;
+          m.cell      = cell;
+          m.reference = grid.mapping.transform_real_to_unit_cell(cell, m.x);
           merged.push_back(std::move(m));
         }
       }
@@ -586,15 +612,7 @@ namespace frost
           if (ids.count(it->get_id()))
             removed.push_back(it);
       }
-      handler.remove_particles(removed);
-      for (const Merged &m : merged)
-        handler.insert_particle(m.x,
-                                grid.mapping.transform_real_to_unit_cell(m.cell, m.x),
-                                m.id,
-                                m.cell,
-                                dealii::make_array_view(m.properties));
-      handler.sort_particles_into_subdomains_and_cells();
-      handler.update_cached_numbers();
+      replace_points(handler, removed, merged);
       return n_merged - n_merged / n_children;
     }
 

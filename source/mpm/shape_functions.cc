@@ -1,4 +1,5 @@
 #include <frost/mpm/exact_sum.h>
+#include <frost/mpm/point_order.h>
 #include <frost/mpm/shape_functions.h>
 
 #include <deal.II/grid/grid_tools.h>
@@ -70,13 +71,7 @@ namespace frost
         std::sort(data.neighbors.begin(),
                   data.neighbors.end(),
                   [&](const unsigned int a, const unsigned int b)
-                  {
-                    const auto &x = cells[a].lower, &y = cells[b].lower;
-                    for (unsigned int d = dim; d-- > 0;)
-                      if (x[d] != y[d])
-                        return x[d] < y[d];
-                    return false;
-                  });
+                  { return position_less(cells[a].lower, cells[b].lower); });
     }
 
 
@@ -294,12 +289,9 @@ namespace frost
                     order.end(),
                     [&](const unsigned int i, const unsigned int j)
                     {
-                      const auto &x = node_position[relevant.index_within_set(scratch.node[i])];
-                      const auto &y = node_position[relevant.index_within_set(scratch.node[j])];
-                      for (unsigned int d = dim; d-- > 0;)
-                        if (x[d] != y[d])
-                          return x[d] < y[d];
-                      return false;
+                      return position_less(
+                          node_position[relevant.index_within_set(scratch.node[i])],
+                          node_position[relevant.index_within_set(scratch.node[j])]);
                     });
         for (const unsigned int k : order)
         {

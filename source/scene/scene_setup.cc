@@ -174,22 +174,9 @@ namespace frost
             return false;
           });
     }
-    // The initial grid: adapted to the generated points, which are then generated anew on it;
-    // after the initial cycles, as many more as the cells at a fixed temperature need.
-    for (unsigned int cycle = 0;; ++cycle)
-    {
-      const bool pinned_only = cycle >= P.initial_cycles;
-      if (pinned_only && !s.adaptive->pinned_below_maximum())
-        break;
-      const auto [n_refine, n_coarsen] = s.adaptive->flag_cells(control.start_time, pinned_only);
-      if (n_refine + n_coarsen == 0)
-        break;
-      s.adaptive->prepare_flags();
-      s.points.particle_handler.clear();
-      s.grid.triangulation.execute_coarsening_and_refinement();
-      s.grid.on_mesh_changed();
-      s.points.generate(point_parameters, material);
-    }
+    // The initial grid: adapted to the generated points, which are then generated anew on it.
+    s.adaptive->adapt_initial_grid(control.start_time,
+                                   [&]() { s.points.generate(point_parameters, material); });
   }
 
 

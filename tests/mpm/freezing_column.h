@@ -172,28 +172,15 @@ namespace freezing_column
                                                               points,
                                                               c.adaptive,
                                                               c.points_per_direction);
-    // As the scene does it: with 'Refine at fixed temperatures' the cells at the top pinned;
-    // initial cycles, then as many more as the pinned cells need, each adapting the grid to the
-    // generated points and generating them anew.
+    // As the scene does it: with 'Refine at fixed temperatures' the cells at the top pinned, and
+    // the grid adapted before the first step.
     if (adaptive)
       adaptive->set_material(material);
     if (adaptive && c.adaptive.refine_at_fixed_temperatures)
       adaptive->pin([H = c.H](const auto &cell)
                     { return std::abs(cell->vertex(cell->n_vertices() - 1)[1] - H) < 1e-9 * H; });
-    for (unsigned int cycle = 0; adaptive; ++cycle)
-    {
-      const bool pinned_only = cycle >= c.adaptive.initial_cycles;
-      if (pinned_only && !adaptive->pinned_below_maximum())
-        break;
-      const auto [n_refine, n_coarsen] = adaptive->flag_cells(0, pinned_only);
-      if (n_refine + n_coarsen == 0)
-        break;
-      adaptive->prepare_flags();
-      points.particle_handler.clear();
-      grid.triangulation.execute_coarsening_and_refinement();
-      grid.on_mesh_changed();
-      points.generate(pp, material);
-    }
+    if (adaptive)
+      adaptive->adapt_initial_grid(0, [&]() { points.generate(pp, material); });
     weights.compute(points, c.shape);
 
     frost_reference::Solver reference(reference_material(c),

@@ -84,6 +84,14 @@ namespace frost
       pinned_below_maximum() const;
 
       /**
+       * The grid before the first step: 'Initial cycles' adaptations by all indicators, then as
+       * many more as the pinned cells need to reach the maximum level, each followed by
+       * @p generate (the points made anew on the adapted grid). Collective.
+       */
+      void
+      adapt_initial_grid(double time, const std::function<void()> &generate);
+
+      /**
        * Smooths the flags (complete families, 2:1 balance) with the ghost cells' flags those of
        * their owners, until no rank changes a flag: the forest then adapts as on one rank.
        * Collective.
