@@ -262,6 +262,49 @@ namespace frost
 
 
     void
+    RvePool::copy_states(
+        const std::vector<std::pair<unsigned long long, unsigned long long>> &pairs)
+    {
+      // Before the first collective call no RVE exists yet, and every child is made from its
+      // packing when it is first needed, as its parent would have been.
+      if (bounds.empty() || pairs.empty())
+        return;
+      const unsigned int       me = dealii::Utilities::MPI::this_mpi_process(comm);
+      std::vector<std::string> send(dealii::Utilities::MPI::n_mpi_processes(comm));
+      for (const auto &[source, child] : pairs)
+      {
+        const auto it = owner(source) == me ? rves.find(source) : rves.end();
+        if (it != rves.end())
+          put_entry(send[owner(child)], child, it->second);
+      }
+      // A child id held an RVE of a point that no longer exists: it goes, so that a child
+      // without a source's RVE starts from its packing.
+      for (const auto &pair : pairs)
+        if (owner(pair.second) == me)
+          rves.erase(pair.second);
+      const auto received = exchange_bytes(comm, std::move(send));
+      for (const auto &buffer : received)
+      {
+        std::size_t pos = 0;
+        while (pos < buffer.size())
+        {
+          auto [id, e] = get_entry(buffer, pos, "an RVE copied to a split point");
+          rves.insert_or_assign(id, std::move(e));
+        }
+      }
+    }
+
+
+    void
+    RvePool::forget_states(const std::vector<unsigned long long> &ids)
+    {
+      // Every rank holds only the RVEs it owns: nothing to exchange.
+      for (const auto id : ids)
+        rves.erase(id);
+    }
+
+
+    void
     RvePool::initial_stresses(const std::vector<unsigned long long>          &ids,
                               const std::vector<physics::StressIncrement<2>> &points,
                               std::vector<dealii::SymmetricTensor<2, 2>>     &stresses,

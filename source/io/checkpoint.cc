@@ -5,6 +5,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -56,6 +57,17 @@ namespace frost
 
       using dem::fnv1a;
 
+      void
+      sync_file(const fs::path &file)
+      {
+        const int fd = ::open(file.c_str(), O_RDONLY);
+        if (fd >= 0)
+        {
+          ::fsync(fd);
+          ::close(fd);
+        }
+      }
+
       /// Writes one file, magic | version | n_ranks | rank | step | payload length | payload |
       /// checksum, with the payload given in @p pieces, and syncs it to disk.
       void
@@ -89,12 +101,7 @@ namespace frost
           if (!out)
             throw std::runtime_error("cannot write checkpoint file '" + file.string() + "'");
         }
-        const int fd = ::open(file.c_str(), O_RDONLY);
-        if (fd >= 0)
-        {
-          ::fsync(fd);
-          ::close(fd);
-        }
+        sync_file(file);
       }
 
       struct Frame
@@ -161,15 +168,106 @@ namespace frost
         std::snprintf(name, sizeof(name), "rank-%04u.bin", rank);
         return name;
       }
+
+      /// Frost's own files of a checkpoint directory (the others are listed in files.bin).
+      bool
+      is_own_file(const std::string &name)
+      {
+        return name == "header.bin" || name == "files.bin" ||
+               (name.rfind("rank-", 0) == 0 && name.size() > 4 &&
+                name.compare(name.size() - 4, 4, ".bin") == 0);
+      }
+
+      /// Size and FNV-1a checksum of a file, read in pieces; false if it cannot be read.
+      bool
+      file_checksum(const fs::path &file, std::uint64_t &size, std::uint64_t &checksum)
+      {
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec))
+          return false;
+        std::ifstream in(file, std::ios::binary);
+        if (!in)
+          return false;
+        std::vector<char> buffer(1 << 20);
+        checksum = fnv1a(buffer.data(), 0);
+        size     = 0;
+        while (in)
+        {
+          in.read(buffer.data(), buffer.size());
+          const std::streamsize n = in.gcount();
+          if (n > 0)
+          {
+            checksum = fnv1a(buffer.data(), static_cast<std::size_t>(n), checksum);
+            size += static_cast<std::uint64_t>(n);
+          }
+        }
+        return !in.bad();
+      }
+
+      /// One entry of files.bin.
+      struct ListedFile
+      {
+        std::string   name;
+        std::uint64_t size = 0, checksum = 0;
+
+        template <class Archive>
+        void
+        walk(Archive &a)
+        {
+          a(name);
+          a(size);
+          a(checksum);
+        }
+      };
+
+      /// Verifies the files listed in @p listing (files.bin's payload) in @p dir; returns an error
+      /// message or "" with @p names filled.
+      std::string
+      verify_listed_files(const fs::path           &dir,
+                          const std::string        &listing,
+                          std::vector<std::string> &names)
+      {
+        try
+        {
+          Reader        reader(listing);
+          std::uint64_t n = 0;
+          reader.record_count(n, 3 * sizeof(std::uint64_t));
+          for (std::uint64_t k = 0; k < n; ++k)
+          {
+            ListedFile f;
+            f.walk(reader);
+            if (f.name.empty() || f.name.find('/') != std::string::npos || is_own_file(f.name))
+              return "file '" + (dir / "files.bin").string() + "' is malformed";
+            std::uint64_t  size = 0, checksum = 0;
+            const fs::path file = dir / f.name;
+            if (!file_checksum(file, size, checksum))
+              return "file '" + file.string() + "' is missing or unreadable";
+            if (size != f.size)
+              return "file '" + file.string() + "' is truncated or has trailing data (" +
+                     std::to_string(size) + " bytes, " + std::to_string(f.size) + " when written)";
+            if (checksum != f.checksum)
+              return "file '" + file.string() + "' is corrupted (checksum mismatch)";
+            names.push_back(f.name);
+          }
+          if (reader.position() != listing.size())
+            return "file '" + (dir / "files.bin").string() + "' is malformed";
+        }
+        catch (const InputError &)
+        {
+          return "file '" + (dir / "files.bin").string() + "' is malformed";
+        }
+        return "";
+      }
     } // namespace
 
 
     void
-    write(const std::string                   &directory,
-          MPI_Comm                             comm,
-          const std::uint64_t                  step,
-          const std::string                   &header,
-          const std::vector<std::string_view> &part_pieces)
+    write(const std::string                              &directory,
+          MPI_Comm                                        comm,
+          const std::uint64_t                             step,
+          const std::string                              &header,
+          const std::vector<std::string_view>            &part_pieces,
+          const std::function<void(const std::string &)> &write_files)
     {
       const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
       const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
@@ -194,6 +292,47 @@ namespace frost
       {
         error = e.what();
         ok    = 0;
+      }
+      ok = dealii::Utilities::MPI::min(ok, comm);
+      if (ok && write_files)
+      {
+        try
+        {
+          write_files(tmp.string());
+        }
+        catch (const std::exception &e)
+        {
+          error = e.what();
+          ok    = 0;
+        }
+        ok = dealii::Utilities::MPI::min(ok, comm);
+        if (ok && rank == 0)
+        {
+          // The further files, synced and listed in the order of their names.
+          std::vector<std::string> names;
+          for (const auto &entry : fs::directory_iterator(tmp))
+            if (!is_own_file(entry.path().filename().string()))
+              names.push_back(entry.path().filename().string());
+          std::sort(names.begin(), names.end());
+          Writer        listing;
+          std::uint64_t n = names.size();
+          listing.record_count(n, 0);
+          for (const auto &name : names)
+          {
+            ListedFile f;
+            f.name = name;
+            sync_file(tmp / name);
+            if (!file_checksum(tmp / name, f.size, f.checksum))
+            {
+              error = "cannot read back '" + (tmp / name).string() + "'";
+              ok    = 0;
+              break;
+            }
+            f.walk(listing);
+          }
+          if (ok)
+            write_framed(tmp / "files.bin", {listing.bytes}, n_ranks, 0, step);
+        }
       }
       // The header last, once every part is on disk: a directory with a header is complete.
       ok = dealii::Utilities::MPI::min(ok, comm);
@@ -238,13 +377,27 @@ namespace frost
         error = "file '" + (dir / rank_file(rank)).string() +
                 "' belongs to another checkpoint (step " + std::to_string(part.step) +
                 ", the header's is " + std::to_string(header.step) + ")";
+      // Rank 0 verifies the further files (every rank reads them afterwards, through deal.II).
+      std::vector<std::string> files;
+      if (error.empty() && rank == 0 && fs::exists(dir / "files.bin"))
+      {
+        Frame listing;
+        error = read_frame(dir / "files.bin", listing);
+        if (error.empty() && (listing.step != header.step || listing.n_ranks != header.n_ranks))
+          error = "file '" + (dir / "files.bin").string() +
+                  "' belongs to another checkpoint (step " + std::to_string(listing.step) +
+                  ", the header's is " + std::to_string(header.step) + ")";
+        if (error.empty())
+          error = verify_listed_files(dir, listing.payload, files);
+      }
       // The first error of any rank stops all of them with one message.
       const auto errors = dealii::Utilities::MPI::all_gather(comm, error);
       for (const auto &e : errors)
         if (!e.empty())
           throw InputError("Checkpoint/Restart from = '" + directory + "' cannot be used: " + e +
                            ".");
-      return {header.step, std::move(header.payload), std::move(part.payload)};
+      files = dealii::Utilities::MPI::broadcast(comm, files, 0);
+      return {header.step, std::move(header.payload), std::move(part.payload), std::move(files)};
     }
   } // namespace checkpoint
 } // namespace frost

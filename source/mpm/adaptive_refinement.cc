@@ -217,6 +217,35 @@ namespace frost
 
     template <int dim>
     void
+    AdaptiveRefinement<dim>::repartition()
+    {
+      points.particle_handler.prepare_for_coarsening_and_refinement();
+      grid.triangulation.repartition();
+      points.particle_handler.unpack_after_coarsening_and_refinement();
+      grid.on_mesh_changed();
+    }
+
+
+    template <int dim>
+    void
+    AdaptiveRefinement<dim>::save(const std::string &file) const
+    {
+      points.particle_handler.prepare_for_serialization();
+      grid.triangulation.save(file);
+    }
+
+
+    template <int dim>
+    void
+    AdaptiveRefinement<dim>::load_points()
+    {
+      points.particle_handler.deserialize();
+      repartition();
+    }
+
+
+    template <int dim>
+    void
     AdaptiveRefinement<dim>::set_material(const physics::MaterialParameters &material)
     {
       enthalpy = std::make_unique<physics::Enthalpy>(material);
@@ -301,6 +330,8 @@ namespace frost
       last                                   = Statistics();
       std::tie(last.refined, last.coarsened) = flag_cells(time);
       renamed.clear();
+      merge_from.clear();
+      split_from.clear();
       bool change = last.refined + last.coarsened > 0;
       if (change)
       {
@@ -330,6 +361,9 @@ namespace frost
         if (parameters.split_points)
           for (unsigned long long n = split_points(); n > 0; n = split_points())
             last.split += n;
+        std::sort(split_from.begin(),
+                  split_from.end(),
+                  [](const auto &a, const auto &b) { return a.second < b.second; });
         grid.on_mesh_changed();
         ++n_adaptations;
       }
@@ -393,6 +427,22 @@ namespace frost
                              "). Refine less often or to fewer levels.",
                          1);
 
+      // Every rank lists every child with the point it copies: a parent made by an earlier
+      // split of this adaptation passes on its own source.
+      {
+        std::map<unsigned long long, unsigned long long> source_of;
+        for (const auto &[source, child] : split_from)
+          source_of.emplace(child, source);
+        for (std::size_t r = 0; r < all_ids.size(); ++r)
+        {
+          const auto parent = static_cast<unsigned long long>(all_ids[r]);
+          const auto found  = source_of.find(parent);
+          const auto source = found == source_of.end() ? parent : found->second;
+          for (unsigned int c = 1; c < n_children; ++c)
+            split_from.emplace_back(source, next + (n_children - 1) * r + (c - 1));
+        }
+      }
+
       std::vector<NewPoint<dim>> children;
       children.reserve(parents.size() * n_children);
       for (const auto &it : parents)
@@ -455,6 +505,9 @@ namespace frost
       std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>>
                                                                                local_renamed;
       std::map<unsigned int, std::vector<typename Handler::particle_iterator>> slots;
+      std::vector<std::pair<unsigned long long, unsigned long long>>           local_copies;
+      unsigned long long                                                       local_rve_merges = 0;
+      double                                                                   largest_jump     = 0;
       for (const auto &cell : grid.triangulation.active_cell_iterators())
       {
         if (!cell->is_locally_owned())
@@ -466,7 +519,7 @@ namespace frost
              ++it)
         {
           const auto   props = it->get_properties();
-          bool         small = props[Layout::rve] == 0;
+          bool         small = true;
           unsigned int slot  = 0;
           for (unsigned int d = dim; d-- > 0;)
           {
@@ -485,10 +538,13 @@ namespace frost
         {
           if (group.size() != n_children)
             continue;
+          // One material, and either all with an RVE or none: a merged point keeps one model.
           const double material_id = group[0]->get_properties()[Layout::material_id];
+          const double rve         = group[0]->get_properties()[Layout::rve];
           bool         same        = true;
           for (const auto &it : group)
-            same &= it->get_properties()[Layout::material_id] == material_id;
+            same &= it->get_properties()[Layout::material_id] == material_id &&
+                    it->get_properties()[Layout::rve] == rve;
           if (!same)
             continue;
           std::sort(group.begin(),
@@ -552,6 +608,7 @@ namespace frost
             removed.push_back(it);
           }
           q[Layout::material_id]       = material_id;
+          q[Layout::rve]               = rve;
           q[Layout::volume]            = V;
           q[Layout::initial_volume]    = V0;
           q[Layout::solid_mass]        = m_s;
@@ -576,6 +633,45 @@ namespace frost
             q[Layout::displacement + d]    = m_s > 0 ? u[d] / m_s : 0.0;
             m.x[d]                         = x_mass[d] / mass;
           }
+          if (rve != 0)
+          {
+            // One RVE goes on for the merged point: that of the point whose stress is nearest
+            // (Frobenius norm) the group's volume mean, the first in position order among equals,
+            // and the merged point takes its stress, so that point and RVE agree. The distance,
+            // relative to the mean, is the error of the rule (doc/mpm.md).
+            const auto frobenius = [](const auto &a, const auto &b)
+            {
+              double d = 0;
+              for (unsigned int c = 0; c < Layout::n_sym; ++c)
+                d += (c < dim ? 1.0 : 2.0) * (a(c) - b(c)) * (a(c) - b(c));
+              return std::sqrt(d);
+            };
+            const auto mean = [&q](const unsigned int c)
+            { return q[Layout::effective_stress + c]; };
+            const auto  zero = [](const unsigned int) { return 0.0; };
+            std::size_t kept = 0;
+            double      best = std::numeric_limits<double>::infinity();
+            for (std::size_t g = 0; g < group.size(); ++g)
+            {
+              const auto props = group[g]->get_properties();
+              const auto own   = [&props](const unsigned int c)
+              { return props[Layout::effective_stress + c]; };
+              const double d = frobenius(own, mean);
+              if (d < best)
+              {
+                best = d;
+                kept = g;
+              }
+            }
+            const double size = frobenius(mean, zero);
+            largest_jump      = std::max(largest_jump, size > 0 ? best / size : 0.0);
+            ++local_rve_merges;
+            const auto props = group[kept]->get_properties();
+            for (unsigned int c = 0; c < Layout::n_sym; ++c)
+              q[Layout::effective_stress + c] = props[Layout::effective_stress + c];
+            if (group[kept]->get_id() != m.id)
+              local_copies.emplace_back(group[kept]->get_id(), m.id);
+          }
           for (unsigned int c = 0; c < dim * dim; ++c)
             q[Layout::deformation_history + c] /= V;
           q[Layout::history_ice_saturation] /= V;
@@ -598,6 +694,12 @@ namespace frost
       for (const auto &part : dealii::Utilities::MPI::all_gather(grid.comm, local_renamed))
         renamed.insert(renamed.end(), part.begin(), part.end());
       std::sort(renamed.begin(), renamed.end());
+      for (const auto &part : dealii::Utilities::MPI::all_gather(grid.comm, local_copies))
+        merge_from.insert(merge_from.end(), part.begin(), part.end());
+      std::sort(merge_from.begin(), merge_from.end());
+      rve_merges += dealii::Utilities::MPI::sum(local_rve_merges, grid.comm);
+      largest_merge_jump =
+          std::max(largest_merge_jump, dealii::Utilities::MPI::max(largest_jump, grid.comm));
       const unsigned long long n_merged =
           dealii::Utilities::MPI::sum(static_cast<unsigned long long>(removed.size()), grid.comm);
       if (n_merged == 0)

@@ -77,7 +77,7 @@ namespace frost
 
     template <int dim>
     void
-    BackgroundGrid<dim>::create(const GridParameters<dim> &parameters)
+    BackgroundGrid<dim>::create(const GridParameters<dim> &parameters, const std::string &forest)
     {
       std::vector<unsigned int> repetitions(parameters.cells.begin(), parameters.cells.end());
       dealii::GridGenerator::subdivided_hyper_rectangle(triangulation,
@@ -85,11 +85,25 @@ namespace frost
                                                         parameters.lower,
                                                         parameters.upper,
                                                         /*colorize=*/true);
-      triangulation.refine_global(parameters.global_refinements);
+      // load() replaces the refinement of the coarse mesh: it must come before any.
+      if (forest.empty())
+        triangulation.refine_global(parameters.global_refinements);
+      else
+        triangulation.load(forest);
       lower            = parameters.lower;
       upper            = parameters.upper;
       rank_independent = parameters.rank_independent;
       setup_dofs();
+    }
+
+
+    template <int dim>
+    void
+    BackgroundGrid<dim>::reload(const GridParameters<dim> &parameters, const std::string &forest)
+    {
+      dof_handler.clear();
+      triangulation.clear();
+      create(parameters, forest);
     }
 
 

@@ -146,6 +146,25 @@ namespace frost
 
 
     template <int dim>
+    void
+    StressModels<dim>::copy_states(
+        const std::vector<std::pair<unsigned long long, unsigned long long>> &pairs)
+    {
+      for (const auto &model : models)
+        model->copy_states(pairs);
+    }
+
+
+    template <int dim>
+    void
+    StressModels<dim>::forget_states(const std::vector<unsigned long long> &ids)
+    {
+      for (const auto &model : models)
+        model->forget_states(ids);
+    }
+
+
+    template <int dim>
     std::string
     StressModels<dim>::serialize() const
     {

@@ -42,6 +42,8 @@ namespace frost
       h.step               = s.step;
       h.next_snapshot      = s.next_snapshot;
       h.n_points           = s.points.n_global_points();
+      if (s.adaptive)
+        h.adaptive = {s.adaptive->n_adaptations, s.adaptive->most_cells, s.adaptive->most_points};
       h.probe_ids.assign(s.probes.attached_ids().begin(), s.probes.attached_ids().end());
       if (s.time >= 0 && !s.probes.empty())
         h.probe_rows = read_file(s.probe_file);
@@ -52,10 +54,13 @@ namespace frost
     }
     RankPart part;
     part.n_properties = Layout::n_properties;
-    part.points.resize(s.points.particle_handler.n_locally_owned_particles());
+    // With an adapted forest the points are attached to its cells instead (files.bin).
+    part.points.resize(s.adaptive ? 0 : s.points.particle_handler.n_locally_owned_particles());
     std::size_t k = 0;
     for (const auto &particle : s.points.particle_handler)
     {
+      if (s.adaptive)
+        break;
       auto &record = part.points[k++];
       record.id    = particle.get_id();
       for (unsigned int d = 0; d < dim; ++d)
@@ -74,10 +79,28 @@ namespace frost
     part.model_state_size          = model_states.size();
     checkpoint::Writer writer;
     part.walk(writer);
-    checkpoint::write(directory, comm, s.step, header.bytes, {writer.bytes, model_states});
+    std::function<void(const std::string &)> write_forest;
+    if (s.adaptive)
+      write_forest = [&](const std::string &tmp) { s.adaptive->save(tmp + "/forest"); };
+    checkpoint::write(directory,
+                      comm,
+                      s.step,
+                      header.bytes,
+                      {writer.bytes, model_states},
+                      write_forest);
     // The restarted run builds its AMG hierarchy afresh; so does this one.
     if (s.hydro_mechanics)
       s.hydro_mechanics->reset_preconditioner();
+    // And it continues on the forest it loads, with its cells numbered afresh and its points in
+    // the order they were saved in: so does this one (BackgroundGrid::reload). Without it, a
+    // restart with 'Rank-independent results = false' wrote other probes from t = 0.05 s on
+    // (tests/scene/adaptive_restart).
+    if (s.adaptive)
+    {
+      s.points.particle_handler.clear();
+      s.grid.reload(grid_parameters, directory + "/forest");
+      s.adaptive->load_points();
+    }
   }
 
 

@@ -153,6 +153,17 @@ namespace frost
           static_cast<unsigned long long>(s.points.n_global_points()),
           std::max(a.most_points, static_cast<unsigned long long>(s.points.n_global_points())));
       s.pcout << line;
+      if (a.rve_merges > 0)
+      {
+        std::snprintf(line,
+                      sizeof(line),
+                      "Adaptive refinement: %llu groups of points with RVEs merged in this run, "
+                      "each keeping the RVE nearest its mean stress (largest distance %.3g of "
+                      "the mean)\n",
+                      a.rve_merges,
+                      a.largest_merge_jump);
+        s.pcout << line;
+      }
     }
   }
 

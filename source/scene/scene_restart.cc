@@ -67,6 +67,16 @@ namespace frost
       // all stop with the same message.
       s.points.particle_handler.clear();
       std::string error;
+      if (s.adaptive)
+      {
+        // The points come with the forest, which create() loaded.
+        if (!part.points.empty())
+          checkpoint::Reader::malformed();
+        s.adaptive->load_points();
+        s.adaptive->n_adaptations = static_cast<unsigned int>(saved.adaptive[0]);
+        s.adaptive->most_cells    = saved.adaptive[1];
+        s.adaptive->most_points   = saved.adaptive[2];
+      }
       for (const auto &record : part.points)
       {
         dealii::Point<dim> x, xi;

@@ -8,6 +8,7 @@
 #include <frost/scene/scene.h>
 #include <frost/scene/scene_state.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,7 +22,22 @@ namespace frost
   Scene<dim>::set_up()
   {
     auto &s = *state;
-    s.grid.create(grid_parameters);
+    // A restart reads and checks its checkpoint before anything is written or prepared; an
+    // adaptive scene's grid is then the checkpoint's forest.
+    s.restart = !checkpoint_parameters.restart_from.empty();
+    if (s.restart)
+      read_restart();
+    std::string forest;
+    if (s.restart && grid_parameters.adaptive.enabled())
+    {
+      const auto &files = s.restored.files;
+      if (std::find(files.begin(), files.end(), "forest") == files.end())
+        throw InputError("Checkpoint/Restart from = '" + checkpoint_parameters.restart_from +
+                         "' holds no adapted forest (file 'forest' in files.bin), which this "
+                         "scene with 'Grid/Adaptive refinement' needs.");
+      forest = checkpoint_parameters.restart_from + "/forest";
+    }
+    s.grid.create(grid_parameters, forest);
     s.points.generate(point_parameters, material);
     if (grid_parameters.adaptive.enabled())
       set_up_adaptive_refinement();
@@ -33,10 +49,6 @@ namespace frost
                          "'Initial temperature') for division by zero or the root or logarithm "
                          "of a negative number.");
     }
-    // A restart reads and checks its checkpoint before anything is written or prepared.
-    s.restart = !checkpoint_parameters.restart_from.empty();
-    if (s.restart)
-      read_restart();
 
     if (thermal.enabled)
     {
@@ -121,16 +133,6 @@ namespace frost
     auto       &s   = *state;
     const auto &P   = grid_parameters.adaptive;
     const auto  k   = point_parameters.points_per_direction;
-    for (const auto &model : material.stress_models)
-      if (model.find("DEM RVE") != std::string::npos)
-        throw InputError(
-            "'Grid/Adaptive refinement' with 'Material/Effective stress model = " + model +
-            "' is not available yet: a split point would need a copy of its "
-            "parent's RVE. Use a continuum law, or no indicator.");
-    if (!checkpoint_parameters.restart_from.empty() || checkpoint_parameters.interval > 0)
-      throw InputError("'Grid/Adaptive refinement' with checkpoints ('Checkpoint/Interval' or "
-                       "'Checkpoint/Restart from') is not available yet: a checkpoint does not "
-                       "hold the adapted forest. Set 'Checkpoint/Interval = 0'.");
     if (k < 2 &&
         (P.uses(Indicator::temperature_gradient) || P.uses(Indicator::ice_saturation_gradient)))
       throw InputError("'Grid/Adaptive refinement/Indicators': the gradient indicators compare "
@@ -175,8 +177,10 @@ namespace frost
           });
     }
     // The initial grid: adapted to the generated points, which are then generated anew on it.
-    s.adaptive->adapt_initial_grid(control.start_time,
-                                   [&]() { s.points.generate(point_parameters, material); });
+    // A restart's grid is the checkpoint's (its points come with it in restore()).
+    if (!s.restart)
+      s.adaptive->adapt_initial_grid(control.start_time,
+                                     [&]() { s.points.generate(point_parameters, material); });
   }
 
 

@@ -92,7 +92,23 @@ namespace frost
       {
         dealii::TimerOutput::Scope t(*s.timer, "adaptive refinement");
         if (s.adaptive->adapt(s.time))
+        {
           s.probes.rename(s.adaptive->renamed);
+          // A merged point goes on with the RVE its group kept, the others go; split points
+          // continue from copies of their parents' RVEs (the lists are the same on every rank).
+          const auto &a = *s.adaptive;
+          if (s.models && !a.merge_from.empty())
+            s.models->copy_states(a.merge_from);
+          if (s.models && !a.renamed.empty())
+          {
+            std::vector<unsigned long long> gone;
+            for (const auto &[id, into] : a.renamed)
+              gone.push_back(id);
+            s.models->forget_states(gone);
+          }
+          if (s.models && !a.split_from.empty())
+            s.models->copy_states(a.split_from);
+        }
       }
       write_due_records(previous);
       if (output_parameters.progress)

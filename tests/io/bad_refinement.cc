@@ -1,8 +1,8 @@
 // Bad input to 'Grid/Adaptive refinement' (issue 19) is refused with one clear message naming the
 // entry, exit status 1 and nothing written: levels out of order, an initial grid outside the
 // levels, a band out of order, an unknown indicator, a region that does not parse, a maximum level
-// whose cells could not hold a point without splitting, gradient indicators with one point per
-// cell, and the combinations not available yet (DEM RVEs, checkpoints).
+// whose cells could not hold a point without splitting and gradient indicators with one
+// point per cell.
 #include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
@@ -80,15 +80,5 @@ main()
                             "subsection Material points\n  set Points per cell direction = 1\n"
                             "end\n"),
                  "Points per cell direction");
-  expect_refused("DEM RVEs",
-                 write_file("r8.prm",
-                            refine,
-                            "subsection Mechanics\n  set Enabled = true\n"
-                            "  set Solid velocity = bottom: x = 0, y = 0\nend\n"
-                            "subsection Material\n  set Effective stress model = DEM RVE\nend\n"),
-                 "Effective stress model");
-  expect_refused("checkpoints",
-                 write_file("r9.prm", refine, "subsection Checkpoint\n  set Interval = 10\nend\n"),
-                 "Checkpoint/Interval");
   return frost_tests::finish();
 }

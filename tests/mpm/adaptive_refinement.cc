@@ -9,13 +9,16 @@
 // energy (heat content with latent heat) are those before it to round-off (relative 1e-13); no
 // point is larger than its cell's target; the grid really changed. Printed at the end: the
 // numbers of cells and points and a hash of every point's bits in the order of their positions.
-// The run is made twice: without merging and with 'Merge points' (the points of coarsened cells
-// merged 2^dim into one). Both hashes were also the same on 4 ranks (by hand) once the hanging-node
-// constraints were made consistent between the ranks; before, they differed from step 121 (without
-// merging) and 191 (with), on 4 and 2 ranks.
-// The mpirun=1 and mpirun=2 outputs are the same file: the adapted grid and the run do not depend
-// on the ranks (the flags are smoothed with the ghost cells' owners' flags, the weights summed in
-// an order of the nodes' positions; break either and the hashes differ).
+// The run is made three times: without merging, with 'Merge points' (the points of coarsened
+// cells merged 2^dim into one), and with merging of points marked as having RVEs: each merged
+// point must then go on with the stress (and RVE) of its group's point nearest the group's mean.
+// Both hashes were also the same on 4 ranks (by hand) once the hanging-node constraints were made
+// consistent between the ranks; before, they differed from step 121 (without merging) and 191
+// (with), on 4 and 2 ranks. The mpirun=1 and mpirun=2 outputs are the same file: the adapted grid
+// and the run do not depend on the ranks (the flags are smoothed with the ghost cells' owners'
+// flags, the weights summed in an order of the nodes' positions; break either and the hashes
+// differ).
+#include <frost/coupling/mpi_exchange.h>
 #include <frost/mpm/adaptive_refinement.h>
 #include <frost/mpm/point_data.h>
 
@@ -25,6 +28,8 @@
 #include <cstring>
 #include <frost_tests.h>
 #include <iostream>
+#include <limits>
+#include <map>
 
 #include "scene_parts.h"
 
@@ -162,15 +167,104 @@ end
 
 namespace
 {
-  /// The run, with or without merging; prints on rank 0.
+  /// Every point's id with its volume and effective stress (all ranks, sorted by id).
+  struct IdStress
+  {
+    unsigned long long id;
+    double             volume, stress[Layout::n_sym];
+  };
+
+  std::vector<IdStress>
+  all_stresses(const mpm::MaterialPoints<dim> &points)
+  {
+    std::vector<IdStress> local;
+    for (const auto &particle : points.particle_handler)
+    {
+      IdStress r{particle.get_id(), particle.get_properties()[Layout::volume], {}};
+      for (unsigned int c = 0; c < Layout::n_sym; ++c)
+        r.stress[c] = particle.get_properties()[Layout::effective_stress + c];
+      local.push_back(r);
+    }
+    auto all = coupling::all_gather_concatenated(MPI_COMM_WORLD, local);
+    std::sort(all.begin(),
+              all.end(),
+              [](const IdStress &a, const IdStress &b) { return a.id < b.id; });
+    return all;
+  }
+
+  /// Checks the merges of the last adaptation of points with RVEs: each merged point goes on
+  /// with the stress of the point of its group nearest (Frobenius) the group's volume mean, and
+  /// merge_from names that point where it is not the merged point's own id. Returns the number
+  /// of merges that break it.
+  unsigned int
+  wrong_rve_merges(const std::vector<IdStress>        &before,
+                   const std::vector<IdStress>        &after,
+                   const mpm::AdaptiveRefinement<dim> &adaptive)
+  {
+    const auto find = [](const std::vector<IdStress> &rows, const unsigned long long id)
+    {
+      const auto it =
+          std::lower_bound(rows.begin(),
+                           rows.end(),
+                           id,
+                           [](const IdStress &r, unsigned long long i) { return r.id < i; });
+      return it != rows.end() && it->id == id ? &*it : nullptr;
+    };
+    std::map<unsigned long long, std::vector<unsigned long long>> groups;
+    for (const auto &[id, into] : adaptive.renamed)
+      groups[into].push_back(id);
+    unsigned int wrong = 0;
+    for (auto &[into, members] : groups)
+    {
+      members.push_back(into);
+      double mean[Layout::n_sym] = {}, V = 0;
+      for (const auto id : members)
+      {
+        const IdStress *r = find(before, id);
+        V += r->volume;
+        for (unsigned int c = 0; c < Layout::n_sym; ++c)
+          mean[c] += r->volume * r->stress[c];
+      }
+      std::vector<double> d(members.size(), 0.0);
+      for (std::size_t g = 0; g < members.size(); ++g)
+      {
+        const IdStress *r = find(before, members[g]);
+        for (unsigned int c = 0; c < Layout::n_sym; ++c)
+          d[g] += (c < dim ? 1.0 : 2.0) * std::pow(r->stress[c] - mean[c] / V, 2);
+      }
+      const double    best   = *std::min_element(d.begin(), d.end());
+      const IdStress *merged = find(after, into);
+      // The point kept: one nearest the mean (among points equally near, any).
+      bool found = false;
+      for (std::size_t g = 0; g < members.size() && merged != nullptr; ++g)
+      {
+        const IdStress *r  = find(before, members[g]);
+        bool            ok = d[g] <= best * (1 + 1e-12);
+        for (unsigned int c = 0; ok && c < Layout::n_sym; ++c)
+          ok = merged->stress[c] == r->stress[c];
+        found |= ok && (members[g] == into || std::binary_search(adaptive.merge_from.begin(),
+                                                                 adaptive.merge_from.end(),
+                                                                 std::make_pair(members[g], into)));
+      }
+      wrong += found ? 0 : 1;
+    }
+    return wrong;
+  }
+
+
+  /// The run, with or without merging (@p rves: every point marked as having an RVE); prints
+  /// on rank 0.
   void
-  run(const bool merge)
+  run(const bool merge, const bool rves = false)
   {
     scene_parts::Scene<dim> scene(scene_text);
     auto                   &grid   = scene.grid;
     auto                   &points = scene.points;
-    auto                    P      = scene.parameters.grid.adaptive;
-    P.merge_points                 = merge;
+    if (rves)
+      for (auto &particle : points.particle_handler)
+        particle.get_properties()[Layout::rve] = 1;
+    auto P         = scene.parameters.grid.adaptive;
+    P.merge_points = merge;
     mpm::AdaptiveRefinement<dim> adaptive(grid, points, P, 2);
     adaptive.set_material(scene.parameters.material);
     mpm::ParticleGridWeights<dim> weights(grid);
@@ -182,7 +276,7 @@ namespace
     mpm::PointData<double>        dT;
     double                        worst   = 0;
     unsigned long long            refined = 0, coarsened = 0, split = 0, merged = 0, oversized = 0;
-    unsigned int                  changes = 0, finest = 0;
+    unsigned int                  changes = 0, finest = 0, wrong = 0;
     const auto                    cells_0 = grid.triangulation.n_global_active_cells();
     for (unsigned int step = 1; step <= 200; ++step)
     {
@@ -201,10 +295,13 @@ namespace
       points.particle_handler.sort_particles_into_subdomains_and_cells();
       if (adaptive.due(step))
       {
-        const Sums before = sums(scene);
+        const Sums before   = sums(scene);
+        const auto stresses = rves ? all_stresses(points) : std::vector<IdStress>();
         if (adaptive.adapt(step * dt))
           ++changes;
         worst = std::max(worst, change(before, sums(scene)));
+        if (rves)
+          wrong += wrong_rve_merges(stresses, all_stresses(points), adaptive);
         refined += adaptive.statistics().refined;
         coarsened += adaptive.statistics().coarsened;
         split += adaptive.statistics().split;
@@ -221,7 +318,9 @@ namespace
     const auto hash_value = state_hash(points); // collective
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
       return;
-    const std::string with = merge ? "with merging: " : "without merging: ";
+    const std::string with = rves    ? "with merging, points with RVEs: "
+                             : merge ? "with merging: "
+                                     : "without merging: ";
     frost_tests::check(changes >= 3 && refined > 0 && coarsened > 0 && split > 0 &&
                            (merged > 0) == merge && finest == P.maximum_level,
                        with + "the grid adapted " + std::to_string(changes) +
@@ -236,6 +335,15 @@ namespace
                            ")");
     frost_tests::check(oversized == 0,
                        with + "after each adaptation no point exceeds its cell's target");
+    if (rves)
+    {
+      frost_tests::check(adaptive.rve_merges > 0 && wrong == 0,
+                         with + "each merged point goes on with the stress of its group's point "
+                                "nearest the group's mean stress, whose RVE it keeps");
+      std::cout << with << adaptive.rve_merges
+                << " merges, largest distance of the kept stress from the mean "
+                << frost_tests::sig(adaptive.largest_merge_jump, 3) << " of the mean" << std::endl;
+    }
     std::cout << with << "cells " << cells_0 << " -> " << grid.triangulation.n_global_active_cells()
               << ", points " << points.n_global_points() << ", refined " << refined
               << ", coarsened " << coarsened << ", split " << split << ", merged " << merged
@@ -253,5 +361,6 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   run(false);
   run(true);
+  run(true, true);
   return frost_tests::finish();
 }

@@ -152,6 +152,22 @@ namespace frost
               unsigned int                                relaxation_steps,
               std::vector<dealii::SymmetricTensor<2, 2>> &stresses);
 
+      /**
+       * Collective. Each pair (source, child) of split points: the child's RVE becomes a copy of
+       * the source's (its grains, contacts, bonds, cell and health counters; bitwise, so that
+       * both then answer equal increments with equal stresses), owned where the child's id
+       * belongs. A source without an RVE leaves the child without one (it is made from its
+       * packing when first needed). @p pairs must be the same on every rank.
+       */
+      void
+      copy_states(
+          const std::vector<std::pair<unsigned long long, unsigned long long>> &pairs) override;
+
+      /// Collective. The RVEs of @p ids (points merged into others) go; ids without one are
+      /// ignored.
+      void
+      forget_states(const std::vector<unsigned long long> &ids) override;
+
       /// The larger of the given modulus and the one measured for one increment of this control
       /// (the RVE's stiffness within one increment).
       double

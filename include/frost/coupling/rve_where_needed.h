@@ -160,6 +160,21 @@ namespace frost
       }
 
       /// The statistics, then the pool's state.
+      /// The children of split points that had an RVE continue from copies of it.
+      void
+      copy_states(
+          const std::vector<std::pair<unsigned long long, unsigned long long>> &pairs) override
+      {
+        pool->copy_states(pairs);
+      }
+
+      /// The RVEs of merged-away points go.
+      void
+      forget_states(const std::vector<unsigned long long> &ids) override
+      {
+        pool->forget_states(ids);
+      }
+
       std::string
       serialize() const override;
 

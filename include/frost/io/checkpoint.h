@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <mpi.h>
 #include <string>
 #include <string_view>
@@ -41,34 +42,50 @@ namespace frost
    * Writing is atomic: the files go to DIR.tmp, which replaces DIR only once every rank has
    * written and synced its file; a crash while writing leaves the previous DIR intact (after a
    * crash between the two renames it is DIR.old).
+   *
+   * Files written by others (the adapted forest: deal.II's own save() of the triangulation and
+   * the points attached to its cells) are listed in files.bin, written by rank 0 in the same
+   * framing with each file's size and FNV-1a checksum, so that they are verified before deal.II
+   * or p4est reads them.
    */
   namespace checkpoint
   {
     /// 2: the points carry their model history (issue 18: 6 more properties in 2D).
-    constexpr std::uint32_t format_version = 2;
+    /// 3: the header holds the adaptive refinement's counters; files.bin lists the files of an
+    /// adapted forest.
+    constexpr std::uint32_t format_version = 3;
 
-    /// Writes @p header (rank 0's; ignored elsewhere) and this rank's part to @p directory
-    /// (collective). @p step stamps every file. The part is the concatenation of @p part_pieces,
-    /// written one after the other: a part of a gigabyte (the RVEs of a paper case) is never
-    /// copied into one buffer.
+    /**
+     * Writes @p header (rank 0's; ignored elsewhere) and this rank's part to @p directory
+     * (collective). @p step stamps every file. The part is the concatenation of @p part_pieces,
+     * written one after the other: a part of a gigabyte (the RVEs of a paper case) is never
+     * copied into one buffer. @p write_files, if given, is called on every rank with the
+     * temporary directory once the parts are on disk and writes further files there (the
+     * forest); they are synced, listed with their checksums in files.bin and replace the previous
+     * checkpoint's with the rest.
+     */
     void
-    write(const std::string                   &directory,
-          MPI_Comm                             comm,
-          std::uint64_t                        step,
-          const std::string                   &header,
-          const std::vector<std::string_view> &part_pieces);
+    write(const std::string                              &directory,
+          MPI_Comm                                        comm,
+          std::uint64_t                                   step,
+          const std::string                              &header,
+          const std::vector<std::string_view>            &part_pieces,
+          const std::function<void(const std::string &)> &write_files = {});
 
     struct Contents
     {
       std::uint64_t step = 0;
       std::string   header, part;
+      /// The further files (files.bin), verified: their names, sorted.
+      std::vector<std::string> files;
     };
 
     /**
-     * Reads and verifies the checkpoint in @p directory (collective): the header on every rank
-     * and this rank's part. Throws frost::InputError naming the file and the reason if anything
-     * is missing, truncated, corrupted, of another format version, from another step, or written
-     * by another number of ranks. Each file is read into one buffer, which becomes the part.
+     * Reads and verifies the checkpoint in @p directory (collective): the header on every rank,
+     * this rank's part and, on rank 0, the further files listed in files.bin. Throws
+     * frost::InputError naming the file and the reason if anything is missing, truncated,
+     * corrupted, of another format version, from another step, or written by another number of
+     * ranks. Each file is read into one buffer, which becomes the part.
      */
     Contents
     read(const std::string &directory, MPI_Comm comm);
@@ -216,6 +233,9 @@ namespace frost
       double        time = 0, next_output = 0, next_probe = 0;
       double        initial_heat = 0, initial_grain_mass = 0;
       std::uint64_t step = 0, next_snapshot = 0, n_points = 0;
+      /// The adaptive refinement's counters (adaptations, most cells, most points; zeros
+      /// without it). Its forest and points are files of their own (files.bin).
+      std::array<std::uint64_t, 3> adaptive{};
       /// The ids of the probed points, in the order of the probes.
       std::vector<std::uint64_t> probe_ids;
       /// probes.csv and rves.csv as written so far, and the VTU counter and .pvd records.
@@ -230,6 +250,7 @@ namespace frost
           a(*v);
         for (std::uint64_t *v : {&step, &next_snapshot, &n_points})
           a(*v);
+        a.values(adaptive.data(), adaptive.size());
         a(probe_ids);
         a(probe_rows);
         a(rve_rows);

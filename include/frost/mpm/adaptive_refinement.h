@@ -9,6 +9,8 @@
 #include <boost/signals2/connection.hpp>
 #include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace frost
 {
@@ -107,6 +109,29 @@ namespace frost
       bool
       adapt(double time);
 
+      /**
+       * Balances the forest by the points its cells hold now (the weights of adapt()) and
+       * carries the points to their cells' new owners, then calls
+       * BackgroundGrid::on_mesh_changed(). p4est partitions a forest with given weights the
+       * same way whatever its previous partition: a checkpoint calls this before it saves the
+       * forest and a restart after it loaded it (deal.II's load() partitions by cell count), so
+       * that both runs continue on the same partition. Collective.
+       */
+      void
+      repartition();
+
+      /// Saves the forest with the points attached to its cells to @p file (and the files
+      /// deal.II adds to that name) with the triangulation's own save(). Collective.
+      void
+      save(const std::string &file) const;
+
+      /**
+       * After BackgroundGrid::create() loaded a forest saved by save(): replaces the points by
+       * those saved with it, then repartitions as the saving run did. Collective.
+       */
+      void
+      load_points();
+
       /// The last adaptation's figures.
       const Statistics &
       statistics() const
@@ -120,6 +145,28 @@ namespace frost
       /// The ids merged away by the last adaptation, each with the id of the point it went into
       /// (the same on every rank, sorted): probes that followed them follow the merged point.
       std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>> renamed;
+
+      /**
+       * The points the last adaptation made by splitting, each as (source, child): the id of
+       * the point before the adaptation whose state the child copies (through repeated splits,
+       * the first parent), and the child's id. The same on every rank, sorted by child; child 0
+       * of a split keeps its parent's id and is not listed. The stress models copy their
+       * per-point state along it (physics::StressModels::copy_states()).
+       */
+      std::vector<std::pair<unsigned long long, unsigned long long>> split_from;
+
+      /**
+       * The merges of the last adaptation whose points had RVEs, as (kept, merged): the merged
+       * point (the id of the group's smallest) goes on with the RVE of the point @p kept (the
+       * one nearest the group's mean stress); listed where the two differ. The same on every
+       * rank, sorted. The RVEs of the other points of the group (the first ids of renamed) go.
+       */
+      std::vector<std::pair<unsigned long long, unsigned long long>> merge_from;
+
+      /// Groups of points with RVEs merged since the start of this run, and the largest
+      /// distance of a kept RVE's stress from its group's mean, relative to the mean.
+      unsigned long long rve_merges         = 0;
+      double             largest_merge_jump = 0;
 
       /// The largest numbers of cells and points after an adaptation (for the final report).
       unsigned long long most_cells = 0, most_points = 0;

@@ -70,9 +70,25 @@ namespace frost
     public:
       explicit BackgroundGrid(MPI_Comm comm);
 
-      /// Builds the mesh of @p parameters and distributes the nodal degrees of freedom.
+      /**
+       * Builds the mesh of @p parameters and distributes the nodal degrees of freedom. With
+       * @p forest (a file written by the triangulation's save(), e.g. in a checkpoint), the
+       * refinement is that of the saved forest instead of 'Global refinements'; cell data saved
+       * with it (the points) waits for its owner to unpack it.
+       */
       void
-      create(const GridParameters<dim> &parameters);
+      create(const GridParameters<dim> &parameters, const std::string &forest = "");
+
+      /**
+       * Replaces the mesh by the forest saved in @p forest (see create()). deal.II numbers the
+       * cells of a loaded forest afresh, while a forest adapted step by step keeps the numbering
+       * of its history: a run that continues from the forest it saved iterates its cells, nodes
+       * and points in the order a restart from that forest does. Material points must be removed
+       * first; mesh_changed is not emitted (the caller puts the points back, then calls
+       * on_mesh_changed()).
+       */
+      void
+      reload(const GridParameters<dim> &parameters, const std::string &forest);
 
       /**
        * The one path after the mesh changed (refinement, coarsening, repartitioning) or its nodes

@@ -5,6 +5,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dealii
@@ -102,6 +103,27 @@ namespace frost
         (void)points;
         (void)stresses;
         (void)histories;
+      }
+
+      /**
+       * Collective. Points were split (adaptive refinement): each pair is (source, child), the
+       * same list on every rank, sorted by child. A child continues from a copy of the source's
+       * state in the model (its RVE); a source of which the model keeps nothing leaves the child
+       * without state as well. The default, for a law without state of its own, does nothing:
+       * the child's copy of the parent's point properties is its whole state.
+       */
+      virtual void
+      copy_states(const std::vector<std::pair<unsigned long long, unsigned long long>> &pairs)
+      {
+        (void)pairs;
+      }
+
+      /// Collective. The points @p ids are gone (merged into others): the model forgets what it
+      /// keeps of them. The same list on every rank.
+      virtual void
+      forget_states(const std::vector<unsigned long long> &ids)
+      {
+        (void)ids;
       }
 
       /// Largest constrained (p-wave) modulus the model can show, for the critical time step.

@@ -118,6 +118,16 @@ namespace frost
       double
       p_wave_modulus() const;
 
+      /// Collective. Forwards split points' (source, child) pairs to every model
+      /// (EffectiveStressModel::copy_states()).
+      void
+      copy_states(const std::vector<std::pair<unsigned long long, unsigned long long>> &pairs);
+
+      /// Collective. Forwards the ids of points that are gone to every model
+      /// (EffectiveStressModel::forget_states()).
+      void
+      forget_states(const std::vector<unsigned long long> &ids);
+
       /// The models' states for a checkpoint: one model's as it is; several models' each preceded
       /// by its size (8 bytes).
       std::string
