@@ -5,9 +5,12 @@
 // phase-change verification) and the heave of S0 within 2% of the uniform grid's (the goal of
 // issue 19), with fewer cells and points than the uniform grid. The pore pressure at M0 is
 // printed, not bounded: its early swings depend on the coarse far field (measured: up to 6% of
-// the uniform grid's largest magnitude, examples/adaptive_front/README.md).
+// the uniform grid's largest magnitude, examples/adaptive_front/README.md). The same for the pair
+// with the quickstart's DEM RVEs (adaptive_rves.prm, uniform_fine_rves.prm), which also checks
+// that every point has its RVE at the end.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
 #include <fstream>
@@ -23,7 +26,7 @@ namespace
     frost_tests::CommandResult       result;
     std::vector<std::string>         columns;
     std::vector<std::vector<double>> rows;
-    unsigned long long               cells = 0, points = 0, grain_0 = 0;
+    unsigned long long               cells = 0, points = 0, grain_0 = 0, points_now = 0, rves = 0;
     double                           grain_start = 0, grain_now = 0;
     unsigned int                     adaptations = 0, level = 0;
 
@@ -40,15 +43,19 @@ namespace
   Run
   run(const std::string &file, const std::string &directory)
   {
+    // Run from the example's folder, as its README says, so that the files' own includes
+    // resolve there; the wrapper and the results stay here.
     const std::string folder = std::string(FROST_SOURCE_DIR) + "/examples/adaptive_front/";
-    std::ofstream(directory + ".prm")
-        << "include " << folder << file << "\n"
+    const std::string here   = std::filesystem::current_path().string() + "/";
+    std::ofstream(here + directory + ".prm")
+        << "include " << file << "\n"
         << "subsection Simulation control\n  set End time = 0.1\nend\n"
-        << "subsection Output\n  set Directory = " << directory
+        << "subsection Output\n  set Directory = " << here + directory
         << "\n  set Overwrite = true\n  set Progress = false\n  set Timer summary = false\n"
         << "  set Output interval = 0\nend\n";
     Run r;
-    r.result = frost_tests::run_command(std::string(FROST_EXECUTABLE) + " " + directory + ".prm");
+    r.result = frost_tests::run_command("cd '" + folder + "' && " + FROST_EXECUTABLE + " '" + here +
+                                        directory + ".prm'");
     const std::string &out = r.result.output;
     const auto         g   = out.find("Grid: ");
     if (g != std::string::npos)
@@ -72,8 +79,15 @@ namespace
                   &now,
                   &most,
                   &r.level);
-      r.cells = std::max(r.cells, most);
+      r.cells      = std::max(r.cells, most);
+      const auto n = out.find("cells (at most", a);
+      const auto q = out.find(", ", out.find("to level", n));
+      if (q != std::string::npos)
+        std::sscanf(out.c_str() + q, ", %llu points", &r.points_now);
     }
+    const auto v = out.find("RVEs: ");
+    if (v != std::string::npos)
+      std::sscanf(out.c_str() + v, "RVEs: %llu", &r.rves);
     std::ifstream in(directory + "/probes.csv");
     std::string   line;
     if (std::getline(in, line))
@@ -95,46 +109,70 @@ namespace
 } // namespace
 
 
+namespace
+{
+  /// Runs @p adaptive_file and @p uniform_file to t = 0.1 s and checks what the example shows;
+  /// @p with prefixes the lines of the second pair.
+  void
+  compare(const std::string &adaptive_file,
+          const std::string &uniform_file,
+          const std::string &with,
+          const bool         rves)
+  {
+    const std::string tag      = rves ? "-rves" : "";
+    const Run         adaptive = run(adaptive_file, "adaptive" + tag);
+    const Run         uniform  = run(uniform_file, "uniform" + tag);
+    frost_tests::check(adaptive.result.status == 0 && uniform.result.status == 0,
+                       with + "both runs finish");
+    frost_tests::check(adaptive.level == 1 && adaptive.adaptations >= 2,
+                       with + "the grid adapted " + std::to_string(adaptive.adaptations) +
+                           " times during the run, to level 1");
+    frost_tests::check(adaptive.cells < uniform.cells && adaptive.points < uniform.points,
+                       with + "fewer cells and points than the uniform grid (at most " +
+                           std::to_string(adaptive.cells) + " cells against " +
+                           std::to_string(uniform.cells) + ")");
+    frost_tests::check(adaptive.grain_start > 0 && adaptive.grain_now == adaptive.grain_start,
+                       with + "the grain mass is kept exactly");
+    if (rves)
+      frost_tests::check(adaptive.rves > 0 && adaptive.rves == adaptive.points_now,
+                         with + "every point has its RVE at the end (" +
+                             std::to_string(adaptive.rves) + ")");
+    frost_tests::check(!adaptive.rows.empty() && adaptive.rows.size() == uniform.rows.size(),
+                       with + "both runs recorded the same probe times");
+    if (adaptive.rows.empty() || adaptive.rows.size() != uniform.rows.size())
+      return;
+
+    double dT = 0, dp = 0, p_max = 0;
+    for (std::size_t k = 0; k < adaptive.rows.size(); ++k)
+    {
+      for (const char *probe : {"M0:T", "M1:T"})
+        dT = std::max(dT, std::abs(adaptive.at(k, probe) - uniform.at(k, probe)));
+      dp    = std::max(dp, std::abs(adaptive.at(k, "M0:p") - uniform.at(k, "M0:p")));
+      p_max = std::max(p_max, std::abs(uniform.at(k, "M0:p")));
+    }
+    const std::size_t last    = uniform.rows.size() - 1;
+    const double      heave_a = adaptive.at(last, "S0:uy"), heave_u = uniform.at(last, "S0:uy");
+    frost_tests::check(uniform.at(last, "M0:Sl") < 0.5, with + "M0 has frozen by t = 0.1 s");
+    frost_tests::check(dT < 0.15,
+                       with + "M0 and M1: temperature within 0.15 C of the uniform grid");
+    frost_tests::check(heave_u > 0 && std::abs(heave_a - heave_u) < 0.02 * heave_u,
+                       with + "S0 heave at t = 0.1 s within 2% of the uniform grid's");
+    std::printf("%slargest |dT| at M0, M1: %s C; S0 heave %s mm (uniform %s mm); largest |dp| at "
+                "M0 %s of %s kPa\n",
+                with.c_str(),
+                frost_tests::sig(dT, 2).c_str(),
+                frost_tests::sig(heave_a * 1e3, 3).c_str(),
+                frost_tests::sig(heave_u * 1e3, 3).c_str(),
+                frost_tests::sig(dp / 1e3, 2).c_str(),
+                frost_tests::sig(p_max / 1e3, 3).c_str());
+  }
+} // namespace
+
+
 int
 main()
 {
-  const Run adaptive = run("adaptive.prm", "adaptive");
-  const Run uniform  = run("uniform_fine.prm", "uniform");
-  frost_tests::check(adaptive.result.status == 0 && uniform.result.status == 0, "both runs finish");
-  frost_tests::check(adaptive.level == 1 && adaptive.adaptations >= 2,
-                     "the grid adapted " + std::to_string(adaptive.adaptations) +
-                         " times during the run, to level 1");
-  frost_tests::check(adaptive.cells < uniform.cells && adaptive.points < uniform.points,
-                     "fewer cells and points than the uniform grid (at most " +
-                         std::to_string(adaptive.cells) + " cells against " +
-                         std::to_string(uniform.cells) + ")");
-  frost_tests::check(adaptive.grain_start > 0 && adaptive.grain_now == adaptive.grain_start,
-                     "the grain mass is kept exactly");
-  frost_tests::check(!adaptive.rows.empty() && adaptive.rows.size() == uniform.rows.size(),
-                     "both runs recorded the same probe times");
-  if (adaptive.rows.empty() || adaptive.rows.size() != uniform.rows.size())
-    return frost_tests::finish();
-
-  double dT = 0, dp = 0, p_max = 0;
-  for (std::size_t k = 0; k < adaptive.rows.size(); ++k)
-  {
-    for (const char *probe : {"M0:T", "M1:T"})
-      dT = std::max(dT, std::abs(adaptive.at(k, probe) - uniform.at(k, probe)));
-    dp    = std::max(dp, std::abs(adaptive.at(k, "M0:p") - uniform.at(k, "M0:p")));
-    p_max = std::max(p_max, std::abs(uniform.at(k, "M0:p")));
-  }
-  const std::size_t last    = uniform.rows.size() - 1;
-  const double      heave_a = adaptive.at(last, "S0:uy"), heave_u = uniform.at(last, "S0:uy");
-  frost_tests::check(uniform.at(last, "M0:Sl") < 0.5, "M0 has frozen by t = 0.1 s");
-  frost_tests::check(dT < 0.15, "M0 and M1: temperature within 0.15 C of the uniform grid");
-  frost_tests::check(heave_u > 0 && std::abs(heave_a - heave_u) < 0.02 * heave_u,
-                     "S0 heave at t = 0.1 s within 2% of the uniform grid's");
-  std::printf("largest |dT| at M0, M1: %s C; S0 heave %s mm (uniform %s mm); largest |dp| at M0 "
-              "%s of %s kPa\n",
-              frost_tests::sig(dT, 2).c_str(),
-              frost_tests::sig(heave_a * 1e3, 3).c_str(),
-              frost_tests::sig(heave_u * 1e3, 3).c_str(),
-              frost_tests::sig(dp / 1e3, 2).c_str(),
-              frost_tests::sig(p_max / 1e3, 3).c_str());
+  compare("adaptive.prm", "uniform_fine.prm", "", false);
+  compare("adaptive_rves.prm", "uniform_fine_rves.prm", "with RVEs: ", true);
   return frost_tests::finish();
 }

@@ -8,6 +8,7 @@
 // - the ground heaves, most next to the source (S0 above S1, both up);
 // - ice bonds form in the RVEs;
 // - the grain mass is conserved exactly.
+// Then adaptive_medium.prm, reduced likewise, for its first 0.02 s (see below).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -80,5 +81,54 @@ main()
 
   const auto [m_start, m_now] = consolidation::grain_masses(r.output);
   frost_tests::check(m_start > 0 && m_start == m_now, "the grain mass is conserved exactly");
+
+  // adaptive_medium.prm, its RVEs reduced to 100 grains, through its preparation stage and the
+  // first 0.02 s: the grid starts refined along the surface and the source, adapts during the run
+  // to 0.2 m, only where something happens, keeps fewer cells than medium.prm's uniform 0.2 m
+  // grid (2820), gives every point its RVE and keeps the grain mass exactly.
+  const std::string adaptive = (fs::current_path() / "adaptive.prm").string();
+  std::ofstream(adaptive) << "include adaptive_medium.prm\n"
+                          << "subsection Simulation control\n  set End time = 0.02\nend\n"
+                          << "subsection DEM RVE\n  subsection Packing\n"
+                          << "    set Number of grains = 100\n  end\nend\n"
+                          << "subsection Output\n  set Directory = " << results << "-adaptive\n"
+                          << "  set Overwrite = true\n  set Output interval = 0\n"
+                          << "  set Snapshot times =\n  set Progress = false\n"
+                          << "  set Timer summary = false\nend\n";
+  const auto   a = frost_tests::run_command("cd '" + folder + "' && " + FROST_EXECUTABLE + " '" +
+                                          adaptive + "'");
+  unsigned int adaptations = 0, level = 0;
+  unsigned long long cells = 0, most = 0, n_points = 0, rves = 0;
+  const auto         line_at = a.output.find("Adaptive refinement: ");
+  if (line_at != std::string::npos)
+    std::sscanf(a.output.c_str() + line_at,
+                "Adaptive refinement: %u adaptations; now %llu cells (at most %llu) to level %u, "
+                "%llu points",
+                &adaptations,
+                &cells,
+                &most,
+                &level,
+                &n_points);
+  const auto rves_at = a.output.find("RVEs: ");
+  if (rves_at != std::string::npos)
+    std::sscanf(a.output.c_str() + rves_at, "RVEs: %llu", &rves);
+  std::printf("adaptive_medium.prm to t = 0.02 s: %u adaptations, at most %llu cells, %llu points "
+              "and %llu RVEs at the end\n",
+              adaptations,
+              most,
+              n_points,
+              rves);
+  frost_tests::check(a.status == 0 && level == 1 && most < 2820,
+                     "adaptive_medium.prm runs, adapting to 0.2 m with fewer cells than the "
+                     "uniform grid");
+  // Every 50 steps from t = -0.05 s: five adaptations in the preparation stage, where nothing
+  // changes (the grid changed at each while a pinned coarse cell's children were not pinned),
+  // and two after t = 0, where the front forms.
+  frost_tests::check(adaptations == 2,
+                     "its grid changes at the two adaptations after t = 0 and at none of the "
+                     "five before");
+  frost_tests::check(n_points > 0 && rves == n_points, "every point of it has its RVE");
+  const auto [a_start, a_now] = consolidation::grain_masses(a.output);
+  frost_tests::check(a_start > 0 && a_start == a_now, "its grain mass is conserved exactly");
   return frost_tests::finish();
 }

@@ -1,0 +1,89 @@
+#!/bin/bash
+# The first cycle (t <= END, default 1 s) of the Sec. 7 scene with its DEM RVEs on the adaptive
+# grid of adaptive_medium.prm (0.4 m cells refined to 0.2 m) against the uniform 0.2 m grid on the
+# same 12 m x 9.6 m domain (medium.prm with 60 x 48 cells), one after the other, each under
+# /usr/bin/time, into output-study-adaptive/{uniform,adaptive}. Then prints a markdown table of the
+# S0 heave, the pore pressure at M0 and M1, the front (the outer edge of S_c >= 1/2 at y = 6 m)
+# and the cells, points, RVEs, wall time and peak memory of the runs. The run 'merging' is
+# adaptive_medium.prm with the S_c band narrowed to 0.02-0.6 (the front, not the frozen zone) and
+# 'Merge points' on (the points of coarsened cells merge, keeping one RVE).
+#   ./adaptive_study.sh [END [RUN ...]]      (RUN: uniform, adaptive, merging; default the first two)
+# A run whose log already says "Finished" is not run again (delete its directory to redo it).
+set -euo pipefail
+cd "$(dirname "$0")"
+end=${1:-1}
+shift || true
+frost=../../build/frost
+study=output-study-adaptive
+mkdir -p "$study"
+runs=("$@")
+[ ${#runs[@]} -gt 0 ] || runs=(uniform adaptive)
+common="subsection Simulation control\n  set End time = $end\nend\nsubsection Checkpoint\n  set Interval = 0\nend\n"
+for name in "${runs[@]}"; do
+  case $name in
+    uniform) base=medium.prm; extra="subsection Grid\n  set Upper corner = 12, 9.6\n  set Cells = 60, 48\nend\n" ;;
+    adaptive) base=adaptive_medium.prm; extra="" ;;
+    merging) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging)" >&2; exit 2 ;;
+  esac
+  if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then
+    continue
+  fi
+  printf 'include %s\n%b%b' "$base" "$extra" "$common" > "$study/$name.prm"
+  printf 'subsection Output\n  set Directory = %s/%s\n  set Progress = false\n  set Snapshot times = 0.25, 0.5, %s\nend\n' \
+    "$study" "$name" "$end" >> "$study/$name.prm"
+  /usr/bin/time -f "wall %e s, peak memory %M kB" $frost "$study/$name.prm" > "$study/$name.log" 2>&1
+done
+/usr/bin/python3 - "$study" "$end" <<'PY'
+import re
+import sys
+import numpy as np
+study, end = sys.argv[1], float(sys.argv[2])
+def probes(name):
+    return np.genfromtxt(f"{study}/{name}/probes.csv", delimiter=",", names=True, deletechars="")
+def at(p, column, t):
+    return float(np.interp(t, p["time"], p[column]))
+def front(name, t):
+    try:
+        d = np.genfromtxt(f"{study}/{name}/particles_t={t:g}.csv", delimiter=",", names=True)
+    except OSError:
+        return float("nan")
+    row = (abs(d["y"] - 6) < 0.2) & (1 - d["Sl"] >= 0.5)
+    return float(d["x"][row].max()) if row.any() else 0.0
+def report(name, pattern):
+    m = re.search(pattern, open(f"{study}/{name}.log").read())
+    return m.groups() if m else None
+import os
+runs = [n for n in ("uniform", "adaptive", "merging") if os.path.exists(f"{study}/{n}/probes.csv")]
+p = {n: probes(n) for n in runs}
+print("| t (s) | S0 heave (mm) | M0 p (kPa) | M1 p (kPa) | front at y = 6 m (m) |")
+print("|---|---|---|---|---|")
+for t in (0.1, 0.25, 0.45, 0.5, 0.75, 1.0):
+    if t > end + 1e-9:
+        continue
+    cells = [" / ".join(f"{f(n):.{k}f}" for n in runs) for f, k in (
+        (lambda n: 1e3 * at(p[n], "S0:uy", t), 2),
+        (lambda n: 1e-3 * at(p[n], "M0:p", t), 1),
+        (lambda n: 1e-3 * at(p[n], "M1:p", t), 1),
+        (lambda n: front(n, t) if t in (0.25, 0.5, end) else float("nan"), 2))]
+    print(f"| {t:g} | " + " | ".join(cells) + " |")
+print("(" + " / ".join(runs) + ")")
+print()
+print("| run | cells | points | RVEs | wall, peak memory |")
+print("|---|---|---|---|---|")
+for n in runs:
+    log = open(f"{study}/{n}.log").read()
+    adaptive = report(n, r"Adaptive refinement: (\d+) adaptations; now (\d+) cells \(at most (\d+)\) to level \d+, (\d+) points \(at most (\d+)\)")
+    rves = report(n, r"RVEs: (\d+) \(")
+    time = report(n, r"wall ([\d.]+) s, peak memory (\d+) kB")
+    if adaptive:
+        cells = f"{adaptive[1]} at the end, at most {adaptive[2]} ({adaptive[0]} adaptations)"
+        points = f"{adaptive[3]} at the end, at most {adaptive[4]}"
+    else:
+        c = report(n, r"Grid: (\d+) cells")
+        cells = c[0] if c else "-"
+        pts = report(n, r"material points: (\d+)")
+        points = pts[0] if pts else "-"
+    print(f"| {n} | {cells} | {points} | {rves[0] if rves else '-'} | "
+          f"{float(time[0]):.0f} s, {int(time[1]) / 1024:.0f} MB |" if time else "| - |")
+PY
