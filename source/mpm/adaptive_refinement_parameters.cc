@@ -153,6 +153,7 @@ namespace frost
       interval                     = prm.get_integer("Interval");
       initial_cycles               = prm.get_integer("Initial cycles");
       split_points                 = prm.get_bool("Split points");
+      merge_points                 = prm.get_bool("Merge points");
       refine_at_fixed_temperatures = prm.get_bool("Refine at fixed temperatures");
       prm.leave_subsection();
 

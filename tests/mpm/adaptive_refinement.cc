@@ -257,14 +257,17 @@ namespace
   void
   run(const bool merge, const bool rves = false)
   {
-    scene_parts::Scene<dim> scene(scene_text);
+    // 'Merge points' through the parameter file, as a scene reads it.
+    scene_parts::Scene<dim> scene(std::string(scene_text) +
+                                  (merge ? "subsection Grid\n  subsection Adaptive refinement\n"
+                                           "    set Merge points = true\n  end\nend\n"
+                                         : ""));
     auto                   &grid   = scene.grid;
     auto                   &points = scene.points;
     if (rves)
       for (auto &particle : points.particle_handler)
         particle.get_properties()[Layout::rve] = 1;
-    auto P         = scene.parameters.grid.adaptive;
-    P.merge_points = merge;
+    auto                         P = scene.parameters.grid.adaptive;
     mpm::AdaptiveRefinement<dim> adaptive(grid, points, P, 2);
     adaptive.set_material(scene.parameters.material);
     mpm::ParticleGridWeights<dim> weights(grid);
