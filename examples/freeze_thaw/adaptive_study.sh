@@ -7,9 +7,10 @@
 # and the cells, points, RVEs, wall time and peak memory of the runs. The run 'merging' is
 # adaptive_medium.prm with the S_c band narrowed to 0.02-0.6 (the front, not the frozen zone) and
 # 'Merge points' on (the points of coarsened cells merge, keeping one RVE); 'narrow' is that with
-# the temperature-gradient threshold raised from 2 to 5 C/m.
-#   ./adaptive_study.sh [END [RUN ...]]      (RUN: uniform, adaptive, merging, narrow; default the
-#                                            first two)
+# the temperature-gradient threshold raised from 2 to 5 C/m; 'front' refines by the narrowed band
+# and the surface region only (no temperature gradient), with merging.
+#   ./adaptive_study.sh [END [RUN ...]]
+# RUN: uniform, adaptive, merging, narrow, front; by default uniform and adaptive.
 # A run whose log already says "Finished" is not run again (delete its directory to redo it).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -27,7 +28,8 @@ for name in "${runs[@]}"; do
     adaptive) base=adaptive_medium.prm; extra="" ;;
     merging) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
     narrow) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Temperature gradient = 5\n    set Merge points = true\n  end\nend\n" ;;
-    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow)" >&2; exit 2 ;;
+    front) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, region\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front)" >&2; exit 2 ;;
   esac
   if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then
     continue
@@ -57,7 +59,7 @@ def report(name, pattern):
     m = re.search(pattern, open(f"{study}/{name}.log").read())
     return m.groups() if m else None
 import os
-runs = [n for n in ("uniform", "adaptive", "merging", "narrow") if os.path.exists(f"{study}/{n}/probes.csv")]
+runs = [n for n in ("uniform", "adaptive", "merging", "narrow", "front") if os.path.exists(f"{study}/{n}/probes.csv")]
 p = {n: probes(n) for n in runs}
 print("| t (s) | S0 heave (mm) | M0 p (kPa) | M1 p (kPa) | front at y = 6 m (m) |")
 print("|---|---|---|---|---|")
