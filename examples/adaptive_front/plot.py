@@ -1,7 +1,13 @@
-"""The grid following the front: the cells of output-adaptive/solution-*.vtu drawn with their
-mesh lines and coloured by the mean of their nodal temperatures, at t = 0, 0.25, 0.5 and
-0.75 s, with the points where S_l < 1/2 (frozen) marked. Writes output-adaptive/adaptive_front.png."""
+"""The grid following the front: the cells of FOLDER/solution-*.vtu drawn with their mesh lines
+and coloured by the mean of their nodal temperatures, at t = 0, 0.25, 0.5 and 0.75 s (the outputs
+at those times, found in solution.pvd), with the points where S_l < 1/2 (frozen) marked and the
+line source (x = 0, 3 m <= y <= 9 m) in green. Writes FIGURE (default FOLDER/adaptive_front.png).
+
+usage: plot.py [FOLDER=output-adaptive] [FIGURE]
+(for example ../freeze_thaw/output-study-adaptive/adaptive ../../doc/figures/adaptive_medium.png)
+"""
 import os
+import re
 import sys
 
 import matplotlib
@@ -15,9 +21,19 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import vtu  # noqa: E402
 
 folder = sys.argv[1] if len(sys.argv) > 1 else "output-adaptive"
-frames = [0, 2, 4, 6]  # Output interval 0.125 s
-fig, axes = plt.subplots(1, len(frames), figsize=(3.2 * len(frames), 4.6), sharey=True)
-for ax, k in zip(axes, frames):
+out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(folder, "adaptive_front.png")
+# The output number of each time, from the collection file.
+numbers = {}
+for time, number in re.findall(r'timestep="([^"]+)"[^>]*file="solution-(\d+)\.pvtu"',
+                               open(os.path.join(folder, "solution.pvd")).read()):
+    numbers[round(float(time), 9)] = int(number)
+times = [0, 0.25, 0.5, 0.75]
+frames = [numbers[t] for t in times]
+first, _ = vtu.read_piece(os.path.join(folder, "solution-%05d.0000.vtu" % frames[0]))
+width, height = first[:, 0].max(), first[:, 1].max()
+fig, axes = plt.subplots(1, len(frames), figsize=(3.2 * len(frames) * width / 6, 4.6 * height / 9.5),
+                         sharey=True)
+for ax, k, t in zip(axes, frames, times):
     xyz, fields = vtu.read_piece(os.path.join(folder, "solution-%05d.0000.vtu" % k))
     # deal.II writes each cell's four vertices in turn (lexicographic order).
     corners = xyz[:, :2].reshape(-1, 4, 2)
@@ -30,13 +46,12 @@ for ax, k in zip(axes, frames):
     frozen = np.asarray(pf["Sl"]) < 0.5
     ax.plot(p[frozen, 0], p[frozen, 1], ".", color="navy", markersize=1.2)
     ax.plot([0, 0], [3, 9], color="lime", linewidth=2)
-    ax.set_xlim(0, 6)
-    ax.set_ylim(0, 9.5)
+    ax.set_xlim(0, width)
+    ax.set_ylim(0, height)
     ax.set_aspect("equal")
-    ax.set_title("t = %.2f s: %d cells" % (0.125 * k, len(T)))
+    ax.set_title("t = %.2f s: %d cells" % (t, len(T)))
     ax.set_xlabel("x (m)")
 axes[0].set_ylabel("y (m)")
 fig.colorbar(collection, ax=axes, shrink=0.8, label="mean nodal T of the cell (C)")
-out = os.path.join(folder, "adaptive_front.png")
 fig.savefig(out, dpi=110, bbox_inches="tight")
 print("wrote", out)
