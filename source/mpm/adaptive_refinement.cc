@@ -639,31 +639,29 @@ namespace frost
             // (Frobenius norm) the group's volume mean, the first in position order among equals,
             // and the merged point takes its stress, so that point and RVE agree. The distance,
             // relative to the mean, is the error of the rule (doc/mpm.md).
-            const auto frobenius = [](const auto &a, const auto &b)
+            const double *mean     = &q[Layout::effective_stress];
+            const auto    distance = [mean](const double *stress) // nullptr: zero stress
             {
               double d = 0;
               for (unsigned int c = 0; c < Layout::n_sym; ++c)
-                d += (c < dim ? 1.0 : 2.0) * (a(c) - b(c)) * (a(c) - b(c));
+              {
+                const double e = (stress ? stress[c] : 0.0) - mean[c];
+                d += (c < dim ? 1.0 : 2.0) * e * e;
+              }
               return std::sqrt(d);
             };
-            const auto mean = [&q](const unsigned int c)
-            { return q[Layout::effective_stress + c]; };
-            const auto  zero = [](const unsigned int) { return 0.0; };
             std::size_t kept = 0;
             double      best = std::numeric_limits<double>::infinity();
             for (std::size_t g = 0; g < group.size(); ++g)
             {
-              const auto props = group[g]->get_properties();
-              const auto own   = [&props](const unsigned int c)
-              { return props[Layout::effective_stress + c]; };
-              const double d = frobenius(own, mean);
+              const double d = distance(&group[g]->get_properties()[Layout::effective_stress]);
               if (d < best)
               {
                 best = d;
                 kept = g;
               }
             }
-            const double size = frobenius(mean, zero);
+            const double size = distance(nullptr);
             largest_jump      = std::max(largest_jump, size > 0 ? best / size : 0.0);
             ++local_rve_merges;
             const auto props = group[kept]->get_properties();

@@ -21,6 +21,7 @@
 #include <frost_tests.h>
 #include <fstream>
 #include <iostream>
+#include <scene_runs.h>
 #include <sstream>
 
 #include "consolidation_tools.h"
@@ -57,51 +58,6 @@ namespace
       text.replace(at, 17, "set Cells = 1, " + std::to_string(cells));
     }
     return text;
-  }
-
-  void
-  run(const std::string &text, MPI_Comm comm)
-  {
-    dealii::ParameterHandler prm;
-    frost::Scene<2>::declare_parameters(prm);
-    prm.parse_input_from_string(text);
-    // The scene's log holds wall times: keep it out of the compared output.
-    std::ostringstream log;
-    auto              *previous = std::cout.rdbuf(log.rdbuf());
-    try
-    {
-      frost::Scene<2>(prm, comm).run();
-    }
-    catch (...)
-    {
-      std::cout.rdbuf(previous);
-      throw;
-    }
-    std::cout.rdbuf(previous);
-  }
-
-  /// Runs @p text expecting an InputError whose message contains @p reason.
-  void
-  refused(const std::string &text,
-          const std::string &reason,
-          const std::string &what,
-          MPI_Comm           comm)
-  {
-    std::string message;
-    try
-    {
-      run(text, comm);
-    }
-    catch (const frost::InputError &e)
-    {
-      message = e.what();
-    }
-    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-    {
-      std::cout << "Message: " << message << std::endl;
-      frost_tests::check(message.find(reason) != std::string::npos,
-                         what + " is refused (" + reason + ")");
-    }
   }
 
   /// Stresses of eight points after five increments through a pool on @p comm. On several ranks
@@ -166,7 +122,7 @@ main(int argc, char **argv)
                              " ranks, their points migrating every step, return bitwise the "
                              "stresses of one rank");
   }
-  run(scene_text("parallel", "  set Interval = 5200\n"), world);
+  frost_tests::run_scene(scene_text("parallel", "  set Interval = 5200\n"), world);
   if (rank == 0)
     std::filesystem::rename("parallel/checkpoint", "saved");
   MPI_Barrier(world);
@@ -178,7 +134,7 @@ main(int argc, char **argv)
     std::filesystem::create_directories("restarted");
   }
   MPI_Barrier(world);
-  run(scene_text("restarted", "  set Restart from = saved\n"), world);
+  frost_tests::run_scene(scene_text("restarted", "  set Restart from = saved\n"), world);
 
   if (rank == 0)
   {
@@ -236,27 +192,28 @@ main(int argc, char **argv)
     std::filesystem::create_directory(last_part);
   }
   MPI_Barrier(world);
-  refused(scene_text("bad", "  set Restart from = corrupted\n"),
-          "rank-0000.bin' is corrupted (checksum mismatch)",
-          "a corrupted checkpoint",
-          world);
-  refused(scene_text("bad", "  set Restart from = truncated\n"),
-          "header.bin' is truncated",
-          "a truncated checkpoint",
-          world);
-  refused(scene_text("bad", "  set Restart from = hollow\n"),
-          ".bin' is missing or unreadable",
-          "a checkpoint whose part is not a file",
-          world);
-  refused(scene_text("bad", "  set Restart from = saved\n", 25),
-          "was written for another scene: it has 'Grid/Cells = 1, 50' where this file has "
-          "'Grid/Cells = 1, 25'",
-          "a checkpoint of another scene",
-          world);
-  refused(scene_text("bad", "  set Restart from = nowhere\n"),
-          "it is not a directory",
-          "a missing checkpoint",
-          world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = corrupted\n"),
+                                    "rank-0000.bin' is corrupted (checksum mismatch)",
+                                    "a corrupted checkpoint",
+                                    world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = truncated\n"),
+                                    "header.bin' is truncated",
+                                    "a truncated checkpoint",
+                                    world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = hollow\n"),
+                                    ".bin' is missing or unreadable",
+                                    "a checkpoint whose part is not a file",
+                                    world);
+  frost_tests::expect_scene_refused(
+      scene_text("bad", "  set Restart from = saved\n", 25),
+      "was written for another scene: it has 'Grid/Cells = 1, 50' where this file has "
+      "'Grid/Cells = 1, 25'",
+      "a checkpoint of another scene",
+      world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = nowhere\n"),
+                                    "it is not a directory",
+                                    "a missing checkpoint",
+                                    world);
   if (rank == 0)
     frost_tests::check(!std::filesystem::exists("bad"), "a refused restart writes nothing");
   return rank == 0 ? frost_tests::finish() : 0;

@@ -7,11 +7,11 @@
 // over the ranks; the stresses, gathered, print the same hash on 1 and 2 ranks.
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_pool.h>
+#include <frost/dem/state_file.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <cstdint>
-#include <cstring>
 #include <dem_test_tools.h>
 #include <frost_tests.h>
 #include <map>
@@ -76,18 +76,13 @@ namespace
     return a.xx == b.xx && a.yy == b.yy && a.xy == b.xy;
   }
 
-  /// FNV-1a over the stresses' bytes, in id order.
+  /// FNV-1a over the stresses' bytes, in id order, continuing from @p h.
   std::uint64_t
   hash(const std::map<unsigned long long, Answer> &answers, std::uint64_t h)
   {
     for (const auto &[id, a] : answers)
       for (const double v : {a.xx, a.yy, a.xy})
-      {
-        unsigned char bytes[sizeof(double)];
-        std::memcpy(bytes, &v, sizeof(double));
-        for (const unsigned char b : bytes)
-          h = (h ^ b) * 1099511628211ull;
-      }
+        h = dem::fnv1a(reinterpret_cast<const char *>(&v), sizeof(double), h);
     return h;
   }
 } // namespace
@@ -104,7 +99,7 @@ main(int argc, char **argv)
   std::vector<std::pair<unsigned long long, unsigned long long>> keys;
   for (const unsigned long long id : {1, 2, 3, 4, 5, 6, 13})
     keys.emplace_back(id, id);
-  std::uint64_t h = 14695981039346656037ull;
+  std::uint64_t h = 14695981039346656037ull; // FNV-1a offset basis
   for (int k = 0; k < 4; ++k)
     h = hash(step(pool, keys, k), h);
 

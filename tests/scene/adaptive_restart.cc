@@ -22,6 +22,7 @@
 #include <frost_tests.h>
 #include <fstream>
 #include <iostream>
+#include <scene_runs.h>
 #include <sstream>
 
 namespace
@@ -53,49 +54,7 @@ namespace
   std::string
   run(const std::string &text, MPI_Comm comm)
   {
-    dealii::ParameterHandler prm;
-    frost::Scene<2>::declare_parameters(prm);
-    prm.parse_input_from_string(text);
-    // The scene's log holds wall times: keep it out of the compared output.
-    std::ostringstream log;
-    auto              *previous = std::cout.rdbuf(log.rdbuf());
-    try
-    {
-      frost::Scene<2>(prm, comm).run();
-    }
-    catch (...)
-    {
-      std::cout.rdbuf(previous);
-      throw;
-    }
-    std::cout.rdbuf(previous);
-    const std::string out = log.str();
-    const auto        at  = out.find("Adaptive refinement: ");
-    return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
-  }
-
-  /// Runs @p text expecting an InputError whose message contains @p reason.
-  void
-  refused(const std::string &text,
-          const std::string &reason,
-          const std::string &what,
-          MPI_Comm           comm)
-  {
-    std::string message;
-    try
-    {
-      run(text, comm);
-    }
-    catch (const frost::InputError &e)
-    {
-      message = e.what();
-    }
-    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-    {
-      std::cout << "Message: " << message << std::endl;
-      frost_tests::check(message.find(reason) != std::string::npos,
-                         what + " is refused (" + reason + ")");
-    }
+    return frost_tests::line_starting(frost_tests::run_scene(text, comm), "Adaptive refinement: ");
   }
 } // namespace
 
@@ -189,18 +148,18 @@ main(int argc, char **argv)
     fs::remove("unlisted/files.bin");
   }
   MPI_Barrier(world);
-  refused(scene_text("bad", "  set Restart from = corrupted\n"),
-          "forest' is corrupted (checksum mismatch)",
-          "a corrupted forest",
-          world);
-  refused(scene_text("bad", "  set Restart from = truncated\n"),
-          ".data' is truncated or has trailing data",
-          "a truncated forest",
-          world);
-  refused(scene_text("bad", "  set Restart from = unlisted\n"),
-          "holds no adapted forest",
-          "a checkpoint without files.bin",
-          world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = corrupted\n"),
+                                    "forest' is corrupted (checksum mismatch)",
+                                    "a corrupted forest",
+                                    world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = truncated\n"),
+                                    ".data' is truncated or has trailing data",
+                                    "a truncated forest",
+                                    world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = unlisted\n"),
+                                    "holds no adapted forest",
+                                    "a checkpoint without files.bin",
+                                    world);
   if (rank == 0)
     frost_tests::check(!fs::exists("bad"), "a refused restart writes nothing");
   return rank == 0 ? frost_tests::finish() : 0;

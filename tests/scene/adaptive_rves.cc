@@ -25,6 +25,7 @@
 #include <frost_tests.h>
 #include <fstream>
 #include <iostream>
+#include <scene_runs.h>
 #include <sstream>
 #include <vector>
 
@@ -33,12 +34,7 @@ namespace
   std::string
   scene_text(const std::string &directory, const std::string &checkpoint)
   {
-    std::string text = frost_tests::read_file(std::string(FROST_SOURCE_DIR) +
-                                              "/examples/adaptive_front/adaptive.prm");
-    // 'set Scene' belongs to the executable.
-    const auto scene = text.find("set Scene");
-    text.erase(scene, text.find('\n', scene) + 1 - scene);
-    return text +
+    return frost_tests::example_scene("adaptive_front/adaptive.prm") +
            "subsection Simulation control\n  set End time = 0.04\nend\n"
            "subsection Grid\n  set Upper corner = 3, 5\n  set Cells = 6, 10\n"
            "  subsection Adaptive refinement\n    set Interval = 20\n"
@@ -70,26 +66,9 @@ namespace
   std::string
   run(const std::string &text, MPI_Comm comm)
   {
-    dealii::ParameterHandler prm;
-    frost::Scene<2>::declare_parameters(prm);
-    prm.parse_input_from_string(text);
-    // The scene's log holds wall times: keep it out of the compared output.
-    std::ostringstream log;
-    auto              *previous = std::cout.rdbuf(log.rdbuf());
-    try
-    {
-      frost::Scene<2>(prm, comm).run();
-    }
-    catch (...)
-    {
-      std::cout.rdbuf(previous);
-      throw;
-    }
-    std::cout.rdbuf(previous);
-    const std::string out = log.str();
-    const auto        at  = out.find("Adaptive refinement: ");
-    return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
+    return frost_tests::line_starting(frost_tests::run_scene(text, comm), "Adaptive refinement: ");
   }
+
 
   /// The stresses (sxx, syy, sxy) of a particle snapshot, one row per point in id order.
   std::vector<std::array<double, 3>>
