@@ -9,6 +9,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace
@@ -120,6 +121,25 @@ main(int argc, char **argv)
     if (is_root)
       std::cerr << "frost: stopped: " << e.what() << std::endl;
     return e.exit_code;
+  }
+  catch (const frost::WriteError &e)
+  {
+    // Thrown on every rank, or on rank 0 alone for what only it writes (then the other ranks
+    // are aborted).
+    if (is_root)
+      std::cerr << "frost: stopped: " << e.what() << "." << std::endl;
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+      MPI_Abort(comm, 5);
+    return 5;
+  }
+  catch (const std::bad_alloc &)
+  {
+    std::cerr << "frost: stopped: out of memory on rank "
+              << dealii::Utilities::MPI::this_mpi_process(comm)
+              << ". Use fewer cells, points or grains per rank, or more ranks." << std::endl;
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+      MPI_Abort(comm, 6);
+    return 6;
   }
   catch (const std::exception &e)
   {

@@ -2,6 +2,10 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cerrno>
+#include <cstring>
+#include <ostream>
+
 namespace frost
 {
   void
@@ -13,5 +17,30 @@ namespace frost
         comm);
     if (first < n_ranks)
       throw InputError(dealii::Utilities::MPI::broadcast(comm, error, first));
+  }
+
+
+  std::string
+  write_failure(std::ostream &out, const std::string &file)
+  {
+    out.flush();
+    if (out)
+      return "";
+    // The stream does not keep the reason; the failed write() left it in errno.
+    const int reason = errno;
+    return "cannot write '" + file + "'" +
+           (reason != 0 ? ": " + std::string(std::strerror(reason)) : "");
+  }
+
+
+  void
+  throw_write_error_on_every_rank(const std::string &error, MPI_Comm comm)
+  {
+    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    const unsigned int first   = dealii::Utilities::MPI::min(
+        error.empty() ? n_ranks : dealii::Utilities::MPI::this_mpi_process(comm),
+        comm);
+    if (first < n_ranks)
+      throw WriteError(dealii::Utilities::MPI::broadcast(comm, error, first));
   }
 } // namespace frost

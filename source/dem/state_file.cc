@@ -1,9 +1,11 @@
 #include <frost/dem/state_file.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace frost
 {
@@ -236,6 +238,87 @@ namespace frost
       for (const Pair &p : state.pairs)
         if (p.i >= n || p.j >= n)
           r.fail("a contact refers to a grain that does not exist");
+
+      // Values no run of Frost writes: a number that is not finite, a radius, mass or inertia
+      // that is not positive, a cell that is folded, a saturation outside [0, 1]. A state that
+      // passed would give NaN stresses or a DEM step that divides by zero, far from the file.
+      const auto finite        = [](const double v) { return std::isfinite(v); };
+      const auto finite_matrix = [&](const Mat2 &m)
+      { return finite(m.xx) && finite(m.xy) && finite(m.yx) && finite(m.yy); };
+      if (n == 0)
+        r.fail("it holds no grains");
+      const ContactParameters &c = state.parameters;
+      for (const double v : {c.bond_law.m,
+                             c.bond_law.E_c0,
+                             c.bond_law.dE_c_max,
+                             c.bond_law.C_n0,
+                             c.bond_law.dC_n_max,
+                             c.bond_law.C_t0,
+                             c.bond_law.dC_t_max,
+                             c.stiffness_ratio,
+                             c.friction,
+                             c.local_damping,
+                             c.thickness,
+                             c.grain_density,
+                             c.bond_gap_tolerance,
+                             c.formation_saturation,
+                             c.melting_saturation,
+                             c.time_step_safety,
+                             c.verlet_skin,
+                             c.ice_volume_factor})
+        if (!finite(v) || v < 0)
+          r.fail("a contact parameter is negative or not a finite number");
+      if (!(c.bond_law.E_c0 > 0 && c.thickness > 0 && c.grain_density > 0 &&
+            c.time_step_safety > 0))
+        r.fail("Young's modulus, thickness, grain density or time step safety factor is not "
+               "positive");
+      for (const auto *v : {&state.grains.sx,
+                            &state.grains.sy,
+                            &state.grains.vx,
+                            &state.grains.vy,
+                            &state.grains.rotation,
+                            &state.grains.omega,
+                            &state.grains.fx,
+                            &state.grains.fy,
+                            &state.grains.torque,
+                            &state.list_sx,
+                            &state.list_sy,
+                            &state.list_r})
+        for (const double x : *v)
+          if (!finite(x))
+            r.fail("a grain's position, velocity, rotation or force is not a finite number");
+      for (const auto *v :
+           {&state.grains.r0, &state.grains.r, &state.grains.inv_mass, &state.grains.inv_inertia})
+        for (const double x : *v)
+          if (!(finite(x) && x > 0))
+            r.fail("a grain's radius, inverse mass or inverse inertia is not a positive number");
+      for (const Mat2 *m : {&state.cell, &state.reference_cell})
+        if (!finite_matrix(*m) || !(m->determinant() > 0))
+          r.fail("the periodic cell is not finite or is folded (determinant not positive)");
+      if (!finite_matrix(state.previous_velocity_gradient) || !finite_matrix(state.stress) ||
+          (has_list && !finite_matrix(state.list_cell)))
+        r.fail("a velocity gradient, stress or cell is not a finite number");
+      if (!(state.initial_porosity > 0 && state.initial_porosity < 1) ||
+          !(state.ice_saturation >= 0 && state.ice_saturation <= 1))
+        r.fail("the initial porosity is not in (0, 1) or the ice saturation not in [0, 1]");
+      for (const double v : {state.time_step,
+                             state.time_step_radius,
+                             state.list_skin,
+                             state.sum_contact_force,
+                             state.sum_net_force})
+        if (!finite(v) || v < 0)
+          r.fail("a time step, skin or force sum is negative or not a finite number");
+      if (!finite(state.max_overlap))
+        r.fail("the largest overlap is not a finite number");
+      for (std::size_t k = 0; k < state.pairs.size(); ++k)
+      {
+        const Pair &p = state.pairs[k];
+        if (!finite(p.ft) || !finite(p.gap0) || (p.flags & ~(pair_bonded | pair_broken)) != 0)
+          r.fail("a contact's force or gap is not a finite number, or its flags are unknown");
+        if (k > 0 && !(std::make_pair(state.pairs[k - 1].i, state.pairs[k - 1].j) <
+                       std::make_pair(p.i, p.j)))
+          r.fail("the contacts are not sorted by their grains, or one is listed twice");
+      }
       return state;
     }
 

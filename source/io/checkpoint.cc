@@ -6,6 +6,8 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -57,6 +59,13 @@ namespace frost
 
       using dem::fnv1a;
 
+      /// Why the last system call failed, in words.
+      std::string
+      system_error()
+      {
+        return std::strerror(errno);
+      }
+
       void
       sync_file(const fs::path &file)
       {
@@ -66,6 +75,37 @@ namespace frost
           ::fsync(fd);
           ::close(fd);
         }
+      }
+
+      /// Writes @p pieces to @p file and syncs it, with POSIX calls so that a failure (a full
+      /// disk: ENOSPC at write or at fsync) is seen and named.
+      void
+      write_and_sync(const fs::path &file, const std::vector<std::string_view> &pieces)
+      {
+        const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd < 0)
+          throw std::runtime_error("cannot create '" + file.string() + "': " + system_error());
+        for (const auto &p : pieces)
+        {
+          const char *data = p.data();
+          std::size_t left = p.size();
+          while (left > 0)
+          {
+            const ssize_t n = ::write(fd, data, left);
+            if (n < 0 && errno == EINTR)
+              continue;
+            if (n <= 0)
+            {
+              const std::string why = system_error();
+              ::close(fd);
+              throw std::runtime_error("cannot write '" + file.string() + "': " + why);
+            }
+            data += n;
+            left -= static_cast<std::size_t>(n);
+          }
+        }
+        if (::fsync(fd) != 0 || ::close(fd) != 0)
+          throw std::runtime_error("cannot write '" + file.string() + "': " + system_error());
       }
 
       /// Writes one file, magic | version | n_ranks | rank | step | payload length | payload |
@@ -91,17 +131,36 @@ namespace frost
         std::uint64_t checksum = fnv1a(head.data(), head.size());
         for (const auto &p : pieces)
           checksum = fnv1a(p.data(), p.size(), checksum);
+        std::vector<std::string_view> all;
+        all.reserve(pieces.size() + 2);
+        all.emplace_back(head);
+        all.insert(all.end(), pieces.begin(), pieces.end());
+        all.emplace_back(reinterpret_cast<const char *>(&checksum), sizeof(checksum));
+        write_and_sync(file, all);
+      }
+
+      /// Puts the complete checkpoint @p tmp in the place of @p final_dir. Where the file system
+      /// can, the two are exchanged in one atomic step (renameat2 with RENAME_EXCHANGE), so that
+      /// a kill at any moment leaves a complete checkpoint under @p final_dir; elsewhere the old
+      /// one is first moved to @p old, and read() recovers from a kill between the two renames.
+      void
+      swap_into_place(const fs::path &tmp, const fs::path &final_dir, const fs::path &old)
+      {
+        std::error_code ec;
+        fs::remove_all(old, ec);
+        if (fs::exists(final_dir))
         {
-          std::ofstream out(file, std::ios::binary | std::ios::trunc);
-          out.write(head.data(), head.size());
-          for (const auto &p : pieces)
-            out.write(p.data(), p.size());
-          out.write(reinterpret_cast<const char *>(&checksum), sizeof(checksum));
-          out.flush();
-          if (!out)
-            throw std::runtime_error("cannot write checkpoint file '" + file.string() + "'");
+#ifdef RENAME_EXCHANGE
+          if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, final_dir.c_str(), RENAME_EXCHANGE) == 0)
+          {
+            fs::remove_all(tmp, ec);
+            return;
+          }
+#endif
+          fs::rename(final_dir, old);
         }
-        sync_file(file);
+        fs::rename(tmp, final_dir);
+        fs::remove_all(old, ec);
       }
 
       struct Frame
@@ -282,7 +341,9 @@ namespace frost
       }
       error = dealii::Utilities::MPI::broadcast(comm, error, 0);
       if (!error.empty())
-        throw std::runtime_error(error);
+        throw WriteError("writing the checkpoint of step " + std::to_string(step) +
+                         " failed: " + error + "; the previous checkpoint, if any, is kept in '" +
+                         directory + "'");
       int ok = 1;
       try
       {
@@ -338,19 +399,36 @@ namespace frost
       ok = dealii::Utilities::MPI::min(ok, comm);
       if (ok && rank == 0)
       {
-        write_framed(tmp / "header.bin", {header}, n_ranks, 0, step);
-        std::error_code ec;
-        fs::remove_all(old, ec);
-        if (fs::exists(final_dir))
-          fs::rename(final_dir, old);
-        fs::rename(tmp, final_dir);
-        fs::remove_all(old, ec);
+        try
+        {
+          write_framed(tmp / "header.bin", {header}, n_ranks, 0, step);
+          swap_into_place(tmp, final_dir, old);
+        }
+        catch (const std::exception &e)
+        {
+          error = e.what();
+          ok    = 0;
+        }
       }
       ok = dealii::Utilities::MPI::min(ok, comm);
       if (!ok)
-        throw std::runtime_error("writing the checkpoint failed" +
-                                 (error.empty() ? std::string() : ": " + error) +
-                                 "; the previous checkpoint is kept");
+      {
+        // What the failed write left behind goes, so that a full disk gets its space back.
+        if (rank == 0)
+        {
+          std::error_code ec;
+          fs::remove_all(tmp, ec);
+        }
+        for (const auto &e : dealii::Utilities::MPI::all_gather(comm, error))
+          if (!e.empty())
+          {
+            error = e;
+            break;
+          }
+        throw WriteError("writing the checkpoint of step " + std::to_string(step) + " to '" +
+                         directory + "' failed" + (error.empty() ? std::string() : ": " + error) +
+                         "; the previous checkpoint, if any, is kept in '" + directory + "'");
+      }
     }
 
 
@@ -359,9 +437,18 @@ namespace frost
     {
       const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
       const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-      const fs::path     dir(directory);
+      fs::path           dir(directory);
       Frame              header, part;
       std::string        error;
+      // A kill between swap_into_place()'s renames: the new checkpoint is complete in .tmp (its
+      // header is written last), the previous one in .old.
+      if (!fs::exists(dir / "header.bin"))
+      {
+        if (fs::exists(fs::path(directory + ".tmp") / "header.bin"))
+          dir = directory + ".tmp";
+        else if (fs::exists(fs::path(directory + ".old") / "header.bin"))
+          dir = directory + ".old";
+      }
       if (!fs::is_directory(dir))
         error = "it is not a directory";
       if (error.empty())
@@ -397,7 +484,11 @@ namespace frost
           throw InputError("Checkpoint/Restart from = '" + directory + "' cannot be used: " + e +
                            ".");
       files = dealii::Utilities::MPI::broadcast(comm, files, 0);
-      return {header.step, std::move(header.payload), std::move(part.payload), std::move(files)};
+      return {header.step,
+              std::move(header.payload),
+              std::move(part.payload),
+              std::move(files),
+              dir.string()};
     }
   } // namespace checkpoint
 } // namespace frost

@@ -99,6 +99,7 @@ namespace frost
       select(points, comm);
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
+      file_name = file;
       out.open(file);
       out << "time";
       for (const auto &name : names)
@@ -123,9 +124,12 @@ namespace frost
     ids = new_ids;
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
+      file_name = file;
       out.open(file, std::ios::trunc);
       out << content;
-      out.flush();
+      const std::string error = write_failure(out, file);
+      if (!error.empty())
+        throw WriteError(error);
     }
   }
 
@@ -207,7 +211,9 @@ namespace frost
       out << buffer;
     }
     out << '\n';
-    out.flush();
+    const std::string error = write_failure(out, file_name);
+    if (!error.empty())
+      throw WriteError(error + "; the probe history up to the last checkpoint is in it");
   }
 
   template class Probes<2>;

@@ -27,18 +27,22 @@ namespace frost
     const std::string  stem    = base + "-" + dealii::Utilities::int_to_string(counter, 5);
     auto               piece   = [&](unsigned int r)
     { return stem + "." + dealii::Utilities::int_to_string(r, 4) + ".vtu"; };
+    std::string error;
     {
       std::ofstream out(directory + "/" + piece(rank));
       data_out.write_vtu(out);
+      error = write_failure(out, directory + "/" + piece(rank));
     }
-    if (rank == 0)
+    if (rank == 0 && error.empty())
     {
       std::vector<std::string> pieces;
       for (unsigned int r = 0; r < n_ranks; ++r)
         pieces.push_back(piece(r));
       std::ofstream out(directory + "/" + stem + ".pvtu");
       data_out.write_pvtu_record(out, pieces);
+      error = write_failure(out, directory + "/" + stem + ".pvtu");
     }
+    throw_write_error_on_every_rank(error, comm);
     return stem + ".pvtu";
   }
 
@@ -115,8 +119,14 @@ namespace frost
     {
       std::ofstream s(directory + "/solution.pvd");
       dealii::DataOutBase::write_pvd_record(s, solution_records);
+      std::string   error = write_failure(s, directory + "/solution.pvd");
       std::ofstream p(directory + "/particles.pvd");
       dealii::DataOutBase::write_pvd_record(p, particle_records);
+      if (error.empty())
+        error = write_failure(p, directory + "/particles.pvd");
+      // Rank 0 alone writes the records: the executable aborts the other ranks.
+      if (!error.empty())
+        throw WriteError(error);
     }
     ++counter;
   }

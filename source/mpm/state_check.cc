@@ -2,6 +2,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -134,6 +135,50 @@ namespace frost
       return n > 1 ? dealii::Utilities::MPI::broadcast(comm, what, first) : what;
     }
 
+    template <int dim>
+    void
+    StateExtremes::update(const MaterialPoints<dim> &points, const double time)
+    {
+      using L = PropertyLayout<dim>;
+      for (const auto &p : points.particle_handler)
+      {
+        const auto   props    = p.get_properties();
+        const double pressure = std::abs(props[L::pore_pressure]);
+        if (pressure > largest_pressure)
+        {
+          largest_pressure      = pressure;
+          largest_pressure_time = time;
+        }
+        lowest_temperature  = std::min(lowest_temperature, props[L::temperature]);
+        highest_temperature = std::max(highest_temperature, props[L::temperature]);
+        double u2           = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          u2 += props[L::displacement + d] * props[L::displacement + d];
+        largest_displacement = std::max(largest_displacement, std::sqrt(u2));
+      }
+    }
+
+
+    StateExtremes
+    StateExtremes::reduced(const MPI_Comm comm) const
+    {
+      StateExtremes r;
+      // The time of the largest pressure is that of the rank that holds it.
+      const double global_p   = dealii::Utilities::MPI::max(largest_pressure, comm);
+      r.largest_pressure      = global_p;
+      r.largest_pressure_time = dealii::Utilities::MPI::min(
+          largest_pressure == global_p ? largest_pressure_time
+                                       : std::numeric_limits<double>::infinity(),
+          comm);
+      r.lowest_temperature   = dealii::Utilities::MPI::min(lowest_temperature, comm);
+      r.highest_temperature  = dealii::Utilities::MPI::max(highest_temperature, comm);
+      r.largest_displacement = dealii::Utilities::MPI::max(largest_displacement, comm);
+      return r;
+    }
+
+
+    template void
+    StateExtremes::update<2>(const MaterialPoints<2> &, double);
     template std::string
     property_name<2>(unsigned int);
     template std::string

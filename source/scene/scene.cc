@@ -109,19 +109,31 @@ namespace frost
   Scene<dim>::run()
   {
     state = std::make_unique<State>(comm, output_parameters);
-    set_up();
-    if (state->restart)
-      restore();
-    auto &s = *state;
-    s.pcout << "Grid: " << s.grid.triangulation.n_global_active_cells() << " cells, "
-            << s.grid.dof_handler.n_dofs()
-            << " nodes; material points: " << s.points.n_global_points()
-            << "; ranks: " << dealii::Utilities::MPI::n_mpi_processes(comm) << std::endl;
-    if (!s.restart)
-      start_output();
-    time_loop();
-    final_report();
-    stop_timing();
+    try
+    {
+      set_up();
+      if (state->restart)
+        restore();
+      auto &s = *state;
+      s.pcout << "Grid: " << s.grid.triangulation.n_global_active_cells() << " cells, "
+              << s.grid.dof_handler.n_dofs()
+              << " nodes; material points: " << s.points.n_global_points()
+              << "; ranks: " << dealii::Utilities::MPI::n_mpi_processes(comm) << std::endl;
+      if (!s.restart)
+        start_output();
+      time_loop();
+      final_report();
+      stop_timing();
+    }
+    catch (...)
+    {
+      // The timers end here, quietly: left to the unwinding, deal.II's TimerOutput prints a
+      // banner about skipped MPI communication over the run's one message.
+      if (state->timer)
+        state->timer->disable_output();
+      stop_timing();
+      throw;
+    }
   }
 
   template class Scene<2>;

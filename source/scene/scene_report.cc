@@ -109,6 +109,39 @@ namespace frost
                     s.heat->heat_content(s.points));
       s.pcout << line;
     }
+    {
+      // Of the fields the scene solves for (doc/extremes.md).
+      const auto  e = s.extremes.reduced(comm);
+      std::string parts;
+      if (e.lowest_temperature <= e.highest_temperature)
+      {
+        if (hydraulics.enabled)
+        {
+          std::snprintf(line,
+                        sizeof(line),
+                        "|p| up to %.4e Pa (t = %.6g s)",
+                        e.largest_pressure,
+                        e.largest_pressure_time);
+          parts += line;
+        }
+        if (s.heat)
+        {
+          std::snprintf(line,
+                        sizeof(line),
+                        "temperature %.4g to %.4g C",
+                        e.lowest_temperature,
+                        e.highest_temperature);
+          parts += (parts.empty() ? "" : ", ") + std::string(line);
+        }
+        if (mechanics.enabled)
+        {
+          std::snprintf(line, sizeof(line), "displacement up to %.4e m", e.largest_displacement);
+          parts += (parts.empty() ? "" : ", ") + std::string(line);
+        }
+      }
+      if (!parts.empty())
+        s.pcout << "Extremes over the steps of this run: " << parts << '\n';
+    }
     if (s.hydro_mechanics)
     {
       std::snprintf(line,

@@ -141,9 +141,10 @@ namespace frost
                                    "malformed (") +
                        e.what() + ").");
     }
-    s.restored = checkpoint::Contents();
-    s.pcout << "Restarted from '" << checkpoint_parameters.restart_from << "' at step " << s.step
-            << ", t = " << s.time << " s" << std::endl;
+    const std::string from = s.restored.directory;
+    s.restored             = checkpoint::Contents();
+    s.pcout << "Restarted from '" << from << "' at step " << s.step << ", t = " << s.time << " s"
+            << std::endl;
   }
 
 

@@ -35,10 +35,15 @@ namespace frost
         throw InputError("Checkpoint/Restart from = '" + checkpoint_parameters.restart_from +
                          "' holds no adapted forest (file 'forest' in files.bin), which this "
                          "scene with 'Grid/Adaptive refinement' needs.");
-      forest = checkpoint_parameters.restart_from + "/forest";
+      forest = s.restored.directory + "/forest";
     }
     s.grid.create(grid_parameters, forest);
     s.points.generate(point_parameters, material);
+    if (!s.restart && s.points.n_global_points() == 0)
+      throw InputError(
+          "'Material points/Region' = '" + point_parameters.region +
+          "' holds none of the grid's point positions: the scene has no material points. "
+          "Allowed: an expression of x, y that is positive somewhere in the grid.");
     if (grid_parameters.adaptive.enabled())
       set_up_adaptive_refinement();
     {

@@ -176,10 +176,46 @@ namespace frost
     if (s.hydro_mechanics)
     {
       s.hydro_mechanics->step(s.points, s.weights, s.time, dt, s.temperature_increment, timer);
+      std::string                   lost; // the first point of this rank that left the grid
+      dealii::types::particle_index n_lost = 0;
       if (mechanics.enabled)
       {
         dealii::TimerOutput::Scope t(timer, "point sorting");
+        const auto                 before = s.points.n_global_points();
+        const auto connection             = s.points.particle_handler.signals.particle_lost.connect(
+            [&lost, time = s.time + dt](const auto &particle, const auto &)
+            {
+              if (!lost.empty())
+                return;
+              char line[200];
+              std::snprintf(line,
+                            sizeof(line),
+                            "material point %llu left the grid at (%.6g, %.6g), t = %.9g s",
+                            static_cast<unsigned long long>(particle->get_id()),
+                            particle->get_location()[0],
+                            particle->get_location()[1],
+                            time);
+              lost = line;
+            });
         s.points.particle_handler.sort_particles_into_subdomains_and_cells();
+        connection.disconnect();
+        n_lost = before - s.points.n_global_points();
+      }
+      if (n_lost > 0)
+      {
+        // Its mass, heat and water would vanish without a trace: stop instead.
+        const unsigned int n     = dealii::Utilities::MPI::n_mpi_processes(comm);
+        const unsigned int first = dealii::Utilities::MPI::min(
+            lost.empty() ? n : dealii::Utilities::MPI::this_mpi_process(comm),
+            comm);
+        if (first < n)
+          lost = dealii::Utilities::MPI::broadcast(comm, lost, first);
+        stop_timing();
+        throw RunStopped(std::to_string(n_lost) + " material point(s) left the grid; " + lost +
+                             ". Nothing of that step was written. Enlarge the grid beyond the "
+                             "material (room to heave into), or hold the material at the grid's "
+                             "faces ('Mechanics/Solid velocity').",
+                         4);
       }
     }
   }
@@ -203,7 +239,11 @@ namespace frost
                                              comm);
     }
     if (non_finite.empty())
+    {
+      dealii::TimerOutput::Scope t(*s.timer, "state check");
+      s.extremes.update(s.points, s.time);
       return;
+    }
     stop_timing();
     char when[100];
     std::snprintf(when, sizeof(when), "t = %.9g s (step %u)", s.time, s.step);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <iosfwd>
 #include <mpi.h>
 #include <stdexcept>
 #include <string>
@@ -50,4 +51,31 @@ namespace frost
     }
     int exit_code;
   };
+} // namespace frost
+
+namespace frost
+{
+  /**
+   * Results or a checkpoint that could not be written (a full disk, a file system gone
+   * read-only). The message names the file and the system's reason, and what was kept; the
+   * executable prints it once and exits with status 5. Thrown on every rank, or on rank 0 alone
+   * for what only rank 0 writes (the executable then aborts the other ranks).
+   */
+  class WriteError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+} // namespace frost
+
+namespace frost
+{
+  /// Flushes @p out and returns "" if everything written to it reached @p file, else a message
+  /// naming the file and the system's reason (for a WriteError).
+  std::string
+  write_failure(std::ostream &out, const std::string &file);
+
+  /// Collective: throws WriteError on every rank with the first rank's non-empty @p error.
+  void
+  throw_write_error_on_every_rank(const std::string &error, MPI_Comm comm);
 } // namespace frost

@@ -78,6 +78,9 @@ namespace frost
       std::string   header, part;
       /// The further files (files.bin), verified: their names, sorted.
       std::vector<std::string> files;
+      /// The directory read: the one asked for, or its DIR.tmp or DIR.old after a kill in the
+      /// middle of replacing it (write()).
+      std::string directory;
     };
 
     /**
@@ -85,7 +88,9 @@ namespace frost
      * this rank's part and, on rank 0, the further files listed in files.bin. Throws
      * frost::InputError naming the file and the reason if anything is missing, truncated,
      * corrupted, of another format version, from another step, or written by another number of
-     * ranks. Each file is read into one buffer, which becomes the part.
+     * ranks. Each file is read into one buffer, which becomes the part. If @p directory has no
+     * header because a run was killed between write()'s two renames (on a file system without
+     * an atomic exchange), the complete DIRECTORY.tmp, or else DIRECTORY.old, is read instead.
      */
     Contents
     read(const std::string &directory, MPI_Comm comm);

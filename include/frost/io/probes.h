@@ -84,5 +84,6 @@ namespace frost
     std::vector<dealii::Point<dim>>            locations;
     std::vector<dealii::types::particle_index> ids;
     std::ofstream                              out;
+    std::string                                file_name;
   };
 } // namespace frost

@@ -4,6 +4,7 @@
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/shape_functions.h>
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,5 +44,26 @@ namespace frost
                     const std::vector<std::pair<std::string, const NodalVector *>> &nodal,
                     const ParticleGridWeights<dim>                                 *weights,
                     MPI_Comm                                                        comm);
+
+    /**
+     * The extremes a run reached, over its points after every step: what a user looks at first
+     * when a parameter is pushed to its edge (doc/extremes.md). Local to a rank until reduced.
+     */
+    struct StateExtremes
+    {
+      double largest_pressure = 0, largest_pressure_time = 0;
+      double lowest_temperature   = std::numeric_limits<double>::infinity();
+      double highest_temperature  = -std::numeric_limits<double>::infinity();
+      double largest_displacement = 0;
+
+      /// Takes in the local points' state at @p time.
+      template <int dim>
+      void
+      update(const MaterialPoints<dim> &points, double time);
+
+      /// The extremes over all ranks (collective).
+      StateExtremes
+      reduced(MPI_Comm comm) const;
+    };
   } // namespace mpm
 } // namespace frost

@@ -13,6 +13,7 @@
 #include <frost/mpm/material_points.h>
 #include <frost/mpm/point_data.h>
 #include <frost/mpm/shape_functions.h>
+#include <frost/mpm/state_check.h>
 #include <frost/scene/scene.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -78,6 +79,8 @@ namespace frost
     std::unique_ptr<VtuOutput<dim>>       output;
     mpm::NodalVector                      nodal_mass, nodal_temperature;
     double                                heat_0 = 0, grain_mass_0 = 0;
+    /// The extremes of the points' state over the steps of this run (the final report).
+    mpm::StateExtremes extremes;
 
     mpm::ParticleGridWeights<dim>          weights;
     mpm::ShapeFunctionType                 shape = mpm::ShapeFunctionType::gimp;

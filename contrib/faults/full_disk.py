@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Full-disk campaign: the quickstart writes its results to a small tmpfs; once its first
+checkpoint is on disk, a filler file takes all but a little of the space, so that a later write
+fails with ENOSPC. Two cases:
+  checkpoint  room for the probe rows but not for the next checkpoint;
+  results     no room at all: the next probe row or VTU file fails.
+Each must stop with one message naming the file and the reason and exit 5; the previous
+checkpoint must survive, and a restart from it (on a disk with room) must finish with the
+probes.csv of an uninterrupted run, bitwise.
+
+  contrib/faults/full_disk.py FROST [--work DIR]
+
+Needs to mount a tmpfs (root, or a container that allows it); says so and exits 77 otherwise.
+"""
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.dirname(os.path.dirname(here))
+quickstart = os.path.join(root, "examples", "quickstart", "quickstart.prm")
+interval = 40
+
+
+def env():
+    e = dict(os.environ)
+    e.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    return e
+
+
+def scene(out, restart=None):
+    return (open(quickstart).read()
+            + "\nsubsection Checkpoint\n  set Interval = %d\n" % interval
+            + ("  set Restart from = %s\n" % restart if restart else "") + "end\n"
+            + "subsection Output\n  set Directory = %s\n  set Progress = false\n"
+            "  set Timer summary = false\nend\n" % out)
+
+
+def run(frost, cwd, text, name, wait=True):
+    path = os.path.join(cwd, name)
+    open(path, "w").write(text)
+    p = subprocess.Popen([frost, path], cwd=cwd, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.PIPE, text=True, env=env())
+    if wait:
+        err = p.communicate()[1]
+        return p.returncode, err
+    return p
+
+
+def step_of(directory):
+    import struct
+    with open(os.path.join(directory, "header.bin"), "rb") as f:
+        return struct.unpack("<Q", f.read(28)[20:28])[0]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("frost")
+    ap.add_argument("--work", default="/tmp/frost-full-disk")
+    args = ap.parse_args()
+    frost = os.path.abspath(args.frost)
+    work = os.path.abspath(args.work)
+    mnt = os.path.join(work, "small-disk")
+    subprocess.run(["umount", mnt], stderr=subprocess.DEVNULL)
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(mnt)
+
+    status, err = run(frost, work, scene("whole"), "whole.prm")
+    if status != 0:
+        print("the uninterrupted run failed:", err)
+        return 1
+    reference = open(os.path.join(work, "whole", "probes.csv"), "rb").read()
+    size = sum(os.path.getsize(os.path.join(work, "whole", "checkpoint", f))
+               for f in os.listdir(os.path.join(work, "whole", "checkpoint")))
+    print("checkpoint: %.1f MB" % (size / 1e6))
+
+    ok = True
+    print("%-11s %5s %-16s %-22s %s" % ("case", "exit", "checkpoint kept", "restart finishes",
+                                          "message"))
+    for case, headroom in (("checkpoint", size // 2), ("results", 0)):
+        if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=%d" % (4 * size + (64 << 20)),
+                           "tmpfs", mnt], stderr=subprocess.DEVNULL).returncode != 0:
+            print("full_disk.py: cannot mount a tmpfs here (needs root); skipped")
+            return 77
+        try:
+            p = run(frost, mnt, scene("out"), "scene.prm", wait=False)
+            ckpt = os.path.join(mnt, "out", "checkpoint")
+            while p.poll() is None and not os.path.exists(os.path.join(ckpt, "header.bin")):
+                time.sleep(0.001)
+            st = os.statvfs(mnt)
+            free = st.f_bavail * st.f_frsize
+            with open(os.path.join(mnt, "filler"), "wb") as f:
+                try:
+                    f.write(b"\0" * max(0, free - headroom))
+                    if headroom == 0:
+                        while True:  # the last blocks too
+                            f.write(b"\0" * 4096)
+                            f.flush()
+                except OSError:
+                    pass
+            err = p.communicate()[1]
+            messages = [l for l in err.split("\n") if l.startswith("frost: ")]
+            kept = os.path.exists(os.path.join(ckpt, "header.bin"))
+            step = step_of(ckpt) if kept else None
+            # The kept checkpoint, moved to a disk with room, finishes the run.
+            same = False
+            if kept:
+                shutil.rmtree(os.path.join(work, "resumed"), ignore_errors=True)
+                shutil.copytree(os.path.join(mnt, "out"), os.path.join(work, "resumed"))
+                rs, rerr = run(frost, work, scene("resumed", "resumed/checkpoint"), "resumed.prm")
+                final = os.path.join(work, "resumed", "probes.csv")
+                same = rs == 0 and open(final, "rb").read() == reference
+            good = (p.returncode == 5 and len(messages) == 1 and "No space left" in messages[0]
+                    and kept and same)
+            ok = ok and good
+            print("%-11s %5d %-16s %-22s %s" % (case, p.returncode,
+                                                  "step %d" % step if kept else "NO",
+                                                  "bitwise same probes" if same else "NO",
+                                                  messages[0] if messages else err.strip()[:200]))
+        finally:
+            subprocess.run(["umount", mnt])
+    print("campaign:", "passed" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
