@@ -2,8 +2,9 @@
 """Full-disk campaign: the quickstart writes its results to a small tmpfs; once its first
 checkpoint is on disk, a filler file takes all but a little of the space, so that a later write
 fails with ENOSPC. Two cases:
-  checkpoint  room for the probe rows but not for the next checkpoint;
-  results     no room at all: the next probe row or VTU file fails.
+  checkpoint  room for the probe rows (written every step) but not for the next checkpoint;
+  no room     no room at all: whatever is written next fails (in the runs so far the next
+              checkpoint still came first: the probe rows fit into pages already allocated).
 Each must stop with one message naming the file and the reason and exit 5; the previous
 checkpoint must survive, and a restart from it (on a disk with room) must finish with the
 probes.csv of an uninterrupted run, bitwise.
@@ -33,11 +34,13 @@ def env():
 
 
 def scene(out, restart=None):
+    # Probes every step: with no room left, the next row needs a new page before the next
+    # checkpoint is due.
     return (open(quickstart).read()
             + "\nsubsection Checkpoint\n  set Interval = %d\n" % interval
             + ("  set Restart from = %s\n" % restart if restart else "") + "end\n"
             + "subsection Output\n  set Directory = %s\n  set Progress = false\n"
-            "  set Timer summary = false\nend\n" % out)
+            "  set Probe interval = 5e-4\n  set Timer summary = false\nend\n" % out)
 
 
 def run(frost, cwd, text, name, wait=True):
@@ -81,27 +84,28 @@ def main():
     ok = True
     print("%-11s %5s %-16s %-22s %s" % ("case", "exit", "checkpoint kept", "restart finishes",
                                           "message"))
-    for case, headroom in (("checkpoint", size // 2), ("results", 0)):
+    for case, headroom in (("checkpoint", size // 2), ("no room", 0)):
         if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=%d" % (4 * size + (64 << 20)),
                            "tmpfs", mnt], stderr=subprocess.DEVNULL).returncode != 0:
             print("full_disk.py: cannot mount a tmpfs here (needs root); skipped")
             return 77
+        p = run(frost, mnt, scene("out"), "scene.prm", wait=False)
         try:
-            p = run(frost, mnt, scene("out"), "scene.prm", wait=False)
             ckpt = os.path.join(mnt, "out", "checkpoint")
             while p.poll() is None and not os.path.exists(os.path.join(ckpt, "header.bin")):
                 time.sleep(0.001)
             st = os.statvfs(mnt)
             free = st.f_bavail * st.f_frsize
-            with open(os.path.join(mnt, "filler"), "wb") as f:
-                try:
-                    f.write(b"\0" * max(0, free - headroom))
-                    if headroom == 0:
-                        while True:  # the last blocks too
-                            f.write(b"\0" * 4096)
-                            f.flush()
-                except OSError:
-                    pass
+            fd = os.open(os.path.join(mnt, "filler"), os.O_WRONLY | os.O_CREAT)
+            try:
+                left = max(0, free - headroom)
+                while left > 0:
+                    left -= os.write(fd, b"\0" * min(left, 1 << 20))
+                while headroom == 0:  # the last blocks too
+                    os.write(fd, b"\0" * 4096)
+            except OSError:
+                pass
+            os.close(fd)
             err = p.communicate()[1]
             messages = [l for l in err.split("\n") if l.startswith("frost: ")]
             kept = os.path.exists(os.path.join(ckpt, "header.bin"))
@@ -122,6 +126,9 @@ def main():
                                                   "bitwise same probes" if same else "NO",
                                                   messages[0] if messages else err.strip()[:200]))
         finally:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
             subprocess.run(["umount", mnt])
     print("campaign:", "passed" if ok else "FAILED")
     return 0 if ok else 1

@@ -112,16 +112,24 @@ namespace frost
 
   template <int dim>
   void
-  Probes<dim>::reattach(const std::vector<dealii::types::particle_index> &new_ids,
-                        const std::string                                &file,
-                        const std::string                                &content,
-                        const MPI_Comm                                    comm)
+  Probes<dim>::follow(const std::vector<dealii::types::particle_index> &new_ids)
   {
     if (new_ids.size() != names.size())
       throw InputError("The checkpoint has " + std::to_string(new_ids.size()) +
                        " probes and 'Output/Probes' names " + std::to_string(names.size()) +
                        "; the probes cannot change on a restart.");
     ids = new_ids;
+  }
+
+
+  template <int dim>
+  void
+  Probes<dim>::reattach(const std::vector<dealii::types::particle_index> &new_ids,
+                        const std::string                                &file,
+                        const std::string                                &content,
+                        const MPI_Comm                                    comm)
+  {
+    follow(new_ids);
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
       file_name = file;

@@ -116,6 +116,12 @@ namespace frost
         if (s.models)
           s.models->deserialize(model_states);
       }
+      // Probes chosen in a preparation stage follow the same points after the restart (chosen
+      // again at t = 0, they were the points nearest their locations then, and the probes of a
+      // restart from t < 0 were other points': contrib/faults/full_disk.py).
+      if (s.time < 0 && !s.probes.empty() && !saved.probe_ids.empty())
+        s.probes.follow(std::vector<dealii::types::particle_index>(saved.probe_ids.begin(),
+                                                                   saved.probe_ids.end()));
       if (s.time >= 0)
       {
         if (!s.probes.empty())

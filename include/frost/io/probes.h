@@ -50,6 +50,11 @@ namespace frost
         const std::vector<std::pair<dealii::types::particle_index, dealii::types::particle_index>>
             &renamed);
 
+    /// Follows the points @p ids (a checkpoint's, written before the probes were attached: in a
+    /// preparation stage), as if select() had chosen them.
+    void
+    follow(const std::vector<dealii::types::particle_index> &ids);
+
     /// Continues from a checkpoint: the probes follow @p ids again, and rank 0 rewrites @p file
     /// with @p content (the rows written before the checkpoint) and appends to it.
     void
