@@ -214,6 +214,12 @@ def cases():
              "Heat transfer/Enabled": "false"}, "pwave:" + f)
     add("mechanics", "dt = 1.1 x p-wave limit, not allowed", COLUMN,
         {"Heat transfer/Enabled": "false"}, "pwave:1.1")
+    add("mechanics", "column lifted 0.15 m at 1.5 m/s: bottom cells emptied", COLUMN,
+        {"Grid/Upper corner": "0.1, 2.4", "Grid/Cells": "1, 24",
+         "Mechanics/Solid velocity": "bottom: x = 0, y = 1.5 * (t < 0.1); left: x = 0; right: x = 0",
+         "Hydraulics/Enabled": "false", "Heat transfer/Enabled": "false",
+         "Material points/Initial effective stress": "0, 0, 0",
+         "Mechanics/Traction": "", "Simulation control/End time": "0.2"})
     add("mechanics", "points pushed out of the grid", COLUMN,
         {"Mechanics/Solid velocity": "bottom: x = 0, y = 0.5 * (t > 0); left: x = 0; right: x = 0",
          "Hydraulics/Liquid velocity": "left: x = 0; right: x = 0",
@@ -233,8 +239,14 @@ def cases():
                                          "DEM RVE/Packing/Maximum radius": "1.2e-5"})
     add("DEM RVE", "radii 1 m", RVE, {"DEM RVE/Packing/Minimum radius": "0.8",
                                       "DEM RVE/Packing/Maximum radius": "1.2"})
-    add("DEM RVE", "packing overlapping heavily", RVE,
+    add("DEM RVE", "packing asked to overlap (solid fraction 1.2)", RVE,
         {"DEM RVE/Packing/Initial solid fraction": "1.2"})
+    # A prepared packing whose radii are then scaled by 1.3 (overlaps of up to 60% of a radius),
+    # loaded as a packing file by the laboratory and by the column with RVEs.
+    add("DEM RVE", "100-grain packing file, radii x 1.3, laboratory", RVE,
+        {"DEM RVE/Packing/Packing file": "overlapping.state"}, "overlap100")
+    add("DEM RVE", "16-grain packing file, radii x 1.3, column", COLUMN_RVE,
+        {"DEM RVE/Packing/Packing file": "overlapping.state"}, "overlap16")
     # Geometry
     for n in ["0.01", "0.6"]:
         add("geometry", "porosity %s" % n, COLUMN, {"Material/Porosity": n})
@@ -254,6 +266,39 @@ def cases():
         add("geometry", "%s points per cell direction" % p, COLUMN,
             {"Material points/Points per cell direction": p})
     return c
+
+
+def make_overlapping_packing(frost, d, timeout, grains, factor=1.3):
+    """Prepares the RVE laboratory's packing of @p grains grains and writes it to D/overlapping.state with
+    every radius (r_0 and r) times @p factor and the inverse masses and inertiae to match: the
+    state file layout of dem/state_file.cc (magic 8, version 4, byte-order tag 4, 18 contact
+    parameters, then 13 arrays of a count and doubles: sx, sy, vx, vy, rotation, omega, r0, r,
+    inv_mass, inv_inertia, fx, fy, torque, ..., FNV-1a of the rest)."""
+    import struct
+    prep = os.path.join(d, "prepare")
+    text = apply(RVE, {"RVE laboratory/Test": "none", "RVE laboratory/Ice saturation": "0",
+                       "DEM RVE/Packing/Number of grains": grains,
+                       "DEM RVE/Packing/Save packing to": "packing.state"})
+    run(frost, prep, text, timeout)
+    data = bytearray(open(os.path.join(prep, "out", "packing.state"), "rb").read())
+    pos = 16 + 18 * 8
+    arrays = {}
+    for name in ["sx", "sy", "vx", "vy", "rotation", "omega", "r0", "r", "inv_mass",
+                 "inv_inertia"]:
+        n = struct.unpack_from("<Q", data, pos)[0]
+        arrays[name] = pos + 8
+        pos += 8 + 8 * n
+    scale = {"r0": factor, "r": factor, "inv_mass": factor ** -2, "inv_inertia": factor ** -4}
+    for name, f in scale.items():
+        for k in range(n):
+            at = arrays[name] + 8 * k
+            struct.pack_into("<d", data, at, struct.unpack_from("<d", data, at)[0] * f)
+    h = 1469598103934665603
+    for b in data[:-8]:
+        h = ((h ^ b) * 1099511628211) & ((1 << 64) - 1)
+    struct.pack_into("<Q", data, len(data) - 8, h)
+    os.makedirs(d, exist_ok=True)
+    open(os.path.join(d, "overlapping.state"), "wb").write(bytes(data))
 
 
 def apply(base, changes):
@@ -355,10 +400,12 @@ def main():
             continue
         d = os.path.join(work, "case-%02d" % k)
         changes = dict(changes)
+        if note.startswith("overlap"):
+            make_overlapping_packing(frost, d, args.timeout, note[len("overlap"):])
         if note == "sealed":
             p, S = sealed_pressure()
             name += " (closed form %.3g Pa)" % p
-        elif note:
+        elif ":" in note:
             # A time step as a multiple of the limit that Frost prints for the base time step.
             kind, factor = note.split(":")
             what = ("Explicit heat conduction" if kind.startswith("heat")

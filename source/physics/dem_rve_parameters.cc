@@ -1,10 +1,15 @@
 #include <frost/base/expression.h>
 #include <frost/base/input_error.h>
+#include <frost/dem/neighbor_search.h>
 #include <frost/dem/state_file.h>
 #include <frost/physics/dem_rve_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace frost
 {
@@ -441,6 +446,49 @@ namespace frost
                          std::to_string(parameters.contact.thickness) + " and " +
                          std::to_string(parameters.contact.grain_density) +
                          ". Use the same values, or prepare a new packing.");
+      // A packing whose grains reach across its cell (overlapping grains scaled up by another
+      // program) would stop the first DEM step, after the output began: a trial neighbour search
+      // refuses it now.
+      dem::RveState trial = packing;
+      try
+      {
+        dem::NeighborSearch().rebuild(trial);
+      }
+      catch (const std::runtime_error &e)
+      {
+        throw InputError("The packing '" + file + "' cannot be used: " + e.what() +
+                         " (entry 'DEM RVE/Packing/Packing file').");
+      }
+      // Grains that overlap heavily: a prepared packing's overlaps are a few thousandths of a
+      // radius. With radii scaled by 1.3 the 100-grain packing had a porosity of -0.39 and ran to
+      // a mean stress of -4e11 Pa without a word (doc/extremes.md).
+      const auto &g          = trial.grains;
+      const auto &H          = trial.cell;
+      double      grain_area = 0, worst = 0;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        grain_area += M_PI * g.r[k] * g.r[k];
+      for (const auto &pair : trial.pairs)
+      {
+        const double ds_x = g.sx[pair.j] - g.sx[pair.i] + pair.image_x,
+                     ds_y = g.sy[pair.j] - g.sy[pair.i] + pair.image_y;
+        const double d    = std::hypot(H.xx * ds_x + H.xy * ds_y, H.yx * ds_x + H.yy * ds_y);
+        worst =
+            std::max(worst, (g.r[pair.i] + g.r[pair.j] - d) / std::min(g.r[pair.i], g.r[pair.j]));
+      }
+      const double porosity = 1 - grain_area / std::abs(H.determinant());
+      if (!(porosity > 0) || worst > 0.25)
+      {
+        char text[300];
+        std::snprintf(text,
+                      sizeof(text),
+                      "its grains overlap heavily (porosity %.4g, largest overlap %.3g of the "
+                      "smaller radius). Allowed: a porosity above 0 and overlaps up to 0.25 of "
+                      "the smaller radius; prepare the packing with Frost",
+                      porosity,
+                      worst);
+        throw InputError("The packing '" + file + "' cannot be used: " + text +
+                         " (entry 'DEM RVE/Packing/Packing file').");
+      }
       return packing;
     }
 

@@ -15,6 +15,17 @@
 
 namespace frost
 {
+  namespace
+  {
+    /// A time in a message, with the digits that tell a step just above a limit from the limit.
+    std::string
+    seconds(const double t)
+    {
+      char text[40];
+      std::snprintf(text, sizeof(text), "%.6g", t);
+      return text;
+    }
+  } // namespace
 
 
   template <int dim>
@@ -235,12 +246,11 @@ namespace frost
       if (report)
         s.pcout << line;
       if (control.time_step > dt_max && !thermal.allow_unstable_step)
-        throw InputError(
-            "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
-            " s exceeds the critical time step of explicit heat conduction, " +
-            std::to_string(dt_max) +
-            " s (h_min^2 (C / kappa)_min / (2 dim)). Choose a smaller step, or set "
-            "'Heat transfer/Allow unstable time step = true'.");
+        throw InputError("Entry 'Simulation control/Time step' = " + seconds(control.time_step) +
+                         " s exceeds the critical time step of explicit heat conduction, " +
+                         seconds(dt_max) +
+                         " s (h_min^2 (C / kappa)_min / (2 dim)). Choose a smaller step, or set "
+                         "'Heat transfer/Allow unstable time step = true'.");
     }
   }
 
@@ -265,9 +275,9 @@ namespace frost
         s.pcout << line;
       if (control.time_step > dt_max && !mechanics.allow_unstable_step)
         throw InputError(
-            "Entry 'Simulation control/Time step' = " + std::to_string(control.time_step) +
+            "Entry 'Simulation control/Time step' = " + seconds(control.time_step) +
             " s exceeds the p-wave critical time step of the explicit stress update, " +
-            std::to_string(dt_max) +
+            seconds(dt_max) +
             " s (0.6 h_min sqrt(rho_sc / M): Eq. 20 with a Courant factor, least favourable of "
             "frozen and unfrozen). Choose a smaller step, or set 'Mechanics/Allow unstable time "
             "step = true'.");

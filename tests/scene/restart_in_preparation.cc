@@ -66,7 +66,8 @@ main(int argc, char **argv)
   fs::rename("stage/checkpoint", "saved");
   fs::create_directories("restarted");
   const std::string log = frost_tests::run_scene(
-      scene("restarted", 0.01, "  set Interval = 6\n  set Restart from = saved\n"), world);
+      scene("restarted", 0.01, "  set Interval = 6\n  set Restart from = saved\n"),
+      world);
   std::cout << frost_tests::line_starting(log, "Restarted") << "\n";
 
   const std::string whole = frost_tests::read_file("whole/probes.csv");
