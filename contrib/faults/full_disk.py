@@ -2,9 +2,10 @@
 """Full-disk campaign: the quickstart writes its results to a small tmpfs; once its first
 checkpoint is on disk, a filler file takes all but a little of the space, so that a later write
 fails with ENOSPC. Two cases:
-  checkpoint  room for the probe rows (written every step) but not for the next checkpoint;
-  no room     no room at all: whatever is written next fails (in the runs so far the next
-              checkpoint still came first: the probe rows fit into pages already allocated).
+  checkpoint  a checkpoint every 40 steps: room for the probe rows (written every step) but not
+              for the next checkpoint;
+  results     a checkpoint every 1000 steps and no room at all: a probe row or a VTU file fails
+              long before the next checkpoint is due.
 Each must stop with one message naming the file and the reason and exit 5; the previous
 checkpoint must survive, and a restart from it (on a disk with room) must finish with the
 probes.csv of an uninterrupted run, bitwise.
@@ -24,7 +25,6 @@ import time
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
 quickstart = os.path.join(root, "examples", "quickstart", "quickstart.prm")
-interval = 40
 
 
 def env():
@@ -33,9 +33,8 @@ def env():
     return e
 
 
-def scene(out, restart=None):
-    # Probes every step: with no room left, the next row needs a new page before the next
-    # checkpoint is due.
+def scene(out, interval, restart=None):
+    # Probes every step: with no room left, the next row soon needs a page of its own.
     return (open(quickstart).read()
             + "\nsubsection Checkpoint\n  set Interval = %d\n" % interval
             + ("  set Restart from = %s\n" % restart if restart else "") + "end\n"
@@ -72,24 +71,29 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(mnt)
 
-    status, err = run(frost, work, scene("whole"), "whole.prm")
-    if status != 0:
-        print("the uninterrupted run failed:", err)
-        return 1
-    reference = open(os.path.join(work, "whole", "probes.csv"), "rb").read()
-    size = sum(os.path.getsize(os.path.join(work, "whole", "checkpoint", f))
-               for f in os.listdir(os.path.join(work, "whole", "checkpoint")))
+    # The uninterrupted runs, with the campaign's checkpoint intervals (writing one restarts
+    # the AMG hierarchy).
+    reference = {}
+    for interval in (40, 1000):
+        whole = "whole-%d" % interval
+        status, err = run(frost, work, scene(whole, interval), whole + ".prm")
+        if status != 0:
+            print("the uninterrupted run failed:", err)
+            return 1
+        reference[interval] = open(os.path.join(work, whole, "probes.csv"), "rb").read()
+    size = sum(os.path.getsize(os.path.join(work, "whole-40", "checkpoint", f))
+               for f in os.listdir(os.path.join(work, "whole-40", "checkpoint")))
     print("checkpoint: %.1f MB" % (size / 1e6))
 
     ok = True
     print("%-11s %5s %-16s %-22s %s" % ("case", "exit", "checkpoint kept", "restart finishes",
                                           "message"))
-    for case, headroom in (("checkpoint", size // 2), ("no room", 0)):
+    for case, headroom, interval in (("checkpoint", size // 2, 40), ("results", 0, 1000)):
         if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=%d" % (4 * size + (64 << 20)),
                            "tmpfs", mnt], stderr=subprocess.DEVNULL).returncode != 0:
             print("full_disk.py: cannot mount a tmpfs here (needs root); skipped")
             return 77
-        p = run(frost, mnt, scene("out"), "scene.prm", wait=False)
+        p = run(frost, mnt, scene("out", interval), "scene.prm", wait=False)
         try:
             ckpt = os.path.join(mnt, "out", "checkpoint")
             while p.poll() is None and not os.path.exists(os.path.join(ckpt, "header.bin")):
@@ -115,11 +119,15 @@ def main():
             if kept:
                 shutil.rmtree(os.path.join(work, "resumed"), ignore_errors=True)
                 shutil.copytree(os.path.join(mnt, "out"), os.path.join(work, "resumed"))
-                rs, rerr = run(frost, work, scene("resumed", "resumed/checkpoint"), "resumed.prm")
+                rs, rerr = run(frost, work, scene("resumed", interval, "resumed/checkpoint"),
+                               "resumed.prm")
                 final = os.path.join(work, "resumed", "probes.csv")
-                same = rs == 0 and open(final, "rb").read() == reference
+                same = rs == 0 and open(final, "rb").read() == reference[interval]
+            # The file that failed: the checkpoint in the first case, a result in the second.
+            names_it = messages and (("writing the checkpoint" in messages[0]) ==
+                                     (case == "checkpoint"))
             good = (p.returncode == 5 and len(messages) == 1 and "No space left" in messages[0]
-                    and kept and same)
+                    and names_it and kept and same)
             ok = ok and good
             print("%-11s %5d %-16s %-22s %s" % (case, p.returncode,
                                                   "step %d" % step if kept else "NO",

@@ -221,7 +221,7 @@ namespace frost
     out << '\n';
     const std::string error = write_failure(out, file_name);
     if (!error.empty())
-      throw WriteError(error + "; the probe history up to the last checkpoint is in it");
+      throw WriteError(error + "; a restart from the last checkpoint rewrites it");
   }
 
   template class Probes<2>;
