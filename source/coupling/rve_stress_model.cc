@@ -48,6 +48,10 @@ namespace frost
                             << " grains, seed " << parameters.seed << ")" << std::endl;
                 packings.push_back(dem::generate_random_packing(parameters, rve.contact));
                 dem::compact_isotropically(packings.back(), parameters, nullptr);
+                physics::check_packing(packings.back(),
+                                       "The packing prepared with seed " +
+                                           std::to_string(parameters.seed),
+                                       " (subsections 'DEM RVE/Packing' and 'DEM RVE/Contact')");
               }
             for (auto &packing : packings)
             {

@@ -423,6 +423,54 @@ namespace frost
     }
 
 
+    void
+    check_packing(const dem::RveState &packing, const std::string &what, const std::string &where)
+    {
+      // A packing whose grains reach across its cell would stop the first DEM step, after the
+      // output began: a trial neighbour search refuses it now.
+      dem::RveState trial = packing;
+      try
+      {
+        dem::NeighborSearch().rebuild(trial);
+      }
+      catch (const std::runtime_error &e)
+      {
+        throw InputError(what + " cannot be used: " + e.what() + where + ".");
+      }
+      // Grains that overlap heavily: a prepared packing's overlaps are a few thousandths of a
+      // radius. With radii scaled by 1.3 the 100-grain packing had a porosity of -0.39 and ran to
+      // a mean stress of -4e11 Pa without a word; grains of 1e-5 m, too soft for 100 kPa (their
+      // contact stiffness is E r), compacted to a porosity of -1.9 (doc/extremes.md).
+      const auto &g          = trial.grains;
+      const auto &H          = trial.cell;
+      double      grain_area = 0, worst = 0;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        grain_area += M_PI * g.r[k] * g.r[k];
+      for (const auto &pair : trial.pairs)
+      {
+        const double ds_x = g.sx[pair.j] - g.sx[pair.i] + pair.image_x,
+                     ds_y = g.sy[pair.j] - g.sy[pair.i] + pair.image_y;
+        const double d    = std::hypot(H.xx * ds_x + H.xy * ds_y, H.yx * ds_x + H.yy * ds_y);
+        worst =
+            std::max(worst, (g.r[pair.i] + g.r[pair.j] - d) / std::min(g.r[pair.i], g.r[pair.j]));
+      }
+      const double porosity = 1 - grain_area / std::abs(H.determinant());
+      if (!(porosity > 0) || worst > 0.25)
+      {
+        char text[400];
+        std::snprintf(text,
+                      sizeof(text),
+                      " cannot be used: its grains overlap heavily (porosity %.4g, largest overlap "
+                      "%.3g of the smaller radius). Allowed: a porosity above 0 and overlaps up "
+                      "to 0.25 of the smaller radius; grains too soft for the target pressure "
+                      "(the contact stiffness is Young's modulus times the radius) overlap so",
+                      porosity,
+                      worst);
+        throw InputError(what + text + where + ".");
+      }
+    }
+
+
     dem::RveState
     load_packing(const DemRveParameters &parameters, const std::string &file)
     {
@@ -446,49 +494,9 @@ namespace frost
                          std::to_string(parameters.contact.thickness) + " and " +
                          std::to_string(parameters.contact.grain_density) +
                          ". Use the same values, or prepare a new packing.");
-      // A packing whose grains reach across its cell (overlapping grains scaled up by another
-      // program) would stop the first DEM step, after the output began: a trial neighbour search
-      // refuses it now.
-      dem::RveState trial = packing;
-      try
-      {
-        dem::NeighborSearch().rebuild(trial);
-      }
-      catch (const std::runtime_error &e)
-      {
-        throw InputError("The packing '" + file + "' cannot be used: " + e.what() +
-                         " (entry 'DEM RVE/Packing/Packing file').");
-      }
-      // Grains that overlap heavily: a prepared packing's overlaps are a few thousandths of a
-      // radius. With radii scaled by 1.3 the 100-grain packing had a porosity of -0.39 and ran to
-      // a mean stress of -4e11 Pa without a word (doc/extremes.md).
-      const auto &g          = trial.grains;
-      const auto &H          = trial.cell;
-      double      grain_area = 0, worst = 0;
-      for (std::size_t k = 0; k < g.size(); ++k)
-        grain_area += M_PI * g.r[k] * g.r[k];
-      for (const auto &pair : trial.pairs)
-      {
-        const double ds_x = g.sx[pair.j] - g.sx[pair.i] + pair.image_x,
-                     ds_y = g.sy[pair.j] - g.sy[pair.i] + pair.image_y;
-        const double d    = std::hypot(H.xx * ds_x + H.xy * ds_y, H.yx * ds_x + H.yy * ds_y);
-        worst =
-            std::max(worst, (g.r[pair.i] + g.r[pair.j] - d) / std::min(g.r[pair.i], g.r[pair.j]));
-      }
-      const double porosity = 1 - grain_area / std::abs(H.determinant());
-      if (!(porosity > 0) || worst > 0.25)
-      {
-        char text[300];
-        std::snprintf(text,
-                      sizeof(text),
-                      "its grains overlap heavily (porosity %.4g, largest overlap %.3g of the "
-                      "smaller radius). Allowed: a porosity above 0 and overlaps up to 0.25 of "
-                      "the smaller radius; prepare the packing with Frost",
-                      porosity,
-                      worst);
-        throw InputError("The packing '" + file + "' cannot be used: " + text +
-                         " (entry 'DEM RVE/Packing/Packing file').");
-      }
+      check_packing(packing,
+                    "The packing '" + file + "'",
+                    " (entry 'DEM RVE/Packing/Packing file')");
       return packing;
     }
 

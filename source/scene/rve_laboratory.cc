@@ -545,6 +545,9 @@ namespace frost
                       static_cast<unsigned int>(state.grains.size()),
                       steps);
         pcout << line;
+        physics::check_packing(state,
+                               "The prepared packing",
+                               " (subsections 'DEM RVE/Packing' and 'DEM RVE/Contact')");
       }
       if (!rve_parameters.save_packing_file.empty())
         dem::save_state(state, dir + rve_parameters.save_packing_file);

@@ -106,9 +106,19 @@ namespace frost
     };
 
     /**
-     * Loads the packing file of @p parameters. A missing or corrupted file, or a packing prepared
-     * with another out-of-plane thickness or grain density than @p parameters give (its stresses
-     * would not hold), is refused with a frost::InputError naming the entry.
+     * Refuses, with a frost::InputError "@p what cannot be used: ...@p where.", a packing whose
+     * grains reach across its periodic cell, whose porosity is not above 0 or whose largest
+     * overlap exceeds 0.25 of the smaller radius: grains scaled up by another program, or
+     * prepared too soft for their target pressure.
+     */
+    void
+    check_packing(const dem::RveState &packing, const std::string &what, const std::string &where);
+
+    /**
+     * Loads the packing file of @p parameters (and check_packing()s it). A missing or corrupted
+     * file, or a packing prepared with another out-of-plane thickness or grain density than @p
+     * parameters give (its stresses would not hold), is refused with a frost::InputError naming the
+     * entry.
      */
     dem::RveState
     load_packing(const DemRveParameters &parameters, const std::string &file);
