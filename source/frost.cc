@@ -124,12 +124,9 @@ main(int argc, char **argv)
   }
   catch (const frost::WriteError &e)
   {
-    // Thrown on every rank, or on rank 0 alone for what only it writes (then the other ranks
-    // are aborted).
+    // Thrown on every rank (what rank 0 alone writes is checked collectively).
     if (is_root)
       std::cerr << "frost: stopped: " << e.what() << "." << std::endl;
-    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
-      MPI_Abort(comm, 5);
     return 5;
   }
   catch (const std::bad_alloc &)

@@ -130,15 +130,15 @@ namespace frost
                         const MPI_Comm                                    comm)
   {
     follow(new_ids);
+    std::string error;
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
       file_name = file;
       out.open(file, std::ios::trunc);
       out << content;
-      const std::string error = write_failure(out, file);
-      if (!error.empty())
-        throw WriteError(error);
+      error = write_failure(out, file);
     }
+    throw_write_error_on_every_rank(error, comm);
   }
 
 
@@ -207,21 +207,25 @@ namespace frost
   void
   Probes<dim>::record(const mpm::MaterialPoints<dim> &points, const double time, MPI_Comm comm)
   {
-    const auto v = values(points, comm);
-    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-      return;
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.10g", time);
-    out << buffer;
-    for (const double x : v)
+    const auto  v = values(points, comm);
+    std::string error;
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
-      std::snprintf(buffer, sizeof(buffer), ",%.12g", x);
+      char buffer[32];
+      std::snprintf(buffer, sizeof(buffer), "%.10g", time);
       out << buffer;
+      for (const double x : v)
+      {
+        std::snprintf(buffer, sizeof(buffer), ",%.12g", x);
+        out << buffer;
+      }
+      out << '\n';
+      error = write_failure(out, file_name);
+      if (!error.empty())
+        error += "; a restart from the last checkpoint rewrites it";
     }
-    out << '\n';
-    const std::string error = write_failure(out, file_name);
-    if (!error.empty())
-      throw WriteError(error + "; a restart from the last checkpoint rewrites it");
+    // Every rank stops, not rank 0 alone.
+    throw_write_error_on_every_rank(error, comm);
   }
 
   template class Probes<2>;

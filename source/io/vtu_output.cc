@@ -115,19 +115,19 @@ namespace frost
       particle_records.emplace_back(time, write_pieces(data_out, "particles", comm));
     }
 
+    std::string error;
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
       std::ofstream s(directory + "/solution.pvd");
       dealii::DataOutBase::write_pvd_record(s, solution_records);
-      std::string   error = write_failure(s, directory + "/solution.pvd");
+      error = write_failure(s, directory + "/solution.pvd");
       std::ofstream p(directory + "/particles.pvd");
       dealii::DataOutBase::write_pvd_record(p, particle_records);
       if (error.empty())
         error = write_failure(p, directory + "/particles.pvd");
-      // Rank 0 alone writes the records: the executable aborts the other ranks.
-      if (!error.empty())
-        throw WriteError(error);
     }
+    // Rank 0 alone writes the records; every rank stops.
+    throw_write_error_on_every_rank(error, comm);
     ++counter;
   }
 

@@ -392,13 +392,15 @@ namespace frost
     if (!s.recording_model)
       return;
     const std::string row = s.recording_model->record_row();
+    std::string       error;
     if (s.is_root)
     {
       char time[40];
       std::snprintf(time, sizeof(time), "%.12g,", s.time);
       s.record_out << time << row;
-      s.record_out.flush();
+      error = write_failure(s.record_out, s.record_file);
     }
+    throw_write_error_on_every_rank(error, comm);
   }
 
 

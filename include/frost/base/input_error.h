@@ -58,8 +58,8 @@ namespace frost
   /**
    * Results or a checkpoint that could not be written (a full disk, a file system gone
    * read-only). The message names the file and the system's reason, and what was kept; the
-   * executable prints it once and exits with status 5. Thrown on every rank, or on rank 0 alone
-   * for what only rank 0 writes (the executable then aborts the other ranks).
+   * executable prints it once and exits with status 5. Thrown on every rank: what rank 0 alone
+   * writes is checked collectively (throw_write_error_on_every_rank()).
    */
   class WriteError : public std::runtime_error
   {
