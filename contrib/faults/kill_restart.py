@@ -5,7 +5,9 @@ written, and restarted from its last checkpoint each time; the final probes.csv 
 that of an uninterrupted run. Across the campaign, copies of the checkpoints, corrupted and
 truncated, must be refused.
 
-  contrib/faults/kill_restart.py FROST [-n 20] [--seed 1] [--interval 40] [--work DIR]
+  contrib/faults/kill_restart.py FROST [-n 20] [--seed 1] [--interval 40] [--ranks N] [--work DIR]
+
+With --ranks N every run is 'mpirun -np N FROST', killed with its ranks (one process group).
 
 Prints one row per kill and a verdict; exit status 0 when every check held.
 """
@@ -39,11 +41,18 @@ def scene(out, interval, restart=None):
     return text
 
 
+ranks = 1
+
+
 def start(frost, work, prm_text, name):
+    """Starts Frost (under mpirun with --ranks > 1) in a process group of its own, which the
+    kill takes down whole: mpirun and every rank."""
     path = os.path.join(work, name)
     open(path, "w").write(prm_text)
-    return subprocess.Popen([frost, path], cwd=work, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True, env=env())
+    command = [frost, path] if ranks == 1 else ["mpirun", "-np", str(ranks), frost, path]
+    return subprocess.Popen(command, cwd=work, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, env=env(),
+                            start_new_session=True)
 
 
 def checkpoint_step(directory):
@@ -61,7 +70,10 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--interval", type=int, default=40)
     ap.add_argument("--work", default="/tmp/frost-kill-campaign")
+    ap.add_argument("--ranks", type=int, default=1)
     args = ap.parse_args()
+    global ranks
+    ranks = args.ranks
     frost = os.path.abspath(args.frost)
     work = os.path.abspath(args.work)
     shutil.rmtree(work, ignore_errors=True)
@@ -128,7 +140,7 @@ def main():
             shutil.rmtree(out, ignore_errors=True)
             restart, done = None, 0.0
             continue
-        p.send_signal(signal.SIGKILL)
+        os.killpg(p.pid, signal.SIGKILL)
         p.wait()
         kills += 1
         during += in_checkpoint
