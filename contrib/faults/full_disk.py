@@ -22,41 +22,15 @@ import subprocess
 import sys
 import time
 
-here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(os.path.dirname(here))
-quickstart = os.path.join(root, "examples", "quickstart", "quickstart.prm")
-
-
-def env():
-    e = dict(os.environ)
-    e.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    return e
-
-
-def scene(out, interval, restart=None):
-    # Probes every step: with no room left, the next row soon needs a page of its own.
-    return (open(quickstart).read()
-            + "\nsubsection Checkpoint\n  set Interval = %d\n" % interval
-            + ("  set Restart from = %s\n" % restart if restart else "") + "end\n"
-            + "subsection Output\n  set Directory = %s\n  set Progress = false\n"
-            "  set Probe interval = 5e-4\n  set Timer summary = false\nend\n" % out)
+from quickstart_runs import checkpoint_step, scene, start
 
 
 def run(frost, cwd, text, name, wait=True):
-    path = os.path.join(cwd, name)
-    open(path, "w").write(text)
-    p = subprocess.Popen([frost, path], cwd=cwd, stdout=subprocess.DEVNULL,
-                         stderr=subprocess.PIPE, text=True, env=env())
+    p = start(frost, cwd, text, name)
     if wait:
         err = p.communicate()[1]
         return p.returncode, err
     return p
-
-
-def step_of(directory):
-    import struct
-    with open(os.path.join(directory, "header.bin"), "rb") as f:
-        return struct.unpack("<Q", f.read(28)[20:28])[0]
 
 
 def main():
@@ -76,7 +50,7 @@ def main():
     reference = {}
     for interval in (40, 1000):
         whole = "whole-%d" % interval
-        status, err = run(frost, work, scene(whole, interval), whole + ".prm")
+        status, err = run(frost, work, scene(whole, interval, None, 5e-4), whole + ".prm")
         if status != 0:
             print("the uninterrupted run failed:", err)
             return 1
@@ -93,7 +67,7 @@ def main():
                            "tmpfs", mnt], stderr=subprocess.DEVNULL).returncode != 0:
             print("full_disk.py: cannot mount a tmpfs here (needs root); skipped")
             return 77
-        p = run(frost, mnt, scene("out", interval), "scene.prm", wait=False)
+        p = run(frost, mnt, scene("out", interval, None, 5e-4), "scene.prm", wait=False)
         try:
             ckpt = os.path.join(mnt, "out", "checkpoint")
             while p.poll() is None and not os.path.exists(os.path.join(ckpt, "header.bin")):
@@ -113,13 +87,14 @@ def main():
             err = p.communicate()[1]
             messages = [l for l in err.split("\n") if l.startswith("frost: ")]
             kept = os.path.exists(os.path.join(ckpt, "header.bin"))
-            step = step_of(ckpt) if kept else None
+            step = checkpoint_step(ckpt) if kept else None
             # The kept checkpoint, moved to a disk with room, finishes the run.
             same = False
             if kept:
                 shutil.rmtree(os.path.join(work, "resumed"), ignore_errors=True)
                 shutil.copytree(os.path.join(mnt, "out"), os.path.join(work, "resumed"))
-                rs, rerr = run(frost, work, scene("resumed", interval, "resumed/checkpoint"),
+                rs, rerr = run(frost, work,
+                               scene("resumed", interval, "resumed/checkpoint", 5e-4),
                                "resumed.prm")
                 final = os.path.join(work, "resumed", "probes.csv")
                 same = rs == 0 and open(final, "rb").read() == reference[interval]

@@ -17,50 +17,16 @@ import os
 import random
 import shutil
 import signal
-import subprocess
 import sys
 import time
 
-here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(os.path.dirname(here))
-quickstart = os.path.join(root, "examples", "quickstart", "quickstart.prm")
-
-
-def env():
-    e = dict(os.environ)
-    e.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    return e
-
-
-def scene(out, interval, restart=None):
-    text = open(quickstart).read()
-    text += ("\nsubsection Checkpoint\n  set Interval = %d\n" % interval
-             + ("  set Restart from = %s\n" % restart if restart else "") + "end\n"
-             + "subsection Output\n  set Directory = %s\n  set Progress = false\n"
-             "  set Timer summary = false\nend\n" % out)
-    return text
-
+from quickstart_runs import checkpoint_step, scene, start
 
 ranks = 1
 
 
-def start(frost, work, prm_text, name):
-    """Starts Frost (under mpirun with --ranks > 1) in a process group of its own, which the
-    kill takes down whole: mpirun and every rank."""
-    path = os.path.join(work, name)
-    open(path, "w").write(prm_text)
-    command = [frost, path] if ranks == 1 else ["mpirun", "-np", str(ranks), frost, path]
-    return subprocess.Popen(command, cwd=work, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True, env=env(),
-                            start_new_session=True)
-
-
-def checkpoint_step(directory):
-    """The step of a checkpoint directory's header (magic 8, version 4, n_ranks 4, rank 4)."""
-    import struct
-    with open(os.path.join(directory, "header.bin"), "rb") as f:
-        head = f.read(28)
-    return struct.unpack("<Q", head[20:28])[0]
+def start_run(frost, work, text, name):
+    return start(frost, work, text, name, ranks)
 
 
 def main():
@@ -83,7 +49,7 @@ def main():
 
     # The uninterrupted run, with the same checkpoints (writing one restarts the AMG hierarchy).
     t0 = time.time()
-    p = start(frost, work, scene("whole", args.interval), "whole.prm")
+    p = start_run(frost, work, scene("whole", args.interval), "whole.prm")
     err = p.communicate()[1]
     wall = time.time() - t0
     if p.returncode != 0:
@@ -99,7 +65,7 @@ def main():
     kills, during, hits, restarts, chains = 0, 0, 0, 0, 0
     restart, done = None, 0.0  # the checkpoint to restart from, and the fraction of the run it holds
     while True:
-        p = start(frost, work, scene("killed", args.interval, restart), "killed.prm")
+        p = start_run(frost, work, scene("killed", args.interval, restart), "killed.prm")
         if kills == args.n:
             err = p.communicate()[1]
             if p.returncode != 0:
@@ -173,7 +139,7 @@ def main():
                     else:
                         data = data[: rng.randrange(len(data))]
                     open(victim, "wb").write(bytes(data))
-                    q = start(frost, work, scene("bad-out", args.interval, bad), "bad.prm")
+                    q = start_run(frost, work, scene("bad-out", args.interval, bad), "bad.prm")
                     qerr = q.communicate()[1]
                     shutil.rmtree(os.path.join(work, "bad-out"), ignore_errors=True)
                     if q.returncode != 1 or "cannot be used" not in qerr:

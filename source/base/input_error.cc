@@ -8,15 +8,23 @@
 
 namespace frost
 {
-  void
-  throw_on_every_rank(const std::string &error, MPI_Comm comm)
+  std::string
+  first_message(const std::string &message, MPI_Comm comm)
   {
     const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
     const unsigned int first   = dealii::Utilities::MPI::min(
-        error.empty() ? n_ranks : dealii::Utilities::MPI::this_mpi_process(comm),
+        message.empty() ? n_ranks : dealii::Utilities::MPI::this_mpi_process(comm),
         comm);
-    if (first < n_ranks)
-      throw InputError(dealii::Utilities::MPI::broadcast(comm, error, first));
+    return first < n_ranks ? dealii::Utilities::MPI::broadcast(comm, message, first) : "";
+  }
+
+
+  void
+  throw_on_every_rank(const std::string &error, MPI_Comm comm)
+  {
+    const std::string first = first_message(error, comm);
+    if (!first.empty())
+      throw InputError(first);
   }
 
 
@@ -36,11 +44,8 @@ namespace frost
   void
   throw_write_error_on_every_rank(const std::string &error, MPI_Comm comm)
   {
-    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-    const unsigned int first   = dealii::Utilities::MPI::min(
-        error.empty() ? n_ranks : dealii::Utilities::MPI::this_mpi_process(comm),
-        comm);
-    if (first < n_ranks)
-      throw WriteError(dealii::Utilities::MPI::broadcast(comm, error, first));
+    const std::string first = first_message(error, comm);
+    if (!first.empty())
+      throw WriteError(first);
   }
 } // namespace frost

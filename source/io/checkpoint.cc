@@ -419,12 +419,7 @@ namespace frost
           std::error_code ec;
           fs::remove_all(tmp, ec);
         }
-        for (const auto &e : dealii::Utilities::MPI::all_gather(comm, error))
-          if (!e.empty())
-          {
-            error = e;
-            break;
-          }
+        error = first_message(error, comm);
         throw WriteError("writing the checkpoint of step " + std::to_string(step) + " to '" +
                          directory + "' failed" + (error.empty() ? std::string() : ": " + error) +
                          "; the previous checkpoint, if any, is kept in '" + directory + "'");

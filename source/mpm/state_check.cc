@@ -1,3 +1,4 @@
+#include <frost/base/input_error.h>
 #include <frost/mpm/state_check.h>
 
 #include <deal.II/base/mpi.h>
@@ -125,14 +126,7 @@ namespace frost
                     const ParticleGridWeights<dim>                                 *weights,
                     const MPI_Comm                                                  comm)
     {
-      std::string what  = first_non_finite(points, nodal, weights);
-      const int   n     = dealii::Utilities::MPI::n_mpi_processes(comm);
-      const int   first = dealii::Utilities::MPI::min(
-          what.empty() ? n : int(dealii::Utilities::MPI::this_mpi_process(comm)),
-          comm);
-      if (first == n)
-        return "";
-      return n > 1 ? dealii::Utilities::MPI::broadcast(comm, what, first) : what;
+      return first_message(first_non_finite(points, nodal, weights), comm);
     }
 
     template <int dim>

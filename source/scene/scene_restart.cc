@@ -119,17 +119,14 @@ namespace frost
       // Probes chosen in a preparation stage follow the same points after the restart (chosen
       // again at t = 0, they were the points nearest their locations then, and the probes of a
       // restart from t < 0 were other points': contrib/faults/full_disk.py).
-      if (s.time < 0 && !s.probes.empty() && !saved.probe_ids.empty())
-        s.probes.follow(std::vector<dealii::types::particle_index>(saved.probe_ids.begin(),
-                                                                   saved.probe_ids.end()));
+      const std::vector<dealii::types::particle_index> probe_ids(saved.probe_ids.begin(),
+                                                                 saved.probe_ids.end());
+      if (s.time < 0 && !s.probes.empty() && !probe_ids.empty())
+        s.probes.follow(probe_ids);
       if (s.time >= 0)
       {
         if (!s.probes.empty())
-          s.probes.reattach(std::vector<dealii::types::particle_index>(saved.probe_ids.begin(),
-                                                                       saved.probe_ids.end()),
-                            s.probe_file,
-                            saved.probe_rows,
-                            comm);
+          s.probes.reattach(probe_ids, s.probe_file, saved.probe_rows, comm);
         if (s.recording_model && s.is_root)
         {
           s.record_out.open(s.record_file, std::ios::trunc);

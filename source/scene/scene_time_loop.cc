@@ -204,12 +204,7 @@ namespace frost
       if (n_lost > 0)
       {
         // Its mass, heat and water would vanish without a trace: stop instead.
-        const unsigned int n     = dealii::Utilities::MPI::n_mpi_processes(comm);
-        const unsigned int first = dealii::Utilities::MPI::min(
-            lost.empty() ? n : dealii::Utilities::MPI::this_mpi_process(comm),
-            comm);
-        if (first < n)
-          lost = dealii::Utilities::MPI::broadcast(comm, lost, first);
+        lost = first_message(lost, comm);
         stop_timing();
         throw RunStopped(std::to_string(n_lost) + " material point(s) left the grid; " + lost +
                              ". Nothing of that step was written. Enlarge the grid beyond the "

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 
 namespace
 {
@@ -142,24 +143,19 @@ main()
     const auto        packing = frost::dem::load_state("finding-good/packing.state");
     const std::string use =
         "subsection DEM RVE\n  subsection Packing\n    set Packing file = bad.state\n  end\nend\n";
-    auto nan_position         = packing;
-    nan_position.grains.sx[3] = std::nan("");
-    frost::dem::save_state(nan_position, "bad.state");
-    expect_refused("packing with a position that is not finite",
-                   scene("finding-out", use),
-                   "finding-out",
-                   false);
-    auto negative_radius        = packing;
-    negative_radius.grains.r[5] = -negative_radius.grains.r[5];
-    frost::dem::save_state(negative_radius, "bad.state");
-    expect_refused("packing with a negative radius",
-                   scene("finding-out", use),
-                   "finding-out",
-                   false);
-    auto folded_cell    = packing;
-    folded_cell.cell.xx = -folded_cell.cell.xx;
-    frost::dem::save_state(folded_cell, "bad.state");
-    expect_refused("packing with a folded cell", scene("finding-out", use), "finding-out", false);
+    const std::pair<const char *, void (*)(frost::dem::RveState &)> mutations[] = {
+        {"packing with a position that is not finite",
+         [](frost::dem::RveState &p) { p.grains.sx[3] = std::nan(""); }},
+        {"packing with a negative radius",
+         [](frost::dem::RveState &p) { p.grains.r[5] = -p.grains.r[5]; }},
+        {"packing with a folded cell", [](frost::dem::RveState &p) { p.cell.xx = -p.cell.xx; }}};
+    for (const auto &[label, mutate] : mutations)
+    {
+      auto bad = packing;
+      mutate(bad);
+      frost::dem::save_state(bad, "bad.state");
+      expect_refused(label, scene("finding-out", use), "finding-out", false);
+    }
   }
   return 0;
 }

@@ -24,6 +24,11 @@ namespace frost
 
 namespace frost
 {
+  /// Collective: the non-empty @p message of the lowest rank that has one, on every rank; ""
+  /// if no rank has one.
+  std::string
+  first_message(const std::string &message, MPI_Comm comm);
+
   /**
    * Collective. Throws InputError on every rank with the message @p error of the first rank whose
    * @p error is not empty; does nothing if all are empty. For checks that only some ranks can
