@@ -47,15 +47,21 @@ namespace frost_tests
     return at == std::string::npos ? std::string() : log.substr(at, log.find('\n', at) - at);
   }
 
-  /// The text of examples/@p file without its 'set Scene' line, which belongs to the executable.
+  /// @p text without its 'set Scene' line, which belongs to the executable.
   inline std::string
-  example_scene(const std::string &file)
+  without_scene_line(std::string text)
   {
-    std::string text  = read_file(std::string(FROST_SOURCE_DIR) + "/examples/" + file);
-    const auto  scene = text.find("set Scene");
+    const auto scene = text.find("set Scene");
     if (scene != std::string::npos)
       text.erase(scene, text.find('\n', scene) + 1 - scene);
     return text;
+  }
+
+  /// The text of examples/@p file without its 'set Scene' line.
+  inline std::string
+  example_scene(const std::string &file)
+  {
+    return without_scene_line(read_file(std::string(FROST_SOURCE_DIR) + "/examples/" + file));
   }
 
   /// Runs @p text expecting a frost::InputError whose message contains @p reason; rank 0 prints

@@ -1,6 +1,7 @@
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_pool.h>
 #include <frost/dem/fabric.h>
+#include <frost/dem/state_columns.h>
 #include <frost/dem/state_file.h>
 
 #include <deal.II/base/exceptions.h>
@@ -889,6 +890,62 @@ namespace frost
         rves.insert(get_entry(part, pos, "checkpoint"));
       if (pos != part.size())
         throw std::runtime_error("the RVE data has trailing bytes");
+    }
+
+
+    void
+    RvePool::save(ColumnWriter &out, const std::string &prefix) const
+    {
+      // One row per rank: the calls so far, whether the RVEs have owners yet, and the ownership
+      // ranges.
+      std::vector<std::uint64_t> pool{calls, bounds.empty() ? 0u : 1u};
+      pool.insert(pool.end(), bounds.begin(), bounds.end());
+      pool.resize(dealii::Utilities::MPI::n_mpi_processes(comm) + 3, 0);
+      out.write(prefix + "pool", pool, pool.size());
+      std::vector<std::uint64_t>         ids;
+      std::vector<std::uint32_t>         health;
+      std::vector<const dem::RveState *> states;
+      for (const auto &[id, e] : rves)
+      {
+        ids.push_back(id);
+        health.push_back(e.unsettled);
+        health.push_back(e.failed);
+        states.push_back(&e.rve->state());
+      }
+      out.write(prefix + "id", ids);
+      out.write(prefix + "unsettled_and_failed", health, 2);
+      dem::write_state_columns(out, prefix + "rves/", states);
+    }
+
+
+    void
+    RvePool::load(ColumnReader &in, const std::string &prefix)
+    {
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      if (in.rows(prefix + "pool") != 1)
+        throw std::runtime_error("the RVE pool's state is malformed");
+      const auto pool = in.read<std::uint64_t>(prefix + "pool", n_ranks + 3);
+      calls           = static_cast<unsigned int>(pool[0]);
+      if (pool[1] != 0)
+        bounds.assign(pool.begin() + 2, pool.end());
+      else
+        bounds.clear();
+      const auto ids    = in.read<std::uint64_t>(prefix + "id");
+      const auto health = in.read<std::uint32_t>(prefix + "unsettled_and_failed", 2);
+      auto       states = dem::read_state_columns(in, prefix + "rves/", "checkpoint");
+      if (health.size() != 2 * ids.size() || states.size() != ids.size())
+        throw std::runtime_error("the RVE pool's state is malformed");
+      rves.clear();
+      for (std::size_t k = 0; k < ids.size(); ++k)
+      {
+        Entry e;
+        e.unsettled = health[2 * k];
+        e.failed    = health[2 * k + 1];
+        e.rve       = std::make_unique<dem::Rve>(std::move(states[k]));
+        e.last      = e.rve->result();
+        if (!rves.emplace(ids[k], std::move(e)).second)
+          throw std::runtime_error("the RVE pool's state lists an RVE twice");
+      }
     }
 
 

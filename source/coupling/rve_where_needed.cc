@@ -409,5 +409,37 @@ namespace frost
       rves_at_balance = get<std::uint64_t>(bytes, pos);
       pool->deserialize(bytes.substr(pos));
     }
+
+
+    void
+    RveWhereNeeded::save(ColumnWriter &out, const std::string &prefix) const
+    {
+      std::string head;
+      put(head, where_needed_magic);
+      put(head, stats);
+      put(head, jump_sum);
+      put(head, rves_at_balance);
+      out.write(prefix + "statistics", head, head.size());
+      pool->save(out, prefix + "pool/");
+    }
+
+
+    void
+    RveWhereNeeded::load(ColumnReader &in, const std::string &prefix)
+    {
+      const std::size_t head = 8 + sizeof(PromotionStatistics) + 8 + 8;
+      if (in.rows(prefix + "statistics") != 1)
+        throw std::runtime_error("the state of 'DEM RVE where needed' is malformed or missing");
+      std::vector<char> bytes(head);
+      in.read(prefix + "statistics", bytes.data(), 1, head);
+      const std::string b(bytes.begin(), bytes.end());
+      std::size_t       pos = 0;
+      if (get<std::uint64_t>(b, pos) != where_needed_magic)
+        throw std::runtime_error("the state of 'DEM RVE where needed' is malformed or missing");
+      stats           = get<PromotionStatistics>(b, pos);
+      jump_sum        = get<double>(b, pos);
+      rves_at_balance = get<std::uint64_t>(b, pos);
+      pool->load(in, prefix + "pool/");
+    }
   } // namespace coupling
 } // namespace frost

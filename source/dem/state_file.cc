@@ -93,41 +93,10 @@ namespace frost
       void
       visit_state(Archive &ar, RveState &state)
       {
-        ContactParameters &p = state.parameters;
-        for (double *v : {&p.bond_law.m,
-                          &p.bond_law.E_c0,
-                          &p.bond_law.dE_c_max,
-                          &p.bond_law.C_n0,
-                          &p.bond_law.dC_n_max,
-                          &p.bond_law.C_t0,
-                          &p.bond_law.dC_t_max,
-                          &p.stiffness_ratio,
-                          &p.friction,
-                          &p.local_damping,
-                          &p.thickness,
-                          &p.grain_density,
-                          &p.bond_gap_tolerance,
-                          &p.formation_saturation,
-                          &p.melting_saturation,
-                          &p.time_step_safety,
-                          &p.verlet_skin,
-                          &p.ice_volume_factor})
+        for (double *v : parameter_fields(state.parameters))
           ar(*v);
-        Grains &g = state.grains;
-        for (auto *v : {&g.sx,
-                        &g.sy,
-                        &g.vx,
-                        &g.vy,
-                        &g.rotation,
-                        &g.omega,
-                        &g.r0,
-                        &g.r,
-                        &g.inv_mass,
-                        &g.inv_inertia,
-                        &g.fx,
-                        &g.fy,
-                        &g.torque})
-          ar(*v);
+        for (const auto &field : grain_fields)
+          ar(state.grains.*field.member);
         ar(state.cell);
         ar(state.reference_cell);
         ar(state.initial_porosity);
@@ -164,6 +133,186 @@ namespace frost
         h *= 1099511628211ull;
       }
       return h;
+    }
+
+
+    std::array<double *, 18>
+    parameter_fields(ContactParameters &p)
+    {
+      return {&p.bond_law.m,
+              &p.bond_law.E_c0,
+              &p.bond_law.dE_c_max,
+              &p.bond_law.C_n0,
+              &p.bond_law.dC_n_max,
+              &p.bond_law.C_t0,
+              &p.bond_law.dC_t_max,
+              &p.stiffness_ratio,
+              &p.friction,
+              &p.local_damping,
+              &p.thickness,
+              &p.grain_density,
+              &p.bond_gap_tolerance,
+              &p.formation_saturation,
+              &p.melting_saturation,
+              &p.time_step_safety,
+              &p.verlet_skin,
+              &p.ice_volume_factor};
+    }
+
+
+    const std::array<const char *, 18> parameter_names = {"bond_law_m",
+                                                          "bond_law_E_c0",
+                                                          "bond_law_dE_c_max",
+                                                          "bond_law_C_n0",
+                                                          "bond_law_dC_n_max",
+                                                          "bond_law_C_t0",
+                                                          "bond_law_dC_t_max",
+                                                          "stiffness_ratio",
+                                                          "friction",
+                                                          "local_damping",
+                                                          "thickness",
+                                                          "grain_density",
+                                                          "bond_gap_tolerance",
+                                                          "formation_saturation",
+                                                          "melting_saturation",
+                                                          "time_step_safety",
+                                                          "verlet_skin",
+                                                          "ice_volume_factor"};
+
+
+    const std::array<GrainField, 13> grain_fields = {
+        {{"sx", "1", &Grains::sx},
+         {"sy", "1", &Grains::sy},
+         {"vx", "m/s", &Grains::vx},
+         {"vy", "m/s", &Grains::vy},
+         {"rotation", "rad", &Grains::rotation},
+         {"omega", "rad/s", &Grains::omega},
+         {"r0", "m", &Grains::r0},
+         {"r", "m", &Grains::r},
+         {"inv_mass", "1/kg", &Grains::inv_mass},
+         {"inv_inertia", "1/(kg m^2)", &Grains::inv_inertia},
+         {"fx", "N", &Grains::fx},
+         {"fy", "N", &Grains::fy},
+         {"torque", "N m", &Grains::torque}}};
+
+
+    std::string
+    state_defect(const RveState &state)
+    {
+      // Consistency of a file whose checksum holds but which another program could have written.
+      const std::size_t n = state.grains.size();
+      for (const auto *v : {&state.grains.sy,
+                            &state.grains.vx,
+                            &state.grains.vy,
+                            &state.grains.rotation,
+                            &state.grains.omega,
+                            &state.grains.r0,
+                            &state.grains.r,
+                            &state.grains.inv_mass,
+                            &state.grains.inv_inertia,
+                            &state.grains.fx,
+                            &state.grains.fy,
+                            &state.grains.torque})
+        if (v->size() != n)
+          return std::string("inconsistent array length");
+      // A state may come without a Verlet list (a generated packing): then it has no pairs either.
+      const bool has_list = !state.list_sx.empty();
+      for (const auto *v : {&state.list_sx, &state.list_sy, &state.list_r})
+        if (v->size() != (has_list ? n : 0))
+          return std::string("inconsistent array length");
+      if (!has_list && !state.pairs.empty())
+        return std::string("contacts without a neighbour list");
+      for (const Pair &p : state.pairs)
+        if (p.i >= n || p.j >= n)
+          return std::string("a contact refers to a grain that does not exist");
+
+      // Values no run of Frost writes: a number that is not finite, a radius, mass or inertia
+      // that is not positive, a cell that is folded, a saturation outside [0, 1]. A state that
+      // passed would give NaN stresses or a DEM step that divides by zero, far from the file.
+      const auto finite        = [](const double v) { return std::isfinite(v); };
+      const auto finite_matrix = [&](const Mat2 &m)
+      { return finite(m.xx) && finite(m.xy) && finite(m.yx) && finite(m.yy); };
+      if (n == 0)
+        return std::string("it holds no grains");
+      const ContactParameters &c = state.parameters;
+      for (const double v : {c.bond_law.m,
+                             c.bond_law.E_c0,
+                             c.bond_law.dE_c_max,
+                             c.bond_law.C_n0,
+                             c.bond_law.dC_n_max,
+                             c.bond_law.C_t0,
+                             c.bond_law.dC_t_max,
+                             c.stiffness_ratio,
+                             c.friction,
+                             c.local_damping,
+                             c.thickness,
+                             c.grain_density,
+                             c.bond_gap_tolerance,
+                             c.formation_saturation,
+                             c.melting_saturation,
+                             c.time_step_safety,
+                             c.verlet_skin,
+                             c.ice_volume_factor})
+        if (!finite(v) || v < 0)
+          return std::string("a contact parameter is negative or not a finite number");
+      if (!(c.bond_law.E_c0 > 0 && c.thickness > 0 && c.grain_density > 0 &&
+            c.time_step_safety > 0))
+        return std::string(
+            "Young's modulus, thickness, grain density or time step safety factor is not "
+            "positive");
+      for (const auto *v : {&state.grains.sx,
+                            &state.grains.sy,
+                            &state.grains.vx,
+                            &state.grains.vy,
+                            &state.grains.rotation,
+                            &state.grains.omega,
+                            &state.grains.fx,
+                            &state.grains.fy,
+                            &state.grains.torque,
+                            &state.list_sx,
+                            &state.list_sy,
+                            &state.list_r})
+        for (const double x : *v)
+          if (!finite(x))
+            return std::string(
+                "a grain's position, velocity, rotation or force is not a finite number");
+      for (const auto *v :
+           {&state.grains.r0, &state.grains.r, &state.grains.inv_mass, &state.grains.inv_inertia})
+        for (const double x : *v)
+          if (!(finite(x) && x > 0))
+            return std::string(
+                "a grain's radius, inverse mass or inverse inertia is not a positive number");
+      for (const Mat2 *m : {&state.cell, &state.reference_cell})
+        if (!finite_matrix(*m) || !(m->determinant() > 0))
+          return std::string(
+              "the periodic cell is not finite or is folded (determinant not positive)");
+      if (!finite_matrix(state.previous_velocity_gradient) || !finite_matrix(state.stress) ||
+          (has_list && !finite_matrix(state.list_cell)))
+        return std::string("a velocity gradient, stress or cell is not a finite number");
+      if (!(state.initial_porosity > 0 && state.initial_porosity < 1) ||
+          !(state.ice_saturation >= 0 && state.ice_saturation <= 1))
+        return std::string(
+            "the initial porosity is not in (0, 1) or the ice saturation not in [0, 1]");
+      for (const double v : {state.time_step,
+                             state.time_step_radius,
+                             state.list_skin,
+                             state.sum_contact_force,
+                             state.sum_net_force})
+        if (!finite(v) || v < 0)
+          return std::string("a time step, skin or force sum is negative or not a finite number");
+      if (!finite(state.max_overlap))
+        return std::string("the largest overlap is not a finite number");
+      for (std::size_t k = 0; k < state.pairs.size(); ++k)
+      {
+        const Pair &p = state.pairs[k];
+        if (!finite(p.ft) || !finite(p.gap0) || (p.flags & ~(pair_bonded | pair_broken)) != 0)
+          return std::string(
+              "a contact's force or gap is not a finite number, or its flags are unknown");
+        if (k > 0 && !(std::make_pair(state.pairs[k - 1].i, state.pairs[k - 1].j) <
+                       std::make_pair(p.i, p.j)))
+          return std::string("the contacts are not sorted by their grains, or one is listed twice");
+      }
+      return std::string();
     }
 
 
@@ -212,113 +361,9 @@ namespace frost
       if (r.pos != r.end)
         r.fail("it has trailing data");
 
-      // Consistency of a file whose checksum holds but which another program could have written.
-      const std::size_t n = state.grains.size();
-      for (const auto *v : {&state.grains.sy,
-                            &state.grains.vx,
-                            &state.grains.vy,
-                            &state.grains.rotation,
-                            &state.grains.omega,
-                            &state.grains.r0,
-                            &state.grains.r,
-                            &state.grains.inv_mass,
-                            &state.grains.inv_inertia,
-                            &state.grains.fx,
-                            &state.grains.fy,
-                            &state.grains.torque})
-        if (v->size() != n)
-          r.fail("inconsistent array length");
-      // A state may come without a Verlet list (a generated packing): then it has no pairs either.
-      const bool has_list = !state.list_sx.empty();
-      for (const auto *v : {&state.list_sx, &state.list_sy, &state.list_r})
-        if (v->size() != (has_list ? n : 0))
-          r.fail("inconsistent array length");
-      if (!has_list && !state.pairs.empty())
-        r.fail("contacts without a neighbour list");
-      for (const Pair &p : state.pairs)
-        if (p.i >= n || p.j >= n)
-          r.fail("a contact refers to a grain that does not exist");
-
-      // Values no run of Frost writes: a number that is not finite, a radius, mass or inertia
-      // that is not positive, a cell that is folded, a saturation outside [0, 1]. A state that
-      // passed would give NaN stresses or a DEM step that divides by zero, far from the file.
-      const auto finite        = [](const double v) { return std::isfinite(v); };
-      const auto finite_matrix = [&](const Mat2 &m)
-      { return finite(m.xx) && finite(m.xy) && finite(m.yx) && finite(m.yy); };
-      if (n == 0)
-        r.fail("it holds no grains");
-      const ContactParameters &c = state.parameters;
-      for (const double v : {c.bond_law.m,
-                             c.bond_law.E_c0,
-                             c.bond_law.dE_c_max,
-                             c.bond_law.C_n0,
-                             c.bond_law.dC_n_max,
-                             c.bond_law.C_t0,
-                             c.bond_law.dC_t_max,
-                             c.stiffness_ratio,
-                             c.friction,
-                             c.local_damping,
-                             c.thickness,
-                             c.grain_density,
-                             c.bond_gap_tolerance,
-                             c.formation_saturation,
-                             c.melting_saturation,
-                             c.time_step_safety,
-                             c.verlet_skin,
-                             c.ice_volume_factor})
-        if (!finite(v) || v < 0)
-          r.fail("a contact parameter is negative or not a finite number");
-      if (!(c.bond_law.E_c0 > 0 && c.thickness > 0 && c.grain_density > 0 &&
-            c.time_step_safety > 0))
-        r.fail("Young's modulus, thickness, grain density or time step safety factor is not "
-               "positive");
-      for (const auto *v : {&state.grains.sx,
-                            &state.grains.sy,
-                            &state.grains.vx,
-                            &state.grains.vy,
-                            &state.grains.rotation,
-                            &state.grains.omega,
-                            &state.grains.fx,
-                            &state.grains.fy,
-                            &state.grains.torque,
-                            &state.list_sx,
-                            &state.list_sy,
-                            &state.list_r})
-        for (const double x : *v)
-          if (!finite(x))
-            r.fail("a grain's position, velocity, rotation or force is not a finite number");
-      for (const auto *v :
-           {&state.grains.r0, &state.grains.r, &state.grains.inv_mass, &state.grains.inv_inertia})
-        for (const double x : *v)
-          if (!(finite(x) && x > 0))
-            r.fail("a grain's radius, inverse mass or inverse inertia is not a positive number");
-      for (const Mat2 *m : {&state.cell, &state.reference_cell})
-        if (!finite_matrix(*m) || !(m->determinant() > 0))
-          r.fail("the periodic cell is not finite or is folded (determinant not positive)");
-      if (!finite_matrix(state.previous_velocity_gradient) || !finite_matrix(state.stress) ||
-          (has_list && !finite_matrix(state.list_cell)))
-        r.fail("a velocity gradient, stress or cell is not a finite number");
-      if (!(state.initial_porosity > 0 && state.initial_porosity < 1) ||
-          !(state.ice_saturation >= 0 && state.ice_saturation <= 1))
-        r.fail("the initial porosity is not in (0, 1) or the ice saturation not in [0, 1]");
-      for (const double v : {state.time_step,
-                             state.time_step_radius,
-                             state.list_skin,
-                             state.sum_contact_force,
-                             state.sum_net_force})
-        if (!finite(v) || v < 0)
-          r.fail("a time step, skin or force sum is negative or not a finite number");
-      if (!finite(state.max_overlap))
-        r.fail("the largest overlap is not a finite number");
-      for (std::size_t k = 0; k < state.pairs.size(); ++k)
-      {
-        const Pair &p = state.pairs[k];
-        if (!finite(p.ft) || !finite(p.gap0) || (p.flags & ~(pair_bonded | pair_broken)) != 0)
-          r.fail("a contact's force or gap is not a finite number, or its flags are unknown");
-        if (k > 0 && !(std::make_pair(state.pairs[k - 1].i, state.pairs[k - 1].j) <
-                       std::make_pair(p.i, p.j)))
-          r.fail("the contacts are not sorted by their grains, or one is listed twice");
-      }
+      const std::string defect = state_defect(state);
+      if (!defect.empty())
+        r.fail(defect);
       return state;
     }
 

@@ -28,6 +28,18 @@ namespace frost
         "RVEs, time, probe history, output counters) to OUTPUT/checkpoint every this "
         "many steps; 0: only when the run receives SIGINT or SIGTERM, and when an RVE "
         "fails. Writing is atomic.");
+    prm.declare_entry("Format",
+                      "hdf5",
+                      dealii::Patterns::Selection("hdf5|binary"),
+                      "How the checkpoint stores the state: hdf5 (OUTPUT/checkpoint/state.h5, one "
+                      "file for all ranks with a chunked dataset per field, readable with h5dump "
+                      "and h5py; doc/checkpoints.md) or binary (one file per rank in Frost's own "
+                      "framing). A restart reads either, whatever this entry says.");
+    prm.declare_entry("Compression level",
+                      "0",
+                      dealii::Patterns::Integer(0, 9),
+                      "zlib level of the datasets of an HDF5 checkpoint: 0 stores them as they are "
+                      "(fastest), 1 to 9 compress them (smaller, slower to write).");
     prm.declare_entry("Restart from",
                       "",
                       dealii::Patterns::Anything(),
@@ -44,6 +56,8 @@ namespace frost
   {
     prm.enter_subsection("Checkpoint");
     interval     = prm.get_integer("Interval");
+    format       = prm.get("Format") == "hdf5" ? CheckpointFormat::hdf5 : CheckpointFormat::binary;
+    compression  = prm.get_integer("Compression level");
     restart_from = prm.get("Restart from");
     prm.leave_subsection();
   }
@@ -347,7 +361,8 @@ namespace frost
       int ok = 1;
       try
       {
-        write_framed(tmp / rank_file(rank), part_pieces, n_ranks, rank, step);
+        if (!part_pieces.empty())
+          write_framed(tmp / rank_file(rank), part_pieces, n_ranks, rank, step);
       }
       catch (const std::exception &e)
       {
@@ -452,15 +467,15 @@ namespace frost
         error = "it was written by " + std::to_string(header.n_ranks) +
                 " MPI ranks and this run has " + std::to_string(n_ranks) +
                 "; restart with the same number of ranks";
-      if (error.empty())
-        error = read_frame(dir / rank_file(rank), part);
-      if (error.empty() &&
-          (part.rank != rank || part.step != header.step || part.n_ranks != header.n_ranks))
-        error = "file '" + (dir / rank_file(rank)).string() +
-                "' belongs to another checkpoint (step " + std::to_string(part.step) +
-                ", the header's is " + std::to_string(header.step) + ")";
-      // Rank 0 verifies the further files (every rank reads them afterwards, through deal.II).
+      // Rank 0 verifies the further files (every rank reads them afterwards, through deal.II or
+      // HDF5): if they hold the ranks' state (state.h5), there are no rank files.
       std::vector<std::string> files;
+      // Without files.bin, the files it would list cannot be verified: an HDF5 state or a forest
+      // beside no listing is a damaged checkpoint, not a binary one.
+      if (error.empty() && rank == 0 && !fs::exists(dir / "files.bin") &&
+          (fs::exists(dir / "state.h5") || fs::exists(dir / "forest")))
+        error = "file '" + (dir / "files.bin").string() +
+                "' is missing: the checkpoint's state.h5 and forest files cannot be verified";
       if (error.empty() && rank == 0 && fs::exists(dir / "files.bin"))
       {
         Frame listing;
@@ -472,6 +487,16 @@ namespace frost
         if (error.empty())
           error = verify_listed_files(dir, listing.payload, files);
       }
+      int in_hdf5 = std::find(files.begin(), files.end(), "state.h5") != files.end();
+      if (n_ranks > 1)
+        in_hdf5 = dealii::Utilities::MPI::max(in_hdf5, comm);
+      if (error.empty() && !in_hdf5)
+        error = read_frame(dir / rank_file(rank), part);
+      if (error.empty() && !in_hdf5 &&
+          (part.rank != rank || part.step != header.step || part.n_ranks != header.n_ranks))
+        error = "file '" + (dir / rank_file(rank)).string() +
+                "' belongs to another checkpoint (step " + std::to_string(part.step) +
+                ", the header's is " + std::to_string(header.step) + ")";
       // The first error of any rank stops all of them with one message.
       const auto errors = dealii::Utilities::MPI::all_gather(comm, error);
       for (const auto &e : errors)

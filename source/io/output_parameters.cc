@@ -24,6 +24,21 @@ namespace frost
                       dealii::Patterns::Bool(),
                       "Whether a run may write into a directory that already holds files. If "
                       "false, such a run stops before writing anything.");
+    prm.declare_entry("Format",
+                      "vtu",
+                      dealii::Patterns::Selection("vtu|hdf5"),
+                      "Files of the field output. vtu: solution.pvd and particles.pvd indexing "
+                      "one .pvtu and one .vtu piece per rank and output. hdf5: solution.xdmf and "
+                      "particles.xdmf indexing one .h5 file per output for all ranks (parallel "
+                      "HDF5); ParaView opens the whole run from one .xdmf, h5py reads the .h5 "
+                      "files (doc/output.md).");
+    prm.declare_entry("Records",
+                      "csv",
+                      dealii::Patterns::Selection("csv|hdf5"),
+                      "How probes and snapshots are recorded. csv: probes.csv and one CSV file per "
+                      "snapshot. hdf5: those, and records.h5 beside them, rebuilt at every field "
+                      "output: a dataset per probe and per snapshot, with the attributes columns "
+                      "and units, and the run's parameter file as an attribute (doc/output.md).");
     prm.declare_entry("Output interval",
                       "0",
                       dealii::Patterns::Double(0.0),
@@ -65,6 +80,8 @@ namespace frost
   OutputParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
+    format         = prm.get("Format") == "hdf5" ? OutputFormat::hdf5 : OutputFormat::vtu;
+    records        = prm.get("Records") == "hdf5" ? RecordFormat::hdf5 : RecordFormat::csv;
     directory      = prm.get("Directory");
     overwrite      = prm.get_bool("Overwrite");
     interval       = prm.get_double("Output interval");

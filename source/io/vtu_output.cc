@@ -1,9 +1,11 @@
 #include <frost/base/input_error.h>
+#include <frost/io/hdf5_output.h>
+#include <frost/io/output_parameters.h>
+#include <frost/io/output_patches.h>
 #include <frost/io/vtu_output.h>
 
 #include <deal.II/base/utilities.h>
 #include <deal.II/numerics/data_out.h>
-#include <deal.II/particles/data_out.h>
 
 #include <fstream>
 #include <sstream>
@@ -49,69 +51,22 @@ namespace frost
 
   template <int dim>
   void
-  VtuOutput<dim>::write(
-      const mpm::BackgroundGrid<dim>                                      &grid,
-      const mpm::MaterialPoints<dim>                                      &points,
-      const std::vector<std::pair<std::string, const mpm::NodalVector *>> &nodal_fields,
-      const double                                                         time)
+  VtuOutput<dim>::write(const mpm::BackgroundGrid<dim> &grid,
+                        const mpm::MaterialPoints<dim> &points,
+                        const NodalFields              &nodal_fields,
+                        const double                    time)
   {
-    using Layout        = mpm::PropertyLayout<dim>;
     const MPI_Comm comm = grid.comm;
 
     {
       dealii::DataOut<dim> data_out;
-      data_out.attach_dof_handler(grid.dof_handler);
-      for (const auto &[name, vector] : nodal_fields)
-        data_out.add_data_vector(*vector, name);
-      dealii::Vector<float> subdomain(grid.triangulation.n_active_cells());
-      subdomain = static_cast<float>(grid.triangulation.locally_owned_subdomain());
-      data_out.add_data_vector(subdomain, "subdomain");
-      data_out.build_patches(grid.mapping);
+      build_grid_patches(data_out, grid, nodal_fields);
       solution_records.emplace_back(time, write_pieces(data_out, "solution", comm));
     }
 
     {
-      std::vector<std::string> names(Layout::n_properties, "");
-      std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> kinds(
-          Layout::n_properties,
-          dealii::DataComponentInterpretation::component_is_scalar);
-      auto set_scalar = [&](unsigned int i, const std::string &n) { names[i] = n; };
-      auto set_vector = [&](unsigned int i, const std::string &n)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-        {
-          names[i + d] = n;
-          kinds[i + d] = dealii::DataComponentInterpretation::component_is_part_of_vector;
-        }
-      };
-      set_scalar(Layout::material_id, "material_id");
-      set_scalar(Layout::volume, "volume");
-      set_scalar(Layout::initial_volume, "initial_volume");
-      set_scalar(Layout::solid_mass, "solid_mass");
-      set_scalar(Layout::liquid_mass, "liquid_mass");
-      set_scalar(Layout::temperature, "T");
-      set_scalar(Layout::pore_pressure, "p");
-      set_scalar(Layout::liquid_saturation, "Sl");
-      set_scalar(Layout::porosity, "porosity");
-      set_vector(Layout::solid_velocity, "v_s");
-      set_vector(Layout::liquid_velocity, "v_l");
-      set_vector(Layout::displacement, "u");
-      const char *sym2[] = {"sxx", "syy", "sxy"};
-      const char *sym3[] = {"sxx", "syy", "szz", "sxy", "sxz", "syz"};
-      for (unsigned int i = 0; i < Layout::n_sym; ++i)
-        set_scalar(Layout::effective_stress + i, dim == 2 ? sym2[i] : sym3[i]);
-      set_vector(Layout::domain_half_length, "gimp_half_length");
-      set_vector(Layout::temperature_gradient, "grad_T");
-      set_vector(Layout::pressure_gradient, "grad_p");
-      const char *strain2[] = {"exx", "eyy", "exy"};
-      const char *strain3[] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
-      for (unsigned int i = 0; i < Layout::n_sym; ++i)
-        set_scalar(Layout::strain + i, dim == 2 ? strain2[i] : strain3[i]);
-      // The stress model of the point: 1 where a DEM RVE gives its stress.
-      set_scalar(Layout::rve, "rve");
-
-      dealii::Particles::DataOut<dim> data_out;
-      data_out.build_patches(points.particle_handler, names, kinds);
+      PointPatches<dim> data_out;
+      data_out.build_patches(points.particle_handler);
       particle_records.emplace_back(time, write_pieces(data_out, "particles", comm));
     }
 
@@ -152,6 +107,9 @@ namespace frost
   void
   VtuOutput<dim>::deserialize(const std::string &bytes)
   {
+    if (bytes.rfind("hdf5\n", 0) == 0)
+      throw InputError("Checkpoint/Restart from: the checkpoint's run wrote its fields with "
+                       "'Output/Format = hdf5'; continue it with the same format.");
     std::istringstream in(bytes);
     in >> counter;
     for (auto *records : {&solution_records, &particle_records})
@@ -167,5 +125,17 @@ namespace frost
   }
 
 
+  template <int dim>
+  std::unique_ptr<FieldOutput<dim>>
+  make_field_output(const OutputParameters &parameters)
+  {
+    if (parameters.format == OutputFormat::hdf5)
+      return std::make_unique<Hdf5Output<dim>>(parameters.directory);
+    return std::make_unique<VtuOutput<dim>>(parameters.directory);
+  }
+
+
   template class VtuOutput<2>;
+  template std::unique_ptr<FieldOutput<2>>
+  make_field_output<2>(const OutputParameters &);
 } // namespace frost

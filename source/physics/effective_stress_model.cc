@@ -23,6 +23,23 @@ namespace frost
 
 
     template <int dim>
+    void
+    EffectiveStressModel<dim>::save(ColumnWriter &out, const std::string &prefix) const
+    {
+      out.write(prefix + "bytes", serialize(), 1);
+    }
+
+
+    template <int dim>
+    void
+    EffectiveStressModel<dim>::load(ColumnReader &in, const std::string &prefix)
+    {
+      const auto bytes = in.read<char>(prefix + "bytes");
+      deserialize(std::string(bytes.begin(), bytes.end()));
+    }
+
+
+    template <int dim>
     LinearThermoElastic<dim>::LinearThermoElastic(const double lambda,
                                                   const double shear_modulus,
                                                   const double beta_s)

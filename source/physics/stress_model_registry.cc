@@ -209,6 +209,24 @@ namespace frost
     }
 
 
+    template <int dim>
+    void
+    StressModels<dim>::save(ColumnWriter &out, const std::string &prefix) const
+    {
+      for (std::size_t k = 0; k < models.size(); ++k)
+        models[k]->save(out, prefix + "model_" + std::to_string(k) + "/");
+    }
+
+
+    template <int dim>
+    void
+    StressModels<dim>::load(ColumnReader &in, const std::string &prefix)
+    {
+      for (std::size_t k = 0; k < models.size(); ++k)
+        models[k]->load(in, prefix + "model_" + std::to_string(k) + "/");
+    }
+
+
     template std::unique_ptr<EffectiveStressModel<2>>
     StressModelRegistry::create<2>(const std::string &, const StressModelContext &);
     template std::unique_ptr<EffectiveStressModel<3>>

@@ -87,6 +87,12 @@ namespace frost
     output_parameters.parse_parameters(prm);
     checkpoint_parameters.parse_parameters(prm);
     signature = scene_signature(prm);
+    if (output_parameters.records == RecordFormat::hdf5)
+    {
+      std::ostringstream text;
+      prm.print_parameters(text, dealii::ParameterHandler::ShortPRM);
+      parameter_text = text.str();
+    }
     // Expressions are checked now, not when first evaluated, so that no output is written for a
     // file with a bad one.
     Expression<dim>(point_parameters.region, "Material points/Region");

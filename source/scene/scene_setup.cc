@@ -39,14 +39,17 @@ namespace frost
     if (s.restart)
       read_restart();
     std::string forest;
-    if (s.restart && grid_parameters.adaptive.enabled())
+    if (s.restart)
     {
-      const auto &files = s.restored.files;
-      if (std::find(files.begin(), files.end(), "forest") == files.end())
+      const auto &files      = s.restored.files;
+      const bool  has_forest = std::find(files.begin(), files.end(), "forest") != files.end();
+      if (grid_parameters.adaptive.enabled() && !has_forest)
         throw InputError("Checkpoint/Restart from = '" + checkpoint_parameters.restart_from +
                          "' holds no adapted forest (file 'forest' in files.bin), which this "
                          "scene with 'Grid/Adaptive refinement' needs.");
-      forest = s.restored.directory + "/forest";
+      // An HDF5 checkpoint carries the grid of every scene (the triangulation's own save).
+      if (has_forest)
+        forest = s.restored.directory + "/forest";
     }
     s.grid.create(grid_parameters, forest);
     s.points.generate(point_parameters, material);
@@ -129,7 +132,7 @@ namespace frost
         output_parameters.timer_summary ? dealii::TimerOutput::summary : dealii::TimerOutput::never,
         dealii::TimerOutput::wall_times);
     s.wall_start   = std::chrono::steady_clock::now();
-    s.output       = std::make_unique<VtuOutput<dim>>(output_parameters.directory);
+    s.output       = make_field_output<dim>(output_parameters);
     s.heat_0       = s.heat ? s.heat->heat_content(s.points) : 0.0;
     s.grain_mass_0 = s.grain_mass();
     s.shape =

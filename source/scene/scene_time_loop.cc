@@ -3,6 +3,7 @@
 #include <frost/base/input_error.h>
 #include <frost/io/particle_snapshot.h>
 #include <frost/io/progress.h>
+#include <frost/io/records_file.h>
 #include <frost/mpm/particle_to_grid.h>
 #include <frost/mpm/state_check.h>
 #include <frost/scene/scene.h>
@@ -355,6 +356,29 @@ namespace frost
     if (hydraulics.enabled && s.hydro_mechanics->nodal_pressure().size() > 0)
       fields.emplace_back("p", &s.hydro_mechanics->nodal_pressure());
     s.output->write(s.grid, s.points, fields, s.time);
+    if (output_parameters.records == RecordFormat::hdf5)
+    {
+      // Rank 0 writes the records; every rank stops if it cannot.
+      std::string error;
+      if (s.is_root)
+      {
+        // The records written so far must be on disk to be read back.
+        s.probes.flush();
+        if (s.record_out.is_open())
+          s.record_out.flush();
+        try
+        {
+          write_records_file(output_parameters.directory,
+                             parameter_text,
+                             s.recording_model ? s.recording_model->record_file() : "");
+        }
+        catch (const WriteError &e)
+        {
+          error = e.what();
+        }
+      }
+      throw_write_error_on_every_rank(error, comm);
+    }
   }
 
 

@@ -6,8 +6,9 @@
 //   bitwise the stresses of the same RVEs on one rank;
 // - a run restarted from its checkpoint at step 5200 writes bitwise the same probes.csv and
 //   rves.csv as the uninterrupted run;
-// - a corrupted, a truncated and a mismatched checkpoint, and one whose part is a directory, are
-//   refused with a message that names the file and the reason, before anything is written.
+// - the checkpoint is HDF5 (state.h5, the default format): a corrupted one, one with a truncated
+//   header or state, a mismatched one and one whose state is a directory are refused with a
+//   message that names the file and the reason, before anything is written.
 #include <frost/base/input_error.h>
 #include <frost/coupling/rve_pool.h>
 #include <frost/scene/scene.h>
@@ -109,7 +110,7 @@ main(int argc, char **argv)
   const unsigned int                       ranks = dealii::Utilities::MPI::n_mpi_processes(world);
 
   if (rank == 0)
-    for (const char *dir : {"saved", "corrupted", "truncated", "hollow", "bad", "restarted"})
+    for (const char *dir : {"saved", "corrupted", "truncated", "cut", "hollow", "bad", "restarted"})
       std::filesystem::remove_all(dir);
   MPI_Barrier(world);
   {
@@ -173,35 +174,41 @@ main(int argc, char **argv)
   // Bad checkpoints.
   if (rank == 0)
   {
+    // The checkpoint is HDF5 (the default format): state.h5 holds every rank's points and RVEs.
     std::filesystem::copy("saved", "corrupted");
-    std::fstream f("corrupted/rank-0000.bin", std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(4000);
+    std::fstream f("corrupted/state.h5", std::ios::in | std::ios::out | std::ios::binary);
+    const auto   at = std::filesystem::file_size("corrupted/state.h5") / 2;
+    f.seekg(at);
     char c = 0;
     f.read(&c, 1);
-    f.seekp(4000);
+    f.seekp(at);
     c ^= 0x10;
     f.write(&c, 1);
     f.close();
     std::filesystem::copy("saved", "truncated");
     std::filesystem::resize_file("truncated/header.bin", 100);
-    // The last rank's part replaced by a directory: only that rank sees it, all must stop.
-    const std::string last_part =
-        "hollow/rank-" + std::string(ranks > 1 ? "0001" : "0000") + ".bin";
+    std::filesystem::copy("saved", "cut");
+    std::filesystem::resize_file("cut/state.h5", std::filesystem::file_size("cut/state.h5") - 4096);
+    // The state replaced by a directory.
     std::filesystem::copy("saved", "hollow");
-    std::filesystem::remove(last_part);
-    std::filesystem::create_directory(last_part);
+    std::filesystem::remove("hollow/state.h5");
+    std::filesystem::create_directory("hollow/state.h5");
   }
   MPI_Barrier(world);
   frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = corrupted\n"),
-                                    "rank-0000.bin' is corrupted (checksum mismatch)",
+                                    "state.h5' is corrupted (checksum mismatch)",
                                     "a corrupted checkpoint",
                                     world);
   frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = truncated\n"),
                                     "header.bin' is truncated",
                                     "a truncated checkpoint",
                                     world);
+  frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = cut\n"),
+                                    "state.h5' is truncated or has trailing data",
+                                    "a truncated state.h5",
+                                    world);
   frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = hollow\n"),
-                                    ".bin' is missing or unreadable",
+                                    "state.h5' is missing or unreadable",
                                     "a checkpoint whose part is not a file",
                                     world);
   frost_tests::expect_scene_refused(

@@ -140,7 +140,7 @@ main(int argc, char **argv)
                          message.find("failed: the periodic cell collapses") != std::string::npos,
                      "the message names the point, its position, the time and the reason");
   frost_tests::check(std::filesystem::exists("failing/failure-checkpoint/header.bin") &&
-                         std::filesystem::exists("failing/failure-checkpoint/rank-0000.bin"),
+                         std::filesystem::exists("failing/failure-checkpoint/state.h5"),
                      "a checkpoint of the end of the failing step is written");
   std::filesystem::remove_all("failure-saved");
   std::filesystem::rename("failing/failure-checkpoint", "failure-saved");

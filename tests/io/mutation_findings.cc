@@ -25,7 +25,8 @@ namespace
 
   const std::string frost_bin = FROST_EXECUTABLE;
 
-  /// A 2 x 2 grid of 16-grain RVEs, 10 steps, a checkpoint at step 5.
+  /// A 2 x 2 grid of 16-grain RVEs, 10 steps, a checkpoint at step 5 in the binary format (whose
+  /// framing the findings are about).
   std::string
   scene(const std::string &directory, const std::string &extra)
   {
@@ -39,7 +40,7 @@ namespace
            "  set Solid velocity = bottom: x = 0, y = 0; left: x = 0; right: x = 0\n"
            "  set Traction = top: 0, -100e3\nend\n"
            "subsection DEM RVE\n  subsection Packing\n    set Number of grains = 16\n  end\nend\n"
-           "subsection Checkpoint\n  set Interval = 5\nend\n"
+           "subsection Checkpoint\n  set Interval = 5\n  set Format = binary\nend\n"
            "subsection Output\n  set Directory = " +
            directory +
            "\n  set Overwrite = true\n  set Output interval = 0\n  set Progress = false\n"

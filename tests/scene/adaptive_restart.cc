@@ -157,7 +157,7 @@ main(int argc, char **argv)
                                     "a truncated forest",
                                     world);
   frost_tests::expect_scene_refused(scene_text("bad", "  set Restart from = unlisted\n"),
-                                    "holds no adapted forest",
+                                    "files.bin' is missing",
                                     "a checkpoint without files.bin",
                                     world);
   if (rank == 0)

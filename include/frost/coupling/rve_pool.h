@@ -373,6 +373,14 @@ namespace frost
       void
       deserialize(const std::string &part) override;
 
+      /// The same state as columns: the pool's counters and ownership ranges, each RVE's id and
+      /// health counters, and the RVEs' fields (dem::write_state_columns()).
+      void
+      save(ColumnWriter &out, const std::string &prefix) const override;
+
+      void
+      load(ColumnReader &in, const std::string &prefix) override;
+
     private:
       /// An RVE's id and its cost per increment.
       struct IdCost

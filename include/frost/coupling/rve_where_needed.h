@@ -181,6 +181,13 @@ namespace frost
       void
       deserialize(const std::string &bytes) override;
 
+      /// The statistics (PREFIX + "statistics", as bytes), then the pool's columns.
+      void
+      save(ColumnWriter &out, const std::string &prefix) const override;
+
+      void
+      load(ColumnReader &in, const std::string &prefix) override;
+
     private:
       /// Whether a criterion fires at a point after its step (@p s: its stress, @p h: its
       /// history).

@@ -2,6 +2,7 @@
 
 #include <frost/dem/rve_state.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,31 @@ namespace frost
     /// Inverse of serialize_state(); @p source names the data in error messages.
     RveState
     deserialize_state(const std::string &bytes, const std::string &source);
+
+    /**
+     * @name The fields of a state, listed once
+     * The binary format (serialize_state()) and the columns of a checkpoint (state_columns.h)
+     * both walk these lists, so a field added here reaches both.
+     */
+    /// @{
+    /// The contact parameters, in the order they are stored.
+    std::array<double *, 18>
+    parameter_fields(ContactParameters &p);
+    /// The per-grain arrays with their names and units.
+    struct GrainField
+    {
+      const char         *name, *unit;
+      std::vector<double> Grains::*member;
+    };
+    extern const std::array<GrainField, 13> grain_fields;
+    /// The names of parameter_fields(), in that order.
+    extern const std::array<const char *, 18> parameter_names;
+    /// @}
+
+    /// Why @p state cannot be one a run of Frost wrote (inconsistent lengths, a value that is
+    /// not finite or out of range, unsorted contacts), or "" if it can.
+    std::string
+    state_defect(const RveState &state);
 
     /// Writes the state to @p filename atomically (a temporary file renamed into place).
     void

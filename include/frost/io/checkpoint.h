@@ -19,9 +19,21 @@ namespace dealii
 
 namespace frost
 {
+  /// How a checkpoint stores the points' and the models' states (doc/checkpoints.md).
+  enum class CheckpointFormat
+  {
+    /// state.h5: one HDF5 file for all ranks, a chunked dataset per field.
+    hdf5,
+    /// rank-NNNN.bin: one file per rank in Frost's own framing (the format before HDF5).
+    binary
+  };
+
   /// Subsection "Checkpoint": when a scene writes its whole state, and where a run restarts from.
   struct CheckpointParameters
   {
+    CheckpointFormat format = CheckpointFormat::hdf5;
+    /// zlib level of the HDF5 datasets (0: none).
+    unsigned int compression = 0;
     /// Write a checkpoint every this many steps (0: only on SIGINT/SIGTERM and RVE failure).
     unsigned int interval = 0;
     /// Directory of a checkpoint to continue from ("" = start afresh).
@@ -35,16 +47,19 @@ namespace frost
 
   /**
    * The on-disk checkpoint: a directory with header.bin (written by rank 0: what every rank must
-   * agree on) and rank-NNNN.bin (one per rank: its material points and RVEs). Every file carries a
-   * signature, the format version, the checkpoint's step, its length and an FNV-1a checksum, so
-   * that a truncated, corrupted, foreign or mixed checkpoint is refused before anything is read.
+   * agree on) and the state of the points and RVEs: state.h5 (Format = hdf5, one file for all
+   * ranks, listed in files.bin) or rank-NNNN.bin (Format = binary, one per rank). Every file
+   * carries a signature, the format version, the checkpoint's step, its length and an FNV-1a
+   * checksum, so that a truncated, corrupted, foreign or mixed checkpoint is refused before
+   * anything is read.
    *
    * Writing is atomic: the files go to DIR.tmp, which replaces DIR only once every rank has
    * written and synced its file; a crash while writing leaves the previous DIR intact (after a
    * crash between the two renames it is DIR.old).
    *
-   * Files written by others (the adapted forest: deal.II's own save() of the triangulation and
-   * the points attached to its cells) are listed in files.bin, written by rank 0 in the same
+   * Files written by others (state.h5, written through the HDF5 library, and the forest:
+   * deal.II's own save() of the triangulation, with the points attached to its cells when it is
+   * adapted) are listed in files.bin, written by rank 0 in the same
    * framing with each file's size and FNV-1a checksum, so that they are verified before deal.II
    * or p4est reads them.
    */
@@ -54,6 +69,9 @@ namespace frost
     /// 3: the header holds the adaptive refinement's counters; files.bin lists the files of an
     /// adapted forest.
     constexpr std::uint32_t format_version = 3;
+    /// The layout of an HDF5 checkpoint's state.h5 (doc/checkpoints.md), its attribute
+    /// layout_version.
+    constexpr std::uint64_t hdf5_layout_version = 1;
 
     /**
      * Writes @p header (rank 0's; ignored elsewhere) and this rank's part to @p directory
@@ -62,7 +80,8 @@ namespace frost
      * copied into one buffer. @p write_files, if given, is called on every rank with the
      * temporary directory once the parts are on disk and writes further files there (the
      * forest); they are synced, listed with their checksums in files.bin and replace the previous
-     * checkpoint's with the rest.
+     * checkpoint's with the rest. With no @p part_pieces at all, no rank file is written: the
+     * ranks' state is in those further files (an HDF5 checkpoint's state.h5).
      */
     void
     write(const std::string                              &directory,
@@ -76,7 +95,8 @@ namespace frost
     {
       std::uint64_t step = 0;
       std::string   header, part;
-      /// The further files (files.bin), verified: their names, sorted.
+      /// The further files (files.bin), verified: their names, sorted. If they include
+      /// state.h5, the ranks' state is there and @p part is empty.
       std::vector<std::string> files;
       /// The directory read: the one asked for, or its DIR.tmp or DIR.old after a kill in the
       /// middle of replacing it (write()).

@@ -12,16 +12,32 @@ namespace dealii
 
 namespace frost
 {
+  /// The files of the field output ('Output/Format').
+  enum class OutputFormat
+  {
+    vtu, ///< VTU pieces per rank with .pvtu and .pvd indices (VtuOutput)
+    hdf5 ///< one HDF5 file per output for all ranks, with .xdmf indices (Hdf5Output)
+  };
+
+  /// How probes and RVE snapshots are recorded ('Output/Records').
+  enum class RecordFormat
+  {
+    csv, ///< probes.csv and one CSV file per snapshot
+    hdf5 ///< the CSV files and records.h5: a dataset per probe and per snapshot
+  };
+
   /**
    * Subsection "Output": where and how often a run writes its results, and what it prints.
    */
   struct OutputParameters
   {
-    std::string directory     = "output";
-    bool        overwrite     = false;
-    double      interval      = 0.0;
-    bool        progress      = true;
-    bool        timer_summary = true;
+    OutputFormat format        = OutputFormat::vtu;
+    RecordFormat records       = RecordFormat::csv;
+    std::string  directory     = "output";
+    bool         overwrite     = false;
+    double       interval      = 0.0;
+    bool         progress      = true;
+    bool         timer_summary = true;
     /// "NAME = x, y; ..." as given (parsed by Probes).
     std::string         probes;
     double              probe_interval = 0.0;

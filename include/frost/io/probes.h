@@ -84,6 +84,14 @@ namespace frost
       return names;
     }
 
+    /// Writes the rows recorded so far to the file (rank 0's; nothing elsewhere).
+    void
+    flush()
+    {
+      if (out.is_open())
+        out.flush();
+    }
+
   private:
     std::vector<std::string>                   names;
     std::vector<dealii::Point<dim>>            locations;

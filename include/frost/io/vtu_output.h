@@ -1,8 +1,6 @@
 #pragma once
 
-#include <frost/mpm/background_grid.h>
-#include <frost/mpm/material_points.h>
-#include <frost/mpm/particle_to_grid.h>
+#include <frost/io/field_output.h>
 
 #include <string>
 #include <utility>
@@ -16,27 +14,27 @@ namespace frost
    * The .pvd records are rewritten after every output, so an interrupted run leaves valid files.
    */
   template <int dim>
-  class VtuOutput
+  class VtuOutput : public FieldOutput<dim>
   {
   public:
     explicit VtuOutput(const std::string &directory);
 
     void
-    write(const mpm::BackgroundGrid<dim>                                      &grid,
-          const mpm::MaterialPoints<dim>                                      &points,
-          const std::vector<std::pair<std::string, const mpm::NodalVector *>> &nodal_fields,
-          double                                                               time);
+    write(const mpm::BackgroundGrid<dim> &grid,
+          const mpm::MaterialPoints<dim> &points,
+          const NodalFields              &nodal_fields,
+          double                          time) override;
 
     /// Counter and .pvd records, for a checkpoint.
     std::string
-    serialize() const;
+    serialize() const override;
 
     /// Continues the numbering and the .pvd files of a checkpointed run.
     void
-    deserialize(const std::string &bytes);
+    deserialize(const std::string &bytes) override;
 
     unsigned int
-    n_outputs() const
+    n_outputs() const override
     {
       return counter;
     }

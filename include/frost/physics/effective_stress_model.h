@@ -1,5 +1,7 @@
 #pragma once
 
+#include <frost/base/columns.h>
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
@@ -233,6 +235,19 @@ namespace frost
       /// data the model cannot have written.
       virtual void
       deserialize(const std::string &bytes);
+
+      /**
+       * Collective. Writes the model's state on this rank as columns under @p prefix (an HDF5
+       * checkpoint: doc/checkpoints.md). The default stores serialize()'s bytes as the column
+       * PREFIX + "bytes"; a model with a large state writes its fields as columns of their own.
+       */
+      virtual void
+      save(ColumnWriter &out, const std::string &prefix) const;
+
+      /// Collective. Restores what save() wrote; throws std::runtime_error on data the model
+      /// cannot have written.
+      virtual void
+      load(ColumnReader &in, const std::string &prefix);
     };
 
 

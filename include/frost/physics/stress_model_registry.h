@@ -137,6 +137,14 @@ namespace frost
       void
       deserialize(const std::string &bytes);
 
+      /// Collective. The models' states as columns, model k's under PREFIX + "model_k/".
+      void
+      save(ColumnWriter &out, const std::string &prefix) const;
+
+      /// Collective. Restores save()'s states; throws std::runtime_error on malformed data.
+      void
+      load(ColumnReader &in, const std::string &prefix);
+
     private:
       std::vector<std::unique_ptr<EffectiveStressModel<dim>>> models;
       std::vector<unsigned int>                               model_of_material;

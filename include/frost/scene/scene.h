@@ -127,6 +127,23 @@ namespace frost
     void
     write_checkpoint(const std::string &directory);
 
+    /// The points' and models' states of every rank as one HDF5 file (an HDF5 checkpoint's
+    /// state.h5, doc/checkpoints.md).
+    void
+    write_hdf5_state(const std::string &filename) const;
+
+    /// Restores the points (without an adapted forest), the hydro-mechanics and the models from
+    /// an HDF5 checkpoint's state.h5.
+    void
+    read_hdf5_state(const std::string &filename);
+
+    /// Inserts the points of @p records (checkpoint::PointRecord) into their cells, or with an
+    /// adapted forest loads those attached to it; refuses a point in a cell this rank does not
+    /// own and a count that differs from the checkpoint's (collective).
+    template <class Records>
+    void
+    insert_points(const Records &records);
+
     /// Mass, heat, grain mass, the models' summaries and the pressure solver's counts.
     void
     final_report() const;
@@ -171,6 +188,8 @@ namespace frost
     /// "Section/Entry = value" lines of what a checkpoint must agree with (grid, points,
     /// material, DEM RVE, time step).
     std::string signature;
+    /// The whole parameter file as parsed (records.h5's attribute "parameters").
+    std::string parameter_text;
 
     std::unique_ptr<State> state;
   };

@@ -4,8 +4,8 @@
 // files include this header.
 
 #include <frost/io/checkpoint.h>
+#include <frost/io/field_output.h>
 #include <frost/io/probes.h>
-#include <frost/io/vtu_output.h>
 #include <frost/mpm/adaptive_refinement.h>
 #include <frost/mpm/background_grid.h>
 #include <frost/mpm/heat_transfer.h>
@@ -65,6 +65,8 @@ namespace frost
     bool                    restart = false;
     checkpoint::Contents    restored;
     checkpoint::SceneHeader saved;
+    /// Wall time of reading and checking the checkpoint's files (s).
+    double read_seconds = 0;
 
     std::unique_ptr<mpm::HeatTransfer<dim>>   heat;
     std::unique_ptr<mpm::HydroMechanics<dim>> hydro_mechanics;
@@ -76,7 +78,7 @@ namespace frost
     /// Held by a pointer so that a run that stops can end it before the exception leaves run().
     std::unique_ptr<dealii::TimerOutput>  timer;
     std::chrono::steady_clock::time_point wall_start;
-    std::unique_ptr<VtuOutput<dim>>       output;
+    std::unique_ptr<FieldOutput<dim>>     output;
     mpm::NodalVector                      nodal_mass, nodal_temperature;
     double                                heat_0 = 0, grain_mass_0 = 0;
     /// The extremes of the points' state over the steps of this run (the final report).
