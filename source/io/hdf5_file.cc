@@ -355,8 +355,11 @@ namespace frost
       Handle        dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
       if (total > 0)
       {
-        // Chunks of about 64k values: large enough for fast I/O, small enough to compress.
-        const hsize_t chunk[2] = {std::clamp<hsize_t>(65536 / n_columns, 1, total), n_columns};
+        // Chunks of at most 64k values: large enough for fast I/O, small enough to compress. The
+        // rows are split into equal chunks, since HDF5 allocates the last one whole.
+        const hsize_t most     = std::max<hsize_t>(1, 65536 / n_columns);
+        const hsize_t n_chunks = (total + most - 1) / most;
+        const hsize_t chunk[2] = {(total + n_chunks - 1) / n_chunks, n_columns};
         H5Pset_chunk(dcpl, ndims, chunk);
         if (options.deflate > 0)
         {

@@ -349,7 +349,8 @@ namespace frost
       dealii::TimerOutput::Scope t(*s.timer, "output");
       mpm::transfer_mass_and_temperature(s.grid, s.points, s.nodal_mass, s.nodal_temperature);
     }
-    dealii::TimerOutput::Scope                                    t(*s.timer, "output");
+    // A section of its own: what the field output's format costs (contrib/benchmarks/hdf5_io.py).
+    dealii::TimerOutput::Scope                                    t(*s.timer, "field output");
     std::vector<std::pair<std::string, const mpm::NodalVector *>> fields = {
         {"mass", &s.nodal_mass},
         {"T", &s.nodal_temperature}};
