@@ -1,5 +1,6 @@
 // The frost executable: reads a parameter file, builds the scene it describes and runs it.
 #include <frost/base/input_error.h>
+#include <frost/io/hdf5_file.h>
 #include <frost/io/parameter_file.h>
 #include <frost/io/parameter_reference.h>
 #include <frost/scene/rve_laboratory.h>
@@ -36,8 +37,13 @@ main(int argc, char **argv)
   // Threads: deal.II divides the cores of a node among its MPI processes (the RVE pool runs on
   // them; one rank on two cores uses both).
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
-  const MPI_Comm                           comm = MPI_COMM_WORLD;
-  const bool is_root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  // Destroyed before mpi: HDF5 closes what a failed write left open while MPI is still up.
+  struct Hdf5Closer
+  {
+    ~Hdf5Closer() { frost::hdf5::close_library(); }
+  } hdf5_closer;
+  const MPI_Comm comm    = MPI_COMM_WORLD;
+  const bool     is_root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 
   try
   {

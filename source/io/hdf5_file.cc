@@ -1,9 +1,13 @@
 #include <frost/io/hdf5_file.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <hdf5.h>
 #include <stdexcept>
 #include <type_traits>
+#include <unistd.h>
 
 namespace frost
 {
@@ -76,6 +80,47 @@ namespace frost
         return lcpl;
       }
 
+      /// The operating system's reason in HDF5's error stack (": No space left on device"), if
+      /// the failure came from a system call; "" otherwise.
+      std::string
+      system_reason()
+      {
+        std::string reason;
+        H5Ewalk2(
+            H5E_DEFAULT,
+            H5E_WALK_DOWNWARD,
+            [](unsigned int, const H5E_error2_t *e, void *data) -> herr_t
+            {
+              // HDF5's file drivers describe a failed call as "..., error message = 'TEXT', ...".
+              const std::string desc = e->desc != nullptr ? e->desc : "";
+              const std::string key  = "error message = '";
+              const auto        at   = desc.find(key);
+              auto             &out  = *static_cast<std::string *>(data);
+              if (at != std::string::npos && out.empty())
+                out = ": " + desc.substr(at + key.size(),
+                                         desc.find('\'', at + key.size()) - at - key.size());
+              return 0;
+            },
+            &reason);
+        return reason;
+      }
+
+      /// Why @p file cannot be written, asked of the file system when HDF5 does not say (its
+      /// MPI-IO driver reports a short write without errno): a 1 MB allocation beside it, which
+      /// a full disk or quota refuses. "" if the allocation succeeds.
+      std::string
+      space_reason(const std::string &file)
+      {
+        const std::string probe = file + ".probe";
+        const int         fd    = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (fd < 0)
+          return ": " + std::string(std::strerror(errno));
+        const int error = ::posix_fallocate(fd, 0, 1 << 20);
+        ::close(fd);
+        ::unlink(probe.c_str());
+        return error != 0 ? ": " + std::string(std::strerror(error)) : std::string();
+      }
+
       hid_t
       collective_transfer()
       {
@@ -86,11 +131,19 @@ namespace frost
     } // namespace
 
 
+    void
+    close_library()
+    {
+      H5close();
+    }
+
+
     File::File(const std::string   &filename,
                const Mode           mode,
                const MPI_Comm       comm,
                const StorageOptions options)
         : filename(filename)
+        , mode(mode)
         , comm(comm)
         , options(options)
     {
@@ -117,8 +170,22 @@ namespace frost
 
     File::~File()
     {
-      if (file >= 0)
-        H5Fclose(file);
+      if (file < 0)
+        return;
+      if (failed)
+        release_failed_file();
+      H5Fclose(file);
+    }
+
+
+    void
+    File::release_failed_file() const
+    {
+      // A close flushes the metadata cache. On a full disk that fails, the file then cannot be
+      // closed at all, and HDF5 1.10 crashes when it closes it at exit. The file is removed
+      // anyway: emptied first, its blocks are free for the flush.
+      if (mode == Mode::create)
+        ::truncate(filename.c_str(), 0);
     }
 
 
@@ -128,17 +195,31 @@ namespace frost
       if (file < 0)
         return;
       const herr_t flushed = H5Fflush(file, H5F_SCOPE_GLOBAL);
-      const herr_t closed  = H5Fclose(file);
-      file                 = -1;
+      std::string  reason;
+      if (flushed < 0)
+      {
+        failed = true;
+        reason = system_reason();
+        if (reason.empty())
+          reason = space_reason(filename);
+        release_failed_file();
+      }
+      const herr_t closed = H5Fclose(file);
+      file                = -1;
       if (flushed < 0 || closed < 0)
-        throw std::runtime_error("cannot write the HDF5 file '" + filename + "'");
+        throw std::runtime_error("cannot write the HDF5 file '" + filename + "'" + reason);
     }
 
 
     void
     File::fail(const std::string &what, const std::string &object) const
     {
-      throw std::runtime_error("HDF5 file '" + filename + "': " + what + " '" + object + "'");
+      failed             = true;
+      std::string reason = system_reason();
+      if (reason.empty() && mode == Mode::create)
+        reason = space_reason(filename);
+      throw std::runtime_error("HDF5 file '" + filename + "': " + what + " '" + object + "'" +
+                               reason);
     }
 
 

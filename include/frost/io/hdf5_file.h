@@ -22,6 +22,14 @@ namespace frost
     };
 
     /**
+     * Closes every HDF5 object still open while MPI is up: HDF5's own exit handler would close
+     * them after MPI_Finalize, through MPI-IO. frost's main calls this on the way out.
+     */
+    void
+    close_library();
+
+
+    /**
      * An HDF5 file opened on every rank of a communicator with the MPI-IO driver (parallel HDF5),
      * the file a checkpoint's state and a run's records are written to. Every member is
      * collective. Paths name datasets and groups from the root ("points/T"); groups on the way
@@ -183,11 +191,18 @@ namespace frost
       [[noreturn]] void
       fail(const std::string &what, const std::string &object) const;
 
+      /// Frees the space of a file being written that failed, so that closing it can succeed.
+      void
+      release_failed_file() const;
+
       std::string    filename;
+      Mode           mode;
       MPI_Comm       comm;
       unsigned int   rank = 0, n_ranks = 1;
       StorageOptions options;
       Id             file = -1;
+      /// Whether an operation failed (see release_failed_file()).
+      mutable bool failed = false;
     };
   } // namespace hdf5
 } // namespace frost
