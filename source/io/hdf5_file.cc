@@ -211,6 +211,19 @@ namespace frost
     }
 
 
+    bool
+    File::on_every_rank(const bool ok) const
+    {
+      // A collective call that failed on one rank alone would leave the others waiting in the
+      // next one: every rank learns of it and fails too.
+      if (n_ranks == 1)
+        return ok;
+      int mine = ok ? 1 : 0, all = 0;
+      MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, comm);
+      return all == 1;
+    }
+
+
     void
     File::fail(const std::string &what, const std::string &object) const
     {
@@ -452,7 +465,7 @@ namespace frost
       Handle dataset(
           H5Dcreate2(file, name.c_str(), native_type<T>(), space, lcpl, dcpl, H5P_DEFAULT),
           H5Dclose);
-      if (!dataset.valid())
+      if (!on_every_rank(dataset.valid()))
         fail("cannot create dataset", name);
       Handle file_space(H5Dget_space(dataset), H5Sclose);
       Handle memory_space(H5Screate_simple(ndims, local, nullptr), H5Sclose);
@@ -466,16 +479,17 @@ namespace frost
       Handle  dxpl(collective_transfer(), H5Pclose);
       const T dummy{};
       // An empty dataset (total is the same on every rank) has nothing to write.
-      if (total > 0 && H5Dwrite(dataset,
-                                native_type<T>(),
-                                memory_space,
-                                file_space,
-                                dxpl,
-                                n_rows > 0 ? values : &dummy) < 0)
+      const bool written = total == 0 || H5Dwrite(dataset,
+                                                  native_type<T>(),
+                                                  memory_space,
+                                                  file_space,
+                                                  dxpl,
+                                                  n_rows > 0 ? values : &dummy) >= 0;
+      if (!on_every_rank(written))
         fail("cannot write dataset", name);
       bool ok = false;
       write_numeric_attribute(file, name, "rows_per_rank", rows.data(), rows.size(), false, ok);
-      if (!ok)
+      if (!on_every_rank(ok))
         fail("cannot write attribute 'rows_per_rank' of", name);
     }
 
@@ -525,12 +539,12 @@ namespace frost
           offset = total;
         total += rows[r];
       }
-      if (rows[rank] != n_rows)
+      if (!on_every_rank(rows[rank] == n_rows))
         fail("holds " + std::to_string(rows[rank]) + " rows of rank " + std::to_string(rank) +
                  ", " + std::to_string(n_rows) + " were expected, in dataset",
              name);
       Handle dataset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
-      if (!dataset.valid())
+      if (!on_every_rank(dataset.valid()))
         fail("cannot open dataset", name);
       Handle    file_space(H5Dget_space(dataset), H5Sclose);
       const int ndims   = n_columns == 1 ? 1 : 2;
@@ -555,14 +569,15 @@ namespace frost
         H5Sselect_none(file_space);
         H5Sselect_none(memory_space);
       }
-      Handle dxpl(collective_transfer(), H5Pclose);
-      T      dummy{};
-      if (total > 0 && H5Dread(dataset,
-                               native_type<T>(),
-                               memory_space,
-                               file_space,
-                               dxpl,
-                               n_rows > 0 ? values : &dummy) < 0)
+      Handle     dxpl(collective_transfer(), H5Pclose);
+      T          dummy{};
+      const bool read = total == 0 || H5Dread(dataset,
+                                              native_type<T>(),
+                                              memory_space,
+                                              file_space,
+                                              dxpl,
+                                              n_rows > 0 ? values : &dummy) >= 0;
+      if (!on_every_rank(read))
         fail("cannot read dataset", name);
     }
 

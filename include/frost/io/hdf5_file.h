@@ -188,6 +188,10 @@ namespace frost
       std::vector<std::uint64_t>
       rows_per_rank(const std::string &name);
 
+      /// Whether @p ok holds on every rank of the file's communicator (collective).
+      bool
+      on_every_rank(bool ok) const;
+
       [[noreturn]] void
       fail(const std::string &what, const std::string &object) const;
 
