@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -98,5 +99,18 @@ namespace frost_tests
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+  }
+
+  /// Flips one bit of byte @p at of @p file in place: a corrupted file of the same size.
+  inline void
+  flip_byte(const std::string &file, const std::uintmax_t at)
+  {
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(at);
+    char c = 0;
+    f.read(&c, 1);
+    c ^= 0x10;
+    f.seekp(at);
+    f.write(&c, 1);
   }
 } // namespace frost_tests

@@ -583,67 +583,47 @@ namespace frost
 
 
     void
-    File::create_table(const std::string &path,
-                       const std::string &column_names,
-                       const unsigned int n_columns,
-                       const double      *values,
-                       const std::size_t  n_rows)
+    File::write_table(const std::string &path,
+                      const std::string &column_names,
+                      const unsigned int n_columns,
+                      const double      *values,
+                      const std::size_t  n_rows)
     {
-      const hsize_t dims[2]    = {0, n_columns};
-      const hsize_t maxdims[2] = {H5S_UNLIMITED, n_columns};
-      const hsize_t chunk[2]   = {std::max<hsize_t>(1, 4096 / n_columns), n_columns};
-      Handle        space(H5Screate_simple(2, dims, maxdims), H5Sclose);
+      const hsize_t dims[2] = {n_rows, n_columns};
+      Handle        space(H5Screate_simple(2, dims, nullptr), H5Sclose);
       Handle        dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-      H5Pset_chunk(dcpl, 2, chunk);
-      if (options.deflate > 0)
+      if (n_rows > 0)
       {
-        H5Pset_shuffle(dcpl);
-        H5Pset_deflate(dcpl, options.deflate);
+        const hsize_t chunk[2] = {std::clamp<hsize_t>(4096 / n_columns, 1, n_rows), n_columns};
+        H5Pset_chunk(dcpl, 2, chunk);
+        if (options.deflate > 0)
+        {
+          H5Pset_shuffle(dcpl);
+          H5Pset_deflate(dcpl, options.deflate);
+        }
       }
       Handle lcpl(intermediate_groups(), H5Pclose);
+      Handle dataset(
+          H5Dcreate2(file, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, dcpl, H5P_DEFAULT),
+          H5Dclose);
+      if (!on_every_rank(dataset.valid()))
+        fail("cannot create dataset", path);
+      if (n_rows > 0)
       {
-        Handle dataset(
-            H5Dcreate2(file, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, dcpl, H5P_DEFAULT),
-            H5Dclose);
-        if (!dataset.valid())
-          fail("cannot create dataset", path);
+        Handle file_space(H5Dget_space(dataset), H5Sclose);
+        Handle memory_space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+        // Rank 0's rows: the others select nothing.
+        if (rank != 0)
+        {
+          H5Sselect_none(file_space);
+          H5Sselect_none(memory_space);
+        }
+        Handle dxpl(collective_transfer(), H5Pclose);
+        if (!on_every_rank(
+                H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space, dxpl, values) >= 0))
+          fail("cannot write dataset", path);
       }
       set_attribute(path, "columns", column_names);
-      append_rows(path, values, n_rows);
-    }
-
-
-    void
-    File::append_rows(const std::string &path, const double *values, const std::size_t n_rows)
-    {
-      if (n_rows == 0)
-        return;
-      Handle dataset(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose);
-      if (!dataset.valid())
-        fail("cannot open dataset", path);
-      hsize_t dims[2] = {0, 0};
-      {
-        Handle space(H5Dget_space(dataset), H5Sclose);
-        H5Sget_simple_extent_dims(space, dims, nullptr);
-      }
-      const hsize_t grown[2] = {dims[0] + n_rows, dims[1]};
-      if (H5Dset_extent(dataset, grown) < 0)
-        fail("cannot extend dataset", path);
-      Handle        file_space(H5Dget_space(dataset), H5Sclose);
-      const hsize_t start[2] = {dims[0], 0};
-      const hsize_t count[2] = {n_rows, dims[1]};
-      Handle        memory_space(H5Screate_simple(2, count, nullptr), H5Sclose);
-      // Rank 0's rows: the others select nothing.
-      if (rank == 0)
-        H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr);
-      else
-      {
-        H5Sselect_none(file_space);
-        H5Sselect_none(memory_space);
-      }
-      Handle dxpl(collective_transfer(), H5Pclose);
-      if (H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space, dxpl, values) < 0)
-        fail("cannot write dataset", path);
     }
 
 

@@ -119,7 +119,7 @@ namespace frost
     add_table(hdf5::File &file, const std::string &path, const Table &t)
     {
       const unsigned int n = std::max<std::size_t>(1, t.columns.size());
-      file.create_table(path, joined(t.columns), n, t.values.data(), t.values.size() / n);
+      file.write_table(path, joined(t.columns), n, t.values.data(), t.values.size() / n);
       std::vector<std::string> units;
       for (const auto &c : t.columns)
         units.push_back(unit_of(c));

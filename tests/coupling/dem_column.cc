@@ -176,15 +176,8 @@ main(int argc, char **argv)
   {
     // The checkpoint is HDF5 (the default format): state.h5 holds every rank's points and RVEs.
     std::filesystem::copy("saved", "corrupted");
-    std::fstream f("corrupted/state.h5", std::ios::in | std::ios::out | std::ios::binary);
-    const auto   at = std::filesystem::file_size("corrupted/state.h5") / 2;
-    f.seekg(at);
-    char c = 0;
-    f.read(&c, 1);
-    f.seekp(at);
-    c ^= 0x10;
-    f.write(&c, 1);
-    f.close();
+    frost_tests::flip_byte("corrupted/state.h5",
+                           std::filesystem::file_size("corrupted/state.h5") / 2);
     std::filesystem::copy("saved", "truncated");
     std::filesystem::resize_file("truncated/header.bin", 100);
     std::filesystem::copy("saved", "cut");

@@ -127,15 +127,7 @@ main(int argc, char **argv)
 
     // Bad forests.
     fs::copy("saved", "corrupted");
-    {
-      std::fstream f("corrupted/forest", std::ios::in | std::ios::out | std::ios::binary);
-      f.seekg(-20, std::ios::end);
-      char c = 0;
-      f.read(&c, 1);
-      f.seekp(-20, std::ios::end);
-      c ^= 0x10;
-      f.write(&c, 1);
-    }
+    frost_tests::flip_byte("corrupted/forest", fs::file_size("corrupted/forest") - 20);
     fs::copy("saved", "truncated");
     std::string data;
     for (const auto &entry : fs::directory_iterator("truncated"))

@@ -39,18 +39,6 @@ namespace
                               "subsection Output\n  set Probe interval = 0\n" + output +
                                   "end\nsubsection Checkpoint\n" + checkpoint + "end\n"));
   }
-
-  void
-  flip_byte(const std::string &file, const std::uintmax_t at)
-  {
-    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekg(at);
-    char c = 0;
-    f.read(&c, 1);
-    c ^= 0x10;
-    f.seekp(at);
-    f.write(&c, 1);
-  }
 } // namespace
 
 
@@ -165,10 +153,10 @@ main(int argc, char **argv)
         fs::copy("saved_h5", "truncated");
         fs::resize_file("truncated/state.h5", fs::file_size("truncated/state.h5") / 2);
         fs::copy("saved_h5", "corrupted");
-        flip_byte("corrupted/state.h5", fs::file_size("corrupted/state.h5") / 2);
+        frost_tests::flip_byte("corrupted/state.h5", fs::file_size("corrupted/state.h5") / 2);
         fs::copy("saved_bin", "rank_corrupted");
-        flip_byte("rank_corrupted/" + last_rank_file,
-                  fs::file_size("rank_corrupted/" + last_rank_file) / 2);
+        frost_tests::flip_byte("rank_corrupted/" + last_rank_file,
+                               fs::file_size("rank_corrupted/" + last_rank_file) / 2);
         fs::copy("saved_bin", "rank_missing");
         fs::remove("rank_missing/" + last_rank_file);
         // A binary checkpoint of an older Frost: the version field follows the 8-byte signature.

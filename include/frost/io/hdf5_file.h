@@ -96,18 +96,16 @@ namespace frost
       exists(const std::string &path);
 
       /**
-       * A dataset of rows written by rank 0 alone (a probe's records, a snapshot), with room to
-       * grow: append_rows() adds rows at its end. @p column_names becomes its attribute
-       * "columns" (comma-separated). Collective; only rank 0's @p values are written.
+       * A dataset of @p n_rows rows written by rank 0 alone (a probe's records, a snapshot), with
+       * @p column_names as its attribute "columns" (comma-separated). Collective; only rank 0's
+       * @p values are written.
        */
       void
-      create_table(const std::string &path,
-                   const std::string &column_names,
-                   unsigned int       n_columns,
-                   const double      *values,
-                   std::size_t        n_rows);
-      void
-      append_rows(const std::string &path, const double *values, std::size_t n_rows);
+      write_table(const std::string &path,
+                  const std::string &column_names,
+                  unsigned int       n_columns,
+                  const double      *values,
+                  std::size_t        n_rows);
 
       /// @name ColumnWriter
       /// @{
