@@ -1,5 +1,6 @@
 #include <frost/base/input_error.h>
 #include <frost/dem/fabric.h>
+#include <frost/dem/ice_bond_law.h>
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
 #include <frost/dem/state_file.h>
@@ -37,7 +38,9 @@ namespace frost
                       "100",
                       Integer(1),
                       "Increments over which S_c rises from 0 to its final value, at constant "
-                      "confining pressure.");
+                      "confining pressure (and falls back in a thaw). Raised, with a line that "
+                      "says so, where the grains' growth per increment would exceed the strain "
+                      "that unloads the packing (confining pressure / measured modulus).");
     prm.declare_entry(
         "Freezing condition",
         "constant pressure",
@@ -210,8 +213,14 @@ namespace frost
         // The test runs with the contact law of the parameter file (a packing is prepared
         // frictional, the bonds are switched on for the test, as in the paper's Sec. 7).
         rve.set_parameters(rve_parameters.contact);
+        // The pressure controller's first moduli are measured on the prepared packing: a guess
+        // from the contact law alone (0.005 E / t) holds for the calibrated grains of a few mm
+        // but is 26 times too soft for grains of 1 m, whose controller then overshot by a strain
+        // that opened every contact, and no bond survived the freezing (doc/extremes.md).
         K_start = 0.005 * rve.contact_law().youngs_modulus / rve_parameters.contact.thickness;
-        K[0] = K[1]            = K_start;
+        for (unsigned int c = 0; c < 2; ++c)
+          K[c] = measured_modulus(c);
+        K_start = std::max(K[0], K[1]); // the secants' bounds follow the measured moduli
         const dem::RveResult r = rve.result();
         std::snprintf(line,
                       sizeof(line),
@@ -230,6 +239,11 @@ namespace frost
         write_row("prepared", 0);
         check_freezing_target(lab, rve.state().initial_porosity);
       }
+
+      /// The increments of a change of S_c from @p S_from to @p S_to: those of the parameter
+      /// file, or more if the grains' growth would outrun the packing's stiffness (says so).
+      unsigned int
+      increments(const char *stage, double S_from, double S_to);
 
       /// 2. Freezing at constant confining pressure (or constant volume).
       void
@@ -261,6 +275,28 @@ namespace frost
       {
         state.time_step = 0;
         return state;
+      }
+
+      /**
+       * The secant modulus of the prepared RVE for a compression of 1e-6 along axis @p c (0: x,
+       * 1: y), less its drift under a zero increment, each on a copy. 1e-6 is far below the strain
+       * that unloads a contact of any packing the checks admit (sigma / M, 1.3e-4 for grains of
+       * 1 m under 100 kPa). The guess K_start if the packing does not stiffen (no contacts).
+       */
+      double
+      measured_modulus(const unsigned int c) const
+      {
+        constexpr double strain = 1e-6;
+        dem::Rve         drift(rve.state()), probe(rve.state());
+        const double     S  = rve.state().ice_saturation;
+        const auto       r0 = drift.apply(dem::Mat2{}, S, control);
+        const auto       r1 =
+            probe.apply(c == 0 ? dem::Mat2{-strain, 0, 0, 0} : dem::Mat2{0, 0, 0, -strain},
+                        S,
+                        control);
+        const double secant = c == 0 ? (r0.stress.xx - r1.stress.xx) / strain
+                                     : (r0.stress.yy - r1.stress.yy) / strain;
+        return secant > 0 ? secant : K_start;
       }
 
       /// One row of rve_test.csv for the current result.
@@ -360,11 +396,41 @@ namespace frost
     }
 
 
+    unsigned int
+    LaboratoryTest::increments(const char *stage, const double S_from, const double S_to)
+    {
+      // The grains' areal growth with ice (Eq. 45 at the prepared volume) must not outrun, in one
+      // increment, the strain sigma / K that unloads the packing's contacts: a packing stiff for
+      // its pressure (grains of 1 m: sigma / K = 5e-5) would otherwise be overloaded by the growth
+      // and blown apart by the controller's relief, and lose its bonds.
+      const dem::RveState &st = rve.state();
+      const double         f  = st.parameters.ice_volume_factor;
+      const double         g =
+          std::abs(std::pow(dem::equivalent_radius(1, st.initial_porosity, 0, S_to, f), 2) -
+                   std::pow(dem::equivalent_radius(1, st.initial_porosity, 0, S_from, f), 2));
+      const double       unload = confining / K_start;
+      const unsigned int needed = static_cast<unsigned int>(std::ceil(g / unload));
+      if (needed <= lab.freezing_increments)
+        return lab.freezing_increments;
+      std::snprintf(line,
+                    sizeof(line),
+                    "%s in %u increments instead of %u: the grains' growth per increment (%.3e) is "
+                    "kept below the strain that unloads the packing (sigma / K = %.3e)\n",
+                    stage,
+                    needed,
+                    lab.freezing_increments,
+                    g / needed,
+                    unload);
+      pcout << line;
+      return needed;
+    }
+
+
     void
     LaboratoryTest::freeze()
     {
       dem::RveResult    &r = result;
-      const unsigned int n = lab.freezing_increments;
+      const unsigned int n = increments("Freezing", 0, lab.ice_saturation);
       for (unsigned int k = 1; k <= n; ++k)
       {
         const double S = lab.ice_saturation * k / n;
@@ -468,8 +534,8 @@ namespace frost
     LaboratoryTest::thaw()
     {
       dem::RveResult    &r  = result;
-      const unsigned int n  = lab.freezing_increments;
       const double       S0 = rve.state().ice_saturation;
+      const unsigned int n  = increments("Thawing", S0, 0);
       for (unsigned int k = 1; k <= n; ++k)
       {
         const double S = S0 * (n - k) / n;

@@ -15,13 +15,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
 #include <fstream>
 #include <iostream>
 #include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -222,6 +225,53 @@ main()
       }
     }
   }
+  // Grains of 1 m in the laboratory's freezing stage. The contact stiffness is E r and the
+  // thickness fixed, so the packing is 170 times stiffer for its 100 kPa than the calibrated
+  // grains of 5 mm: its contacts unload at a strain of 2e-5. It kept no bond when the pressure
+  // controller started from the contact law's guess of the modulus (it overshot and opened every
+  // contact) and froze in 100 increments (each grew the grains by more than that strain).
+  for (const double radius : {0.005, 1.0})
+  {
+    const Run     r = run("set Scene = rve laboratory\nsubsection RVE laboratory\n"
+                          "  set Ice saturation = 0.5\n  set Final strain = 1e-4\n"
+                          "  set Snapshots = false\nend\nsubsection DEM RVE\n  subsection Contact\n"
+                          "    set Additional frozen modulus = 3e9\n"
+                          "    set Normal bond strength = 2e5\n    set Tangential bond strength = 2e5\n"
+                          "    set Additional normal bond strength = 50e6\n"
+                          "    set Additional tangential bond strength = 50e6\n  end\n"
+                          "  subsection Packing\n    set Number of grains = 100\n"
+                          "    set Minimum radius = " +
+                      frost_tests::sig(0.8 * radius, 3) +
+                      "\n    set Maximum radius = " + frost_tests::sig(1.2 * radius, 3) +
+                      "\n  end\nend\nsubsection Output\n  set Directory = edges-out\n"
+                          "  set Overwrite = true\n  set Progress = false\n"
+                          "  set Timer summary = false\nend\n");
+    std::ifstream in("edges-out/rve_test.csv");
+    std::string   row, frozen;
+    while (std::getline(in, row))
+      if (row.rfind("frozen,", 0) == 0)
+        frozen = row;
+    // Columns 16 and 17 of the row: intact bonds and bonds formed.
+    std::vector<double> cells;
+    std::stringstream   cut(frozen);
+    for (std::string cell; std::getline(cut, cell, ',');)
+      cells.push_back(std::atof(cell.c_str()));
+    const double intact = cells.size() > 16 ? cells[15] : 0,
+                 formed = cells.size() > 16 ? cells[16] : 0;
+    const bool more     = r.out.find("Freezing in ") != std::string::npos;
+    std::printf("radii %g m: exit %d, frozen to S_c = 0.5 with %g of %g bonds intact%s\n",
+                radius,
+                r.status,
+                intact,
+                formed,
+                more ? ", in more increments than asked for" : "");
+    frost_tests::check(r.status == 0 && formed > 100 && intact >= 0.8 * formed,
+                       "radii of " + frost_tests::sig(radius, 1) +
+                           " m: at least 80% of the bonds formed in freezing are intact");
+    frost_tests::check(more == (radius > 0.1),
+                       "radii of " + frost_tests::sig(radius, 1) +
+                           " m: the freezing increments are raised only for the stiff packing");
+  }
   fs::remove_all("edges-out");
-  return 0;
+  return frost_tests::finish();
 }
