@@ -5,10 +5,19 @@ turns positive at t = 0.5 s), for time steps and cell sizes halved, with the pro
 every 1e-3 s. Prints one row per run and the rows' largest |p| against the finest run.
 
   contrib/benchmarks/thaw_spikes.py FROST [--work DIR] [--runs h:dt,h:dt,...] [--extra KEY=VALUE,...]
+                                    [--probe-interval S] [--end S] [--period P]
 
 h is the cell size (0.5 m: the quickstart's grid; 0.25 m: twice the cells per direction); dt
 must be at most the p-wave limit of the cells (about 6e-4 s at 0.5 m). --extra sets further
 entries of every run (SUBSECTION/ENTRY=VALUE, e.g. Material/Hydraulic conductivity=3.1536e-2).
+--probe-interval (default 1e-3 s) and --end (default 1, the quickstart's end, in periods of the
+source) set the probes' sampling and the end of every run; each run's probes.csv is kept in the
+work directory. --period P (default 1 s, the quickstart's) stretches the scene in time: the source
+follows -5 sin(2 pi t / P), the heat and hydraulic conductivities are divided by P, the start is
+-0.05 P and the window P times the one above. Heat, Darcy flow, the freezing curve and the
+quasi-static mechanics are then the same in t / P, only the inertia of the mixture weighs 1 / P^2
+as much: the scene at P = 1 is the paper's time-scaled one (a model second for a year), and
+larger P approach the real soil's quasi-static response (doc/extremes.md).
 """
 
 import argparse
@@ -25,14 +34,25 @@ root = os.path.dirname(os.path.dirname(here))
 quickstart = os.path.join(root, "examples", "quickstart", "quickstart.prm")
 
 
-def scene(h, dt, out, extra):
+def scene(h, dt, out, extra, probe_interval, end, period):
     text = open(quickstart).read()
+    if period != 1:
+        material = {}
+        for line in text.splitlines():
+            words = line.split("=")
+            if len(words) == 2 and "conductivity" in words[0]:
+                material[words[0].strip()[4:]] = float(words[1]) / period
+        text += "\nsubsection Material\n" + "".join(
+            "  set %s = %.17g\n" % kv for kv in material.items()) + "end\n"
+        text += ("subsection Simulation control\n  set Start time = %.17g\nend\n"
+                 "subsection Heat transfer\n  set Fixed temperature = segment(0, 3, 0, 9): "
+                 "-5 * sin(2 * pi * t / %.17g) * (t > 0)\nend\n" % (-0.05 * period, period))
     cells = "%d, %d" % (round(6 / h), round(9.5 / h))
-    text += ("\nsubsection Simulation control\n  set Time step = %s\nend\n"
+    text += ("\nsubsection Simulation control\n  set Time step = %s\n  set End time = %s\nend\n"
              "subsection Grid\n  set Cells = %s\nend\n"
-             "subsection Output\n  set Directory = %s\n  set Probe interval = 0.001\n"
+             "subsection Output\n  set Directory = %s\n  set Probe interval = %s\n"
              "  set Output interval = 0\n  set Progress = false\n  set Timer summary = false\n"
-             "end\n" % (dt, cells, out))
+             "end\n" % (dt, end * period, cells, out, probe_interval))
     for item in extra:
         key, value = item.split("=", 1)
         *path, name = key.split("/")
@@ -47,6 +67,9 @@ def main():
     ap.add_argument("--work", default="/tmp/frost-thaw-spikes")
     ap.add_argument("--runs", default="0.5:5e-4,0.5:2.5e-4,0.5:1.25e-4,0.25:2.5e-4,0.25:1.25e-4")
     ap.add_argument("--extra", default="")
+    ap.add_argument("--probe-interval", default="0.001")
+    ap.add_argument("--end", type=float, default=1)
+    ap.add_argument("--period", type=float, default=1)
     args = ap.parse_args()
     frost = os.path.abspath(args.frost)
     work = os.path.abspath(args.work)
@@ -60,7 +83,8 @@ def main():
     for run in args.runs.split(","):
         h, dt = (float(x) for x in run.split(":"))
         out = "out-h%g-dt%g" % (h, dt)
-        open(os.path.join(work, out + ".prm"), "w").write(scene(h, dt, out, extra))
+        open(os.path.join(work, out + ".prm"), "w").write(scene(h, dt, out, extra, args.probe_interval, args.end,
+                                                       args.period))
         t0 = time.time()
         p = subprocess.run([frost, out + ".prm"], cwd=work, capture_output=True, text=True,
                            env=env)
@@ -70,7 +94,7 @@ def main():
             continue
         d = np.genfromtxt(os.path.join(work, out, "probes.csv"), delimiter=",", names=True)
         t = d["time"]
-        w = (t > 0.45) & (t < 0.75)
+        w = (t > 0.45 * args.period) & (t < 0.75 * args.period)
         cols = []
         for m in ("M0", "M1", "M2"):
             pm = d[m + "p"][w]
@@ -78,7 +102,7 @@ def main():
             cols.append((pm[k], t[w][k], pm.max()))
         results.append((h, dt, cols))
         print("%6g %9g %8.1f | %s" % (h, dt, wall, " | ".join(
-            "%9.1f kPa (%.3f) %7.1f" % (c[0] / 1e3, c[1], c[2] / 1e3) for c in cols)), flush=True)
+            "%9.1f kPa (%.4g) %7.1f" % (c[0] / 1e3, c[1], c[2] / 1e3) for c in cols)), flush=True)
     return 0
 
 

@@ -1,0 +1,127 @@
+#!/usr/bin/python3
+"""The figure of doc/extremes.md on the thaw-onset pressures (doc/figures/thaw_spikes.png).
+
+  contrib/benchmarks/plot_thaw_spikes.py FIGURE --column DIR WORK [WORK ...]
+
+Each WORK is a work directory of thaw_spikes.py (one --period, h = 0.5 m, several dt); its
+period is read from the runs' parameter files. --column is the directory of the test
+mpm/undrained_wave (build/tests/mpm/undrained_wave.release), whose columns ran at dt = 4e-6,
+1.6e-5 and 3.2e-5 s. Panels: (a) the bottom pressure of the undrained column against
+d'Alembert's square wave; (b) the pressure at M0 around the thaw onset of the quickstart
+(P = 1 s) for the time steps of the first WORK; (c) the same at the smallest dt of every WORK,
+against t / P; (d) the lowest p at M0 in the onset (0.49 P < t < 0.52 P, solid) and the rms of
+p at M0 after it (0.52 P < t < 0.75 P, dashed), against dt / P for every WORK.
+"""
+
+import argparse
+import glob
+import os
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+
+def runs(work):
+    """(dt, period, probes) of every run in WORK, smallest dt first."""
+    out = []
+    for prm in glob.glob(os.path.join(work, "out-h0.5-dt*.prm")):
+        text = open(prm).read()
+        dt = float(re.findall(r"set Time step = (\S+)", text)[-1])
+        m = re.search(r"sin\(2 \* pi \* t / (\S+)\)", text)
+        period = float(m.group(1)) if m else 1.0
+        csv = os.path.join(prm[:-4], "probes.csv")
+        if os.path.exists(csv):
+            out.append((dt, period, np.genfromtxt(csv, delimiter=",", names=True)))
+    return sorted(out, key=lambda r: r[0])
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("figure")
+    ap.add_argument("--column", required=True)
+    ap.add_argument("work", nargs="+")
+    args = ap.parse_args()
+
+    fig, ax = plt.subplots(1, 4, figsize=(19, 4.2))
+
+    # (a) The undrained column: c_u and p_u as in the test.
+    phi, M, K_l = 0.1647, 4.41e6 + 2 * 9.56e6, 2.2e9
+    rho = (1 - phi) * 2650 + phi * 1000
+    c_u = np.sqrt((M + K_l / phi) / rho)
+    p_u = 10e3 / (1 + phi * M / K_l)
+    t = np.linspace(0, 0.012, 4000)
+    phase = (t - 0.995 / c_u) % (4 / c_u)
+    exact = np.where((t > 0.995 / c_u) & (phase < 2 / c_u), 2 * p_u, 0)
+    ax[0].plot(t * 1e3, exact / p_u, "k-", lw=0.8, label="d'Alembert, c_u = %.0f m/s" % c_u)
+    for dt in ("4.0e-06", "1.6e-05", "3.2e-05"):
+        csv = os.path.join(args.column, "wave_dt%s" % dt, "probes.csv")
+        if os.path.exists(csv):
+            d = np.genfromtxt(csv, delimiter=",", names=True)
+            ax[0].plot(d["time"] * 1e3, d["z10p"] / p_u, lw=1, label="Frost, dt = %s s" % dt)
+    ax[0].set_xlabel("t (ms)")
+    ax[0].set_ylabel("p / p_u at the bottom")
+    ax[0].set_title("(a) undrained column, 10 kPa on its top at t = 0")
+    ax[0].legend(fontsize=7, loc="lower right")
+
+    # (b) The quickstart at P = 1 s around the thaw onset.
+    for dt, period, d in runs(args.work[0]):
+        w = (d["time"] > 0.49 * period) & (d["time"] < 0.56 * period)
+        ax[1].plot((d["time"][w] - 0.5 * period) * 1e3, d["M0p"][w] / 1e3, lw=0.9,
+                   label="dt = %.3g s" % dt)
+    ax[1].set_xlabel("t - P/2 (ms), P = 1 s")
+    ax[1].set_ylabel("p at M0 (kPa)")
+    ax[1].set_title("(b) quickstart, linear thermo-elastic, h = 0.5 m")
+    ax[1].legend(fontsize=7)
+
+    # (c) Every period at its smallest dt, against t / P.
+    for work in args.work:
+        r = runs(work)
+        if r:
+            dt, period, d = r[0]
+            w = (d["time"] > 0.49 * period) & (d["time"] < 0.56 * period)
+            ax[2].plot(d["time"][w] / period, d["M0p"][w] / 1e3, lw=0.9,
+                       label="P = %g s, dt = %.3g s" % (period, dt))
+    ax[2].set_xlabel("t / P")
+    ax[2].set_ylabel("p at M0 (kPa)")
+    ax[2].set_title("(c) inertia weighing 1 / P^2")
+    ax[2].legend(fontsize=7)
+
+    # (d) The onset's lowest p and the ringing after it, against dt / P.
+    for k, work in enumerate(args.work):
+        r = runs(work)
+        if not r:
+            continue
+        period = r[0][1]
+        x, low, rms = [], [], []
+        for dt, _, d in r:
+            t = d["time"] / period
+            onset = (t > 0.49) & (t < 0.52)
+            after = (t > 0.52) & (t < 0.75)
+            x.append(dt / period)
+            low.append(-d["M0p"][onset].min() / 1e3)
+            rms.append(d["M0p"][after].std() / 1e3)
+        color = "C%d" % k
+        if max(low) > 0:
+            ax[3].loglog([a for a, b in zip(x, low) if b > 0], [b for b in low if b > 0], "o-",
+                         color=color, label="P = %g s: onset, -min p" % period)
+        if min(low) <= 0:
+            ax[3].text(0.03, 0.05 + 0.07 * k, "P = %g s: no suction at the onset" % period,
+                       color=color, fontsize=7, transform=ax[3].transAxes)
+        ax[3].loglog(x, rms, "s--", color=color, label="P = %g s: after, rms" % period)
+    ax[3].set_xlabel("dt / P")
+    ax[3].set_ylabel("kPa")
+    ax[3].set_title("(d) against the step")
+    ax[3].legend(fontsize=7)
+    ax[3].grid(True, which="both", lw=0.3)
+
+    fig.tight_layout()
+    fig.savefig(args.figure, dpi=110)
+    print("wrote", args.figure)
+
+
+if __name__ == "__main__":
+    main()
