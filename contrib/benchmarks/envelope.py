@@ -220,6 +220,12 @@ def cases():
          "Hydraulics/Enabled": "false", "Heat transfer/Enabled": "false",
          "Material points/Initial effective stress": "0, 0, 0",
          "Mechanics/Traction": "", "Simulation control/End time": "0.2"})
+    # Frost heave lifts the top points into the empty cell above (0.02 m cells, 12 mm of heave
+    # in 0.1 s of freezing), and the thaw settles them out of it again.
+    add("mechanics", "heave into the empty cell above, thaw settlement out of it", COLUMN,
+        {"Grid/Upper corner": "0.02, 2.1", "Grid/Cells": "1, 105",
+         "Simulation control/Time step": "1e-5", "Simulation control/End time": "0.3",
+         "Heat transfer/Fixed temperature": "where(y > 2 - 1e-9): 5 - 10 * (t < 0.1)"})
     add("mechanics", "points pushed out of the grid", COLUMN,
         {"Mechanics/Solid velocity": "bottom: x = 0, y = 0.5 * (t > 0); left: x = 0; right: x = 0",
          "Hydraulics/Liquid velocity": "left: x = 0; right: x = 0",
@@ -425,8 +431,9 @@ def main():
             text = apply(base, changes)
             try:
                 T0 = float(re.findall(r"set Initial temperature\s*=\s*(\S+)", text)[-1])
-                Tb = float(re.findall(r"set Fixed temperature\s*=.*:\s*(\S+)\s*$", text,
-                                      re.M)[-1])
+                # The last setting counts; its value after the region's colon.
+                fixed = re.findall(r"set Fixed temperature\s*=(.*)$", text, re.M)[-1]
+                Tb = float(fixed.rsplit(":", 1)[-1])
             except ValueError:  # an expression: no bound checked
                 T0, Tb = -1e300, 1e300
             lo, hi = (float(x) for x in f["T"].split(".."))
