@@ -408,8 +408,13 @@ namespace frost
       const double         g =
           std::abs(std::pow(dem::equivalent_radius(1, st.initial_porosity, 0, S_to, f), 2) -
                    std::pow(dem::equivalent_radius(1, st.initial_porosity, 0, S_from, f), 2));
-      const double       unload = confining / K_start;
-      const unsigned int needed = static_cast<unsigned int>(std::ceil(g / unload));
+      const double unload = confining / K_start;
+      // Without a finite strain scale there is nothing to keep below (the entries' checks admit
+      // only a positive confining pressure, and the moduli are measured positive).
+      if (!(unload > 0) || !std::isfinite(g / unload))
+        return lab.freezing_increments;
+      const unsigned int needed =
+          static_cast<unsigned int>(std::min(std::ceil(g / unload), 2e9)); // the line below says it
       if (needed <= lab.freezing_increments)
         return lab.freezing_increments;
       std::snprintf(line,
