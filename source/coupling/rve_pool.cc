@@ -115,27 +115,13 @@ namespace frost
                              const bool                   frozen,
                              const dem::IncrementControl &increment) const
     {
-      double               S_c   = 0;
-      const dem::RveState  state = probe_state(packing, frozen, S_c);
-      dem::Rve             idle(state);
-      const dem::RveResult drift = idle.apply(dem::Mat2{}, S_c, increment);
-      // Compression along x, along y, and a symmetric shear: the columns of C.
-      const dem::Mat2 increments[3] = {dem::Mat2{-strain, 0, 0, 0},
-                                       dem::Mat2{0, 0, 0, -strain},
-                                       dem::Mat2{0, strain, strain, 0}};
-      const double    sizes[3]      = {-strain, -strain, strain};
-      ElasticTangent  tangent;
-      for (unsigned int c = 0; c < 3; ++c)
-      {
-        dem::Rve             loaded(state);
-        const dem::RveResult r     = loaded.apply(increments[c], S_c, increment);
-        const double         ds[3] = {r.stress.xx - drift.stress.xx,
-                                      r.stress.yy - drift.stress.yy,
-                                      0.5 * (r.stress.xy + r.stress.yx) -
-                                          0.5 * (drift.stress.xy + drift.stress.yx)};
-        for (unsigned int k = 0; k < 3; ++k)
-          tangent.C[k][c] = ds[k] / sizes[c];
-      }
+      double              S_c   = 0;
+      const dem::RveState state = probe_state(packing, frozen, S_c);
+      const auto          C     = dem::secant_stiffness(state, S_c, strain, increment);
+      ElasticTangent      tangent;
+      for (unsigned int k = 0; k < 3; ++k)
+        for (unsigned int c = 0; c < 3; ++c)
+          tangent.C[k][c] = C[k][c];
       return tangent;
     }
 

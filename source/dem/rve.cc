@@ -328,5 +328,33 @@ namespace frost
       res.n_steps = s.n_steps;
       return res;
     }
+
+
+    std::array<std::array<double, 3>, 3>
+    secant_stiffness(const RveState         &state,
+                     const double            S_c,
+                     const double            strain,
+                     const IncrementControl &increment)
+    {
+      Rve                                  idle(state);
+      const RveResult                      drift         = idle.apply(Mat2{}, S_c, increment);
+      const Mat2                           increments[3] = {Mat2{-strain, 0, 0, 0},
+                                                            Mat2{0, 0, 0, -strain},
+                                                            Mat2{0, strain, strain, 0}};
+      const double                         sizes[3]      = {-strain, -strain, strain};
+      std::array<std::array<double, 3>, 3> C{};
+      for (unsigned int c = 0; c < 3; ++c)
+      {
+        Rve             loaded(state);
+        const RveResult r     = loaded.apply(increments[c], S_c, increment);
+        const double    ds[3] = {r.stress.xx - drift.stress.xx,
+                                 r.stress.yy - drift.stress.yy,
+                                 0.5 * (r.stress.xy + r.stress.yx) -
+                                     0.5 * (drift.stress.xy + drift.stress.yx)};
+        for (unsigned int k = 0; k < 3; ++k)
+          C[k][c] = ds[k] / sizes[c];
+      }
+      return C;
+    }
   } // namespace dem
 } // namespace frost

@@ -128,6 +128,24 @@ namespace frost
         H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE);
         return dxpl;
       }
+
+      /// This rank's part of a collective transfer: its @p local rows from @p start, or nothing
+      /// (a rank without rows still takes part).
+      void
+      select_rows(const hid_t    file_space,
+                  const hid_t    memory_space,
+                  const hsize_t  n_rows,
+                  const hsize_t *start,
+                  const hsize_t *local)
+      {
+        if (n_rows > 0)
+          H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, local, nullptr);
+        else
+        {
+          H5Sselect_none(file_space);
+          H5Sselect_none(memory_space);
+        }
+      }
     } // namespace
 
 
@@ -469,13 +487,7 @@ namespace frost
         fail("cannot create dataset", name);
       Handle file_space(H5Dget_space(dataset), H5Sclose);
       Handle memory_space(H5Screate_simple(ndims, local, nullptr), H5Sclose);
-      if (n_rows > 0)
-        H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, local, nullptr);
-      else
-      {
-        H5Sselect_none(file_space);
-        H5Sselect_none(memory_space);
-      }
+      select_rows(file_space, memory_space, n_rows, start, local);
       Handle  dxpl(collective_transfer(), H5Pclose);
       const T dummy{};
       // An empty dataset (total is the same on every rank) has nothing to write.
@@ -562,13 +574,7 @@ namespace frost
       const hsize_t local[2] = {n_rows, n_columns};
       const hsize_t start[2] = {offset, 0};
       Handle        memory_space(H5Screate_simple(ndims, local, nullptr), H5Sclose);
-      if (n_rows > 0)
-        H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, local, nullptr);
-      else
-      {
-        H5Sselect_none(file_space);
-        H5Sselect_none(memory_space);
-      }
+      select_rows(file_space, memory_space, n_rows, start, local);
       Handle     dxpl(collective_transfer(), H5Pclose);
       T          dummy{};
       const bool read = total == 0 || H5Dread(dataset,

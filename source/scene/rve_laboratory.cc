@@ -279,23 +279,15 @@ namespace frost
 
       /**
        * The secant modulus of the prepared RVE for a compression of 1e-6 along axis @p c (0: x,
-       * 1: y), less its drift under a zero increment, each on a copy. 1e-6 is far below the strain
-       * that unloads a contact of any packing the checks admit (sigma / M, 1.3e-4 for grains of
-       * 1 m under 100 kPa). The guess K_start if the packing does not stiffen (no contacts).
+       * 1: y), measured on copies less the drift (dem::secant_stiffness). 1e-6 is far below the
+       * strain that unloads a contact of any packing the checks admit (sigma / M, 1.3e-4 for
+       * grains of 1 m under 100 kPa). The guess K_start if the packing does not stiffen.
        */
       double
       measured_modulus(const unsigned int c) const
       {
-        constexpr double strain = 1e-6;
-        dem::Rve         drift(rve.state()), probe(rve.state());
-        const double     S  = rve.state().ice_saturation;
-        const auto       r0 = drift.apply(dem::Mat2{}, S, control);
-        const auto       r1 =
-            probe.apply(c == 0 ? dem::Mat2{-strain, 0, 0, 0} : dem::Mat2{0, 0, 0, -strain},
-                        S,
-                        control);
-        const double secant = c == 0 ? (r0.stress.xx - r1.stress.xx) / strain
-                                     : (r0.stress.yy - r1.stress.yy) / strain;
+        const double secant =
+            dem::secant_stiffness(rve.state(), rve.state().ice_saturation, 1e-6, control)[c][c];
         return secant > 0 ? secant : K_start;
       }
 

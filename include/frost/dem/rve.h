@@ -4,6 +4,8 @@
 #include <frost/dem/neighbor_search.h>
 #include <frost/dem/rve_state.h>
 
+#include <array>
+
 namespace frost
 {
   namespace dem
@@ -133,5 +135,18 @@ namespace frost
       /// apply() asks for it at every call, and a scan of the grains cost 3% of a coupled step.
       double r_max = 0;
     };
+
+    /**
+     * The secant stiffness of @p state within one increment of @p strain spread as @p increment
+     * says, at ice saturation @p S_c, measured on copies: column c is the stress response (xx,
+     * yy, symmetric xy) to a compression along x (c = 0), along y (1) or a symmetric shear (2),
+     * minus the drift under a zero increment (a packing is in equilibrium only to a tolerance),
+     * over the strain.
+     */
+    std::array<std::array<double, 3>, 3>
+    secant_stiffness(const RveState         &state,
+                     double                  S_c,
+                     double                  strain,
+                     const IncrementControl &increment);
   } // namespace dem
 } // namespace frost
