@@ -364,46 +364,22 @@ namespace frost
     }
 
 
+    template <typename MakeRequest, typename Run>
     void
-    RvePool::update_stresses(const std::vector<unsigned long long>          &ids,
-                             const std::vector<physics::StressIncrement<2>> &increments,
-                             std::vector<dealii::SymmetricTensor<2, 2>>     &stresses)
+    RvePool::run_at_owners(const std::vector<unsigned long long>      &ids,
+                           const MakeRequest                          &make_request,
+                           const bool                                  new_rves,
+                           const Run                                  &run,
+                           std::vector<dealii::SymmetricTensor<2, 2>> &stresses)
     {
-      AssertDimension(ids.size(), increments.size());
-      AssertDimension(ids.size(), stresses.size());
-      const unsigned int n = dealii::Utilities::MPI::n_mpi_processes(comm);
-      if (bounds.empty())
-      {
-        std::vector<IdCost> local;
-        for (const auto id : ids)
-          local.push_back({id, 1.0});
-        assign_owners(local);
-      }
-      if (rebalance_interval > 0 && calls > 0 && calls % rebalance_interval == 0)
-      {
-        const auto start = Clock::now();
-        rebalance();
-        exchange_seconds += seconds_since(start);
-      }
-      ++calls;
-
-      // To the owners.
+      const unsigned int                        n = dealii::Utilities::MPI::n_mpi_processes(comm);
       std::optional<dealii::TimerOutput::Scope> section;
       if (timer)
         section.emplace(*timer, "RVE exchange");
       auto                     start = Clock::now();
       std::vector<std::string> send(n);
       for (std::size_t k = 0; k < ids.size(); ++k)
-      {
-        const auto &inc = increments[k];
-        const auto &L   = inc.velocity_gradient_increment;
-        Request     q{ids[k],
-                  {L[0][0], L[0][1], L[1][0], L[1][1]},
-                  inc.temperature_increment,
-                  inc.ice_saturation,
-                  {stresses[k][0][0], stresses[k][1][1], stresses[k][0][1]}};
-        put(send[owner(ids[k])], q);
-      }
+        put(send[owner(ids[k])], make_request(k));
       const auto requests = exchange_bytes(comm, std::move(send));
 
       // The owned RVEs of this call, run on all threads. The map changes (new RVEs) only here,
@@ -422,6 +398,9 @@ namespace frost
         while (pos < requests[src].size())
         {
           const auto q = get<Request>(requests[src], pos);
+          AssertThrow(!new_rves || rves.find(q.id) == rves.end(),
+                      dealii::ExcMessage("Point " + std::to_string(q.id) +
+                                         " is promoted to an RVE it has already."));
           jobs.push_back({&entry(q.id), q, src, Reply{}});
         }
       }
@@ -446,14 +425,10 @@ namespace frost
                               std::copy(job.q.stress, job.q.stress + 3, out.stress);
                               continue;
                             }
-                            const double   *g   = job.q.grad_v;
-                            const double    e_T = beta_s * job.q.dT;
-                            const dem::Mat2 grad_u{g[0] - e_T, g[1], g[2], g[3] - e_T};
-                            dem::Health     health = dem::Health::ok;
+                            dem::Health health = dem::Health::ok;
                             try
                             {
-                              e.last = e.rve->apply(grad_u, job.q.S_c, control);
-                              health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
+                              health = run(e, job.q);
                             }
                             catch (const std::exception &)
                             {
@@ -481,13 +456,14 @@ namespace frost
         section.emplace(*timer, "RVE exchange");
 
       // Failures are known on every rank. A failed RVE hands back the point's stress from before
-      // the step, so that the step completes consistently; the scene then stops or goes on.
+      // the step, so that the step completes consistently; the scene then stops or goes on. A
+      // promotion's failures add to those of the step's update.
       start = Clock::now();
       std::vector<RveFailureReport> local_failures;
       for (const Job &job : jobs)
         if (job.reply.health != 0)
           local_failures.push_back({job.q.id, static_cast<dem::Health>(job.reply.health)});
-      set_failures(all_gather_concatenated(comm, local_failures));
+      set_failures(all_gather_concatenated(comm, local_failures), new_rves);
 
       // Back to the points, in the order they were sent.
       std::vector<std::string> reply(n);
@@ -508,6 +484,52 @@ namespace frost
 
 
     void
+    RvePool::update_stresses(const std::vector<unsigned long long>          &ids,
+                             const std::vector<physics::StressIncrement<2>> &increments,
+                             std::vector<dealii::SymmetricTensor<2, 2>>     &stresses)
+    {
+      AssertDimension(ids.size(), increments.size());
+      AssertDimension(ids.size(), stresses.size());
+      if (bounds.empty())
+      {
+        std::vector<IdCost> local;
+        for (const auto id : ids)
+          local.push_back({id, 1.0});
+        assign_owners(local);
+      }
+      if (rebalance_interval > 0 && calls > 0 && calls % rebalance_interval == 0)
+      {
+        const auto start = Clock::now();
+        rebalance();
+        exchange_seconds += seconds_since(start);
+      }
+      ++calls;
+      run_at_owners(
+          ids,
+          [&](const std::size_t k)
+          {
+            const auto &inc = increments[k];
+            const auto &L   = inc.velocity_gradient_increment;
+            return Request{ids[k],
+                           {L[0][0], L[0][1], L[1][0], L[1][1]},
+                           inc.temperature_increment,
+                           inc.ice_saturation,
+                           {stresses[k][0][0], stresses[k][1][1], stresses[k][0][1]}};
+          },
+          false,
+          [&](Entry &e, const Request &q)
+          {
+            const double   *g   = q.grad_v;
+            const double    e_T = beta_s * q.dT;
+            const dem::Mat2 grad_u{g[0] - e_T, g[1], g[2], g[3] - e_T};
+            e.last = e.rve->apply(grad_u, q.S_c, control);
+            return dem::check_health(*e.rve, e.last, limits, e.unsettled);
+          },
+          stresses);
+    }
+
+
+    void
     RvePool::promote(const std::vector<unsigned long long>      &ids,
                      const std::vector<dealii::Tensor<2, 2>>    &histories,
                      const std::vector<unsigned int>            &n_increments,
@@ -519,7 +541,6 @@ namespace frost
       AssertDimension(ids.size(), n_increments.size());
       AssertDimension(ids.size(), ice_saturations.size());
       AssertDimension(ids.size(), stresses.size());
-      const unsigned int n = dealii::Utilities::MPI::n_mpi_processes(comm);
       if (bounds.empty())
       {
         std::vector<IdCost> local;
@@ -527,120 +548,43 @@ namespace frost
           local.push_back({id, 1.0});
         assign_owners(local);
       }
-      std::optional<dealii::TimerOutput::Scope> section;
-      if (timer)
-        section.emplace(*timer, "RVE exchange");
-      auto start = Clock::now();
       // A promotion travels as an update's request: the history in place of grad u, the number
       // of increments in place of Delta T.
-      std::vector<std::string> send(n);
-      for (std::size_t k = 0; k < ids.size(); ++k)
-      {
-        const auto &H = histories[k];
-        Request     q{ids[k],
-                  {H[0][0], H[0][1], H[1][0], H[1][1]},
-                  static_cast<double>(n_increments[k]),
-                  ice_saturations[k],
-                  {stresses[k][0][0], stresses[k][1][1], stresses[k][0][1]}};
-        put(send[owner(ids[k])], q);
-      }
-      const auto requests = exchange_bytes(comm, std::move(send));
-      struct Job
-      {
-        Entry       *e;
-        Request      q;
-        unsigned int src;
-        Reply        reply;
-      };
-      std::vector<Job> jobs;
-      for (unsigned int src = 0; src < n; ++src)
-      {
-        std::size_t pos = 0;
-        while (pos < requests[src].size())
-        {
-          const auto q = get<Request>(requests[src], pos);
-          AssertThrow(rves.find(q.id) == rves.end(),
-                      dealii::ExcMessage("Point " + std::to_string(q.id) +
-                                         " is promoted to an RVE it has already."));
-          jobs.push_back({&entry(q.id), q, src, Reply{}});
-        }
-      }
-      exchange_seconds += seconds_since(start);
-
-      section.reset();
-      if (timer)
-        section.emplace(*timer, "DEM (RVE steps)");
-      start = Clock::now();
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, jobs.size()),
-          [&](const tbb::blocked_range<std::size_t> &range)
+      run_at_owners(
+          ids,
+          [&](const std::size_t k)
           {
-            for (std::size_t k = range.begin(); k < range.end(); ++k)
+            const auto &H = histories[k];
+            return Request{ids[k],
+                           {H[0][0], H[0][1], H[1][0], H[1][1]},
+                           static_cast<double>(n_increments[k]),
+                           ice_saturations[k],
+                           {stresses[k][0][0], stresses[k][1][1], stresses[k][0][1]}};
+          },
+          true,
+          [&](Entry &e, const Request &q)
+          {
+            const double      *H = q.grad_v;
+            const unsigned int m = static_cast<unsigned int>(q.dT);
+            const double       w = m > 0 ? 1.0 / m : 0.0;
+            const dem::Mat2    grad_u{H[0] * w, H[1] * w, H[2] * w, H[3] * w};
+            const double       S_0    = e.rve->state().ice_saturation;
+            dem::Health        health = dem::Health::ok;
+            // The history in m equal increments (S_c along), each checked as a step's, then
+            // relaxed.
+            for (unsigned int i = 1; i <= m && health == dem::Health::ok; ++i)
             {
-              Job               &job = jobs[k];
-              Entry             &e   = *job.e;
-              const double      *H   = job.q.grad_v;
-              const unsigned int m   = static_cast<unsigned int>(job.q.dT);
-              const double       w   = m > 0 ? 1.0 / m : 0.0;
-              const dem::Mat2    grad_u{H[0] * w, H[1] * w, H[2] * w, H[3] * w};
-              const double       S_0    = e.rve->state().ice_saturation;
-              dem::Health        health = dem::Health::ok;
-              try
-              {
-                // The history in m equal increments (S_c along), each checked as a step's.
-                for (unsigned int i = 1; i <= m && health == dem::Health::ok; ++i)
-                {
-                  e.last = e.rve->apply(grad_u, S_0 + (job.q.S_c - S_0) * i / m, control);
-                  health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
-                }
-                if (health == dem::Health::ok && relaxation_steps > 0)
-                {
-                  e.last = e.rve->apply(dem::Mat2{}, job.q.S_c, {relaxation_steps, 0});
-                  health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
-                }
-              }
-              catch (const std::exception &)
-              {
-                health = dem::Health::cell_collapses;
-              }
-              if (health != dem::Health::ok)
-              {
-                e.failed = 1;
-                std::copy(job.q.stress, job.q.stress + 3, job.reply.stress);
-              }
-              else
-              {
-                job.reply.stress[0] = e.last.stress.xx;
-                job.reply.stress[1] = e.last.stress.yy;
-                job.reply.stress[2] = e.last.stress.xy;
-              }
-              job.reply.health = static_cast<std::uint32_t>(health);
+              e.last = e.rve->apply(grad_u, S_0 + (q.S_c - S_0) * i / m, control);
+              health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
             }
-          });
-      dem_seconds += seconds_since(start);
-      section.reset();
-      if (timer)
-        section.emplace(*timer, "RVE exchange");
-      start = Clock::now();
-      std::vector<RveFailureReport> local_failures;
-      for (const Job &job : jobs)
-        if (job.reply.health != 0)
-          local_failures.push_back({job.q.id, static_cast<dem::Health>(job.reply.health)});
-      set_failures(all_gather_concatenated(comm, local_failures), true);
-      std::vector<std::string> reply(n);
-      for (const Job &job : jobs)
-        put(reply[job.src], job.reply);
-      const auto               replies = exchange_bytes(comm, std::move(reply));
-      std::vector<std::size_t> pos(n, 0);
-      for (std::size_t k = 0; k < ids.size(); ++k)
-      {
-        const unsigned int o = owner(ids[k]);
-        const auto         r = get<Reply>(replies[o], pos[o]);
-        stresses[k][0][0]    = r.stress[0];
-        stresses[k][1][1]    = r.stress[1];
-        stresses[k][0][1]    = r.stress[2];
-      }
-      exchange_seconds += seconds_since(start);
+            if (health == dem::Health::ok && relaxation_steps > 0)
+            {
+              e.last = e.rve->apply(dem::Mat2{}, q.S_c, {relaxation_steps, 0});
+              health = dem::check_health(*e.rve, e.last, limits, e.unsettled);
+            }
+            return health;
+          },
+          stresses);
     }
 
 

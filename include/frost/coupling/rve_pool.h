@@ -430,6 +430,19 @@ namespace frost
       double
       cost(const Entry &e) const;
 
+      /// The common shape of an update and a promotion: the request of each of @p ids
+      /// (make_request(k)) to its RVE's owner, run(entry, request) for each RVE there on all
+      /// threads (a dem::Health; an RVE that failed before is not run and keeps its stress),
+      /// failures gathered on every rank, and the stresses back in @p stresses in the order of
+      /// @p ids. @p new_rves: the ids must not have RVEs yet, and the failures add to the step's.
+      template <typename MakeRequest, typename Run>
+      void
+      run_at_owners(const std::vector<unsigned long long>      &ids,
+                    const MakeRequest                          &make_request,
+                    bool                                        new_rves,
+                    const Run                                  &run,
+                    std::vector<dealii::SymmetricTensor<2, 2>> &stresses);
+
       /// Keeps the failures of the last call (sorted by id) in both forms; @p append: adds them
       /// to those of the last call (a promotion in the same step).
       void
