@@ -262,12 +262,27 @@ def cases():
          "Hydraulics/Pore pressure": "where(y > 0.2 - 1e-9): 0",
          "Heat transfer/Fixed temperature": "where(y > 0.2 - 1e-9): -5",
          "Simulation control/Time step": "1e-6", "Simulation control/End time": "0.002"})
-    add("geometry", "cells of 5 m", COLUMN,
-        {"Grid/Upper corner": "5, 110", "Grid/Cells": "1, 22",
-         "Material points/Region": "y < 100",
-         "Hydraulics/Pore pressure": "where(y > 100 - 1e-9): 0",
-         "Heat transfer/Fixed temperature": "where(y > 100 - 1e-9): -5",
-         "Simulation control/Time step": "5e-3", "Simulation control/End time": "5"})
+    # Large cells: a column 100 m deep. The variants of the 5 m cells tell what makes the
+    # unfrozen soil warm above its initial temperature (doc/extremes.md).
+    def large_cells(h, changes={}):
+        n = round(100 / h)
+        base = {"Grid/Upper corner": "%g, %g" % (h, 100 + 2 * h), "Grid/Cells": "1, %d" % (n + 2),
+                "Material points/Region": "y < 100",
+                "Hydraulics/Pore pressure": "where(y > 100 - 1e-9): 0",
+                "Heat transfer/Fixed temperature": "where(y > 100 - 1e-9): -5",
+                "Simulation control/Time step": "%g" % min(5e-3, 2e-3 * h),
+                "Simulation control/End time": "5"}
+        return dict(base, **changes)
+    for h in [1.25, 2.5, 5, 10]:
+        add("geometry", "cells of %g m" % h, COLUMN, large_cells(h))
+    add("geometry", "cells of 5 m, k_a / 100", COLUMN,
+        large_cells(5, {"Material/Hydraulic conductivity": "3.1536e-5"}))
+    add("geometry", "cells of 5 m, FLIP", COLUMN,
+        large_cells(5, {"Heat transfer/Temperature transfer": "FLIP"}))
+    add("geometry", "cells of 5 m, standard shape functions", COLUMN,
+        large_cells(5, {"Material points/Shape functions": "standard"}))
+    add("geometry", "cells of 5 m, mechanics off", COLUMN,
+        large_cells(5, {"Mechanics/Enabled": "false"}))
     for p in ["1", "8"]:
         add("geometry", "%s points per cell direction" % p, COLUMN,
             {"Material points/Points per cell direction": p})

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The figure of doc/extremes.md on the thaw-onset pressures (doc/figures/thaw_spikes.png).
 
-  contrib/benchmarks/plot_thaw_spikes.py FIGURE --column DIR WORK [WORK ...]
+  contrib/benchmarks/plot_thaw_spikes.py FIGURE --column DIR [--cells DIR]... WORK [WORK ...]
 
 Each WORK is a work directory of thaw_spikes.py (one --period, h = 0.5 m, several dt); its
 period is read from the runs' parameter files. --column is the directory of the test
@@ -10,7 +10,10 @@ mpm/undrained_wave (build/tests/mpm/undrained_wave.release), whose columns ran a
 d'Alembert's square wave; (b) the pressure at M0 around the thaw onset of the quickstart
 (P = 1 s) for the time steps of the first WORK; (c) the same at the smallest dt of every WORK,
 against t / P; (d) the lowest p at M0 in the onset (0.49 P < t < 0.52 P, solid) and the rms of
-p at M0 after it (0.52 P < t < 0.75 P, dashed), against dt / P for every WORK.
+p at M0 after it (0.52 P < t < 0.75 P, dashed), against dt / P for every WORK. --cells names
+work directories (one per --cells) of thaw_spikes.py runs at P = 1 s whose cell sizes differ: every run there at the
+smallest dt they share gives (e) the pressure at M0 around the onset for each h and (f) the
+lowest p at M0, M1 and M2 in the onset against h.
 """
 
 import argparse
@@ -25,10 +28,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
-def runs(work):
-    """(dt, period, probes) of every run in WORK, smallest dt first."""
+def runs(work, cells="0.5"):
+    """(dt, period, probes) of every run in WORK on cells of size @p cells, smallest dt first."""
     out = []
-    for prm in glob.glob(os.path.join(work, "out-h0.5-dt*.prm")):
+    for prm in glob.glob(os.path.join(work, "out-h%s-dt*.prm" % cells)):
         text = open(prm).read()
         dt = float(re.findall(r"set Time step = (\S+)", text)[-1])
         m = re.search(r"sin\(2 \* pi \* t / (\S+)\)", text)
@@ -43,10 +46,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("figure")
     ap.add_argument("--column", required=True)
+    ap.add_argument("--cells", action="append", default=[])
     ap.add_argument("work", nargs="+")
     args = ap.parse_args()
 
-    fig, ax = plt.subplots(1, 4, figsize=(19, 4.2))
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8.4))
+    ax = axes.flatten()
 
     # (a) The undrained column: c_u and p_u as in the test.
     phi, M, K_l = 0.1647, 4.41e6 + 2 * 9.56e6, 2.2e9
@@ -117,6 +122,43 @@ def main():
     ax[3].set_title("(d) against the step")
     ax[3].legend(fontsize=7)
     ax[3].grid(True, which="both", lw=0.3)
+
+    # (e), (f) The cell size, at the smallest dt that every --cells run shares.
+    by_h = {}
+    for work in args.cells:
+        for prm in glob.glob(os.path.join(work, "out-h*-dt*.prm")):
+            h, dt = re.match(r"out-h(\S+)-dt(\S+)\.prm", os.path.basename(prm)).groups()
+            csv = os.path.join(prm[:-4], "probes.csv")
+            if os.path.exists(csv):
+                by_h.setdefault(float(h), {})[float(dt)] = csv
+    if by_h:
+        common = set.intersection(*(set(v) for v in by_h.values()))
+        dt = min(common) if common else None
+        hs, low = sorted(by_h), {"M0": [], "M1": [], "M2": []}
+        for h in hs:
+            d = np.genfromtxt(by_h[h][dt], delimiter=",", names=True)
+            w = (d["time"] > 0.49) & (d["time"] < 0.56)
+            ax[4].plot((d["time"][w] - 0.5) * 1e3, d["M0p"][w] / 1e3, lw=0.9, label="h = %g m" % h)
+            onset = (d["time"] > 0.49) & (d["time"] < 0.515)
+            for probe in low:
+                low[probe].append(-d[probe + "p"][onset].min() / 1e3)
+        ax[4].set_xlabel("t - P/2 (ms), P = 1 s")
+        ax[4].set_ylabel("p at M0 (kPa)")
+        ax[4].set_title("(e) quickstart, linear thermo-elastic, dt = %.3g s" % dt)
+        ax[4].legend(fontsize=7)
+        for probe, v in low.items():
+            pos = [(h, x) for h, x in zip(hs, v) if x > 0]
+            ax[5].loglog([a for a, _ in pos], [b for _, b in pos], "o-", label=probe + ": onset, -min p")
+        h = np.array(hs)
+        ax[5].loglog(h, low["M0"][0] * h / h[0], "k:", lw=0.8, label="slope 1")
+        ax[5].set_xlabel("h (m)")
+        ax[5].set_ylabel("kPa")
+        ax[5].set_title("(f) against the cell size (0.49 s < t < 0.515 s)")
+        ax[5].legend(fontsize=7)
+        ax[5].grid(True, which="both", lw=0.3)
+    else:
+        ax[4].axis("off")
+        ax[5].axis("off")
 
     fig.tight_layout()
     fig.savefig(args.figure, dpi=110)
