@@ -264,7 +264,7 @@ def cases():
          "Simulation control/Time step": "1e-6", "Simulation control/End time": "0.002"})
     # Large cells: a column 100 m deep. The variants of the 5 m cells tell what makes the
     # unfrozen soil warm above its initial temperature (doc/extremes.md).
-    def large_cells(h, changes={}):
+    def large_cells(h, changes=None):
         n = round(100 / h)
         base = {"Grid/Upper corner": "%g, %g" % (h, 100 + 2 * h), "Grid/Cells": "1, %d" % (n + 2),
                 "Material points/Region": "y < 100",
@@ -272,7 +272,7 @@ def cases():
                 "Heat transfer/Fixed temperature": "where(y > 100 - 1e-9): -5",
                 "Simulation control/Time step": "%g" % min(5e-3, 2e-3 * h),
                 "Simulation control/End time": "5"}
-        return dict(base, **changes)
+        return dict(base, **(changes or {}))
     for h in [1.25, 2.5, 5, 10]:
         add("geometry", "cells of %g m" % h, COLUMN, large_cells(h))
     add("geometry", "cells of 5 m, k_a / 100", COLUMN,

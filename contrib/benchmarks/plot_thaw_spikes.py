@@ -10,10 +10,10 @@ mpm/undrained_wave (build/tests/mpm/undrained_wave.release), whose columns ran a
 d'Alembert's square wave; (b) the pressure at M0 around the thaw onset of the quickstart
 (P = 1 s) for the time steps of the first WORK; (c) the same at the smallest dt of every WORK,
 against t / P; (d) the lowest p at M0 in the onset (0.49 P < t < 0.52 P, solid) and the rms of
-p at M0 after it (0.52 P < t < 0.75 P, dashed), against dt / P for every WORK. --cells names
-work directories (one per --cells) of thaw_spikes.py runs at P = 1 s whose cell sizes differ: every run there at the
-smallest dt they share gives (e) the pressure at M0 around the onset for each h and (f) the
-lowest p at M0, M1 and M2 in the onset against h.
+p at M0 after it (0.52 P < t < 0.75 P, dashed), against dt / P for every WORK. Each --cells
+names a work directory of thaw_spikes.py runs at P = 1 s; their cell sizes differ, and the runs
+at the smallest dt they all have give (e) the pressure at M0 around the onset for each h and (f)
+the lowest p at M0, M1 and M2 in the onset against h.
 """
 
 import argparse
@@ -28,10 +28,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
-def runs(work, cells="0.5"):
-    """(dt, period, probes) of every run in WORK on cells of size @p cells, smallest dt first."""
+def runs(work):
+    """(dt, period, probes) of every run in WORK on the 0.5 m grid, smallest dt first."""
     out = []
-    for prm in glob.glob(os.path.join(work, "out-h%s-dt*.prm" % cells)):
+    for prm in glob.glob(os.path.join(work, "out-h0.5-dt*.prm")):
         text = open(prm).read()
         dt = float(re.findall(r"set Time step = (\S+)", text)[-1])
         m = re.search(r"sin\(2 \* pi \* t / (\S+)\)", text)
@@ -133,7 +133,9 @@ def main():
                 by_h.setdefault(float(h), {})[float(dt)] = csv
     if by_h:
         common = set.intersection(*(set(v) for v in by_h.values()))
-        dt = min(common) if common else None
+        if not common:
+            raise SystemExit("plot_thaw_spikes.py: the --cells runs share no time step")
+        dt = min(common)
         hs, low = sorted(by_h), {"M0": [], "M1": [], "M2": []}
         for h in hs:
             d = np.genfromtxt(by_h[h][dt], delimiter=",", names=True)
