@@ -142,6 +142,18 @@ namespace frost
     }
 
 
+    void
+    RvePool::assign_owners_once(const std::vector<unsigned long long> &ids)
+    {
+      if (!bounds.empty())
+        return;
+      std::vector<IdCost> local;
+      for (const auto id : ids)
+        local.push_back({id, 1.0});
+      assign_owners(local);
+    }
+
+
     RvePool::Entry &
     RvePool::entry(const unsigned long long id)
     {
@@ -313,13 +325,7 @@ namespace frost
       std::vector<physics::StressIncrement<2>> none(ids.size());
       for (std::size_t k = 0; k < ids.size(); ++k)
         none[k].ice_saturation = packing_of(ids[k]).ice_saturation;
-      if (bounds.empty())
-      {
-        std::vector<IdCost> local;
-        for (const auto id : ids)
-          local.push_back({id, 1.0});
-        assign_owners(local);
-      }
+      assign_owners_once(ids);
       const unsigned int       me = dealii::Utilities::MPI::this_mpi_process(comm);
       const unsigned int       n  = dealii::Utilities::MPI::n_mpi_processes(comm);
       std::vector<std::string> send(n);
@@ -490,13 +496,7 @@ namespace frost
     {
       AssertDimension(ids.size(), increments.size());
       AssertDimension(ids.size(), stresses.size());
-      if (bounds.empty())
-      {
-        std::vector<IdCost> local;
-        for (const auto id : ids)
-          local.push_back({id, 1.0});
-        assign_owners(local);
-      }
+      assign_owners_once(ids);
       if (rebalance_interval > 0 && calls > 0 && calls % rebalance_interval == 0)
       {
         const auto start = Clock::now();
@@ -541,13 +541,7 @@ namespace frost
       AssertDimension(ids.size(), n_increments.size());
       AssertDimension(ids.size(), ice_saturations.size());
       AssertDimension(ids.size(), stresses.size());
-      if (bounds.empty())
-      {
-        std::vector<IdCost> local;
-        for (const auto id : ids)
-          local.push_back({id, 1.0});
-        assign_owners(local);
-      }
+      assign_owners_once(ids);
       // A promotion travels as an update's request: the history in place of grad u, the number
       // of increments in place of Delta T.
       run_at_owners(

@@ -415,6 +415,9 @@ namespace frost
       /// Sets the owner ranges from all ids and their costs (collective).
       void
       assign_owners(const std::vector<IdCost> &local_costs);
+      /// Collective: the owners of a first call, every RVE of equal cost, unless they are set.
+      void
+      assign_owners_once(const std::vector<unsigned long long> &ids);
       Entry &
       entry(unsigned long long id);
 
