@@ -218,8 +218,7 @@ namespace frost
         // but is 26 times too soft for grains of 1 m, whose controller then overshot by a strain
         // that opened every contact, and no bond survived the freezing (doc/extremes.md).
         K_start = 0.005 * rve.contact_law().youngs_modulus / rve_parameters.contact.thickness;
-        for (unsigned int c = 0; c < 2; ++c)
-          K[c] = measured_modulus(c);
+        measure_moduli();
         K_start = std::max(K[0], K[1]); // the secants' bounds follow the measured moduli
         const dem::RveResult r = rve.result();
         std::snprintf(line,
@@ -278,17 +277,19 @@ namespace frost
       }
 
       /**
-       * The secant modulus of the prepared RVE for a compression of 1e-6 along axis @p c (0: x,
-       * 1: y), measured on copies less the drift (dem::secant_stiffness). 1e-6 is far below the
-       * strain that unloads a contact of any packing the checks admit (sigma / M, 1.3e-4 for
-       * grains of 1 m under 100 kPa). The guess K_start if the packing does not stiffen.
+       * K[0], K[1]: the secant moduli of the prepared RVE for a compression of 1e-6 along x and
+       * y, measured on copies less the drift (dem::secant_stiffness, once for both). 1e-6 is far
+       * below the strain that unloads a contact of any packing the checks admit (sigma / M,
+       * 1.3e-4 for grains of 1 m under 100 kPa). The guess K_start where the packing does not
+       * stiffen.
        */
-      double
-      measured_modulus(const unsigned int c) const
+      void
+      measure_moduli()
       {
-        const double secant =
-            dem::secant_stiffness(rve.state(), rve.state().ice_saturation, 1e-6, control)[c][c];
-        return secant > 0 ? secant : K_start;
+        const auto C =
+            dem::secant_stiffness(rve.state(), rve.state().ice_saturation, 1e-6, control);
+        for (unsigned int c = 0; c < 2; ++c)
+          K[c] = C[c][c] > 0 ? C[c][c] : K_start;
       }
 
       /// One row of rve_test.csv for the current result.
