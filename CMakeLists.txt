@@ -89,6 +89,8 @@ target_link_libraries(dem_throughput frost-dem)
 target_compile_options(dem_throughput PRIVATE $<$<CONFIG:Release>:-O3>)
 add_executable(rve_oedometer ${CMAKE_SOURCE_DIR}/contrib/benchmarks/rve_oedometer.cc)
 target_link_libraries(rve_oedometer frost-dem)
+add_executable(continuum_law ${CMAKE_SOURCE_DIR}/contrib/benchmarks/continuum_law.cc)
+target_link_libraries(continuum_law frost-dem)
 # The phase-change verification against the independent reference (doc/mpm.md), and the
 # reference's own driver.
 add_executable(freezing_verification ${CMAKE_SOURCE_DIR}/contrib/benchmarks/freezing_verification.cc)

@@ -176,7 +176,7 @@ namespace frost
                       sizeof(line),
                       "Continuum law until promotion: the packing's tangent under slow loading "
                       "(%u DEM steps), C_11 %.4e, C_22 %.4e, C_12 %.4e, C_33 %.4e Pa; ice "
-                      "stress per unit S_c %.4e, %.4e, %.4e Pa\n",
+                      "stress per unit S_c %.4e, %.4e, %.4e Pa",
                       where.tangent_steps,
                       C[0][0],
                       C[1][1],
@@ -185,6 +185,18 @@ namespace frost
                       model->ice_stress(0)[0],
                       model->ice_stress(0)[1],
                       model->ice_stress(0)[2]);
+        context.log << line;
+        if (where.softening_strain > 0)
+        {
+          std::snprintf(line,
+                        sizeof(line),
+                        "; shear softening 2G_0 / (1 + gamma / gamma_r), 2G_0 %.4e Pa, gamma_r "
+                        "%.4e",
+                        model->softening(0).two_G0,
+                        model->softening(0).gamma_r);
+          context.log << line;
+        }
+        std::snprintf(line, sizeof(line), "\n");
         context.log << line;
         return model;
       }

@@ -1,4 +1,5 @@
 #include <frost/base/expression.h>
+#include <frost/base/input_error.h>
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_where_needed.h>
 
@@ -17,6 +18,13 @@ namespace frost
     namespace
     {
       constexpr std::uint64_t where_needed_magic = 0x4445454e45524857ull; // "WHERENEED"
+
+      /// The symmetric part of an accumulated deformation (xx, yy, xy).
+      std::array<double, 3>
+      strain_of(const dealii::Tensor<2, 2> &H)
+      {
+        return {{H[0][0], H[1][1], 0.5 * (H[0][1] + H[1][0])}};
+      }
 
       /// A promoted point's stress jump and id, for the largest over the ranks.
       struct Jump
@@ -45,7 +53,42 @@ namespace frost
             this->pool->measure_ice_stress(packing,
                                            packing.ice_saturation + ice_stress_saturation,
                                            slow));
+        // The shear softening: the secant at the softening strain, loaded as slowly as the
+        // tangent (1e-6 per DEM step at most), against the tangent's shear stiffness.
+        const auto    &C = tangents.back().C;
+        ShearSoftening soft;
+        soft.two_G0 = 0.5 * (0.5 * (C[0][0] + C[1][1] - C[0][1] - C[1][0]) + C[2][2]);
+        if (where.softening_strain > 0)
+        {
+          const double       g = where.softening_strain;
+          const unsigned int n =
+              std::max(where.tangent_steps, static_cast<unsigned int>(std::ceil(g / 1e-6 - 1e-9)));
+          const double f =
+              this->pool->measure_shear_secant(packing, g, {n, where.tangent_steps}) / soft.two_G0;
+          if (!(f > 0.05))
+            throw InputError("The packing " + std::to_string(softenings.size()) + " keeps only " +
+                             std::to_string(f) + " of its shear stiffness at a shear strain of " +
+                             std::to_string(g) +
+                             ": it fails in shear before that. Choose a smaller 'DEM RVE/Where "
+                             "needed/Softening shear strain' (0: no softening).");
+          if (f < 1)
+            soft.gamma_r = g * f / (1 - f);
+        }
+        softenings.push_back(soft);
       }
+    }
+
+
+    std::array<double, 3>
+    RveWhereNeeded::ShearSoftening::correction(const std::array<double, 3> &e) const
+    {
+      const double m     = 0.5 * (e[0] + e[1]);
+      const double d[3]  = {e[0] - m, e[1] - m, e[2]};
+      const double gamma = std::sqrt(0.5 * (d[0] * d[0] + d[1] * d[1]) + d[2] * d[2]);
+      // 1 - 1 / (1 + x) = x / (1 + x): continuous and exact down to gamma = 0.
+      const double x = gamma / gamma_r;
+      const double c = -two_G0 * x / (1 + x);
+      return {{c * d[0], c * d[1], c * d[2]}};
     }
 
 
@@ -219,6 +262,7 @@ namespace frost
         dealii::Tensor<2, 2>        grad_u = L;
         grad_u[0][0] -= e_T;
         grad_u[1][1] -= e_T;
+        const std::array<double, 3> e_old = strain_of(histories[k].deformation);
         histories[k].deformation += grad_u;
         const double dS_c           = inc.ice_saturation - histories[k].ice_saturation;
         histories[k].ice_saturation = inc.ice_saturation;
@@ -230,13 +274,25 @@ namespace frost
           rve_points.push_back(k);
           continue;
         }
-        const auto                   &C    = tangents[ids[k] % n_packings].C;
+        const unsigned int            p    = ids[k] % n_packings;
+        const auto                   &C    = tangents[p].C;
         const auto                    de   = dealii::symmetrize(grad_u);
         const double                  e[3] = {de[0][0], de[1][1], de[0][1]};
         dealii::SymmetricTensor<2, 2> ds;
         ds[0][0] = C[0][0] * e[0] + C[0][1] * e[1] + C[0][2] * e[2];
         ds[1][1] = C[1][0] * e[0] + C[1][1] * e[1] + C[1][2] * e[2];
         ds[0][1] = C[2][0] * e[0] + C[2][1] * e[1] + C[2][2] * e[2];
+        // The shear softening, as the change of its correction at the accumulated strain: the
+        // corrections telescope, so the deviatoric stress is that of the secant law whatever
+        // the steps.
+        if (std::isfinite(softenings[p].gamma_r))
+        {
+          const auto a = softenings[p].correction(e_old);
+          const auto b = softenings[p].correction(strain_of(histories[k].deformation));
+          ds[0][0] += b[0] - a[0];
+          ds[1][1] += b[1] - a[1];
+          ds[0][1] += b[2] - a[2];
+        }
         // The ice of Eq. 45 expands the grains: its stress per unit S_c, measured on the packing.
         const auto &h = ice_stresses[ids[k] % n_packings];
         ds[0][0] += h[0] * dS_c;

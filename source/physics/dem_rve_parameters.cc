@@ -89,6 +89,18 @@ namespace frost
                         "The continuum law of a point without its RVE is the elastic tangent of "
                         "its packing, measured with a strain of 1e-6 spread over this many DEM "
                         "steps and then relaxed as many (slow loading).");
+      prm.declare_entry("Softening shear strain",
+                        "0",
+                        Double(0),
+                        "0: the continuum law is linear (the tangent). Above 0: its shear "
+                        "stiffness falls with the shear strain gamma accumulated since the start "
+                        "as 1 / (1 + gamma / gamma_r) (a hyperbolic law), as a granular packing's "
+                        "does, with gamma_r measured on the packing from its secant shear "
+                        "stiffness at this strain (pure and simple shear, 1000 DEM steps per "
+                        "1e-3, relaxed). It brings a point's stress nearer its packing's and "
+                        "the stress jump at promotion down (doc/coupling.md), but it made the "
+                        "heave of the Sec. 7 scene deviate more from the all-DEM run "
+                        "(doc/freeze_thaw.md), so it is off by default.");
       prm.leave_subsection();
     }
 
@@ -113,6 +125,7 @@ namespace frost
       drive_strain     = prm.get_double("Drive strain per increment");
       relaxation_steps = prm.get_integer("Relaxation steps");
       tangent_steps    = prm.get_integer("Tangent DEM steps");
+      softening_strain = prm.get_double("Softening shear strain");
       prm.leave_subsection();
       // Parsed here, so that a bad region stops the run before a packing is prepared.
       Expression<2>(region, "DEM RVE/Where needed/Region");
@@ -120,6 +133,10 @@ namespace frost
         throw InputError("Entry 'DEM RVE/Where needed/Drive strain per increment' must be "
                          "positive (have " +
                          std::to_string(drive_strain) + ").");
+      if (softening_strain > 0.05)
+        throw InputError("Entry 'DEM RVE/Where needed/Softening shear strain' must be at most "
+                         "0.05 (a packing under its confining stress fails before; have " +
+                         std::to_string(softening_strain) + "; 0: no softening).");
       if (!(ice_saturation < 1))
         throw InputError("Entry 'DEM RVE/Where needed/Ice saturation' must be below 1 (S_c "
                          "never exceeds 1; have " +

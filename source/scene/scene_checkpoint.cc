@@ -45,7 +45,7 @@ namespace frost
       h.next_snapshot      = s.next_snapshot;
       h.n_points           = s.points.n_global_points();
       if (s.adaptive)
-        h.adaptive = {s.adaptive->n_adaptations, s.adaptive->most_cells, s.adaptive->most_points};
+        h.adaptive = {{s.adaptive->n_adaptations, s.adaptive->most_cells, s.adaptive->most_points}};
       h.probe_ids.assign(s.probes.attached_ids().begin(), s.probes.attached_ids().end());
       if (s.time >= 0 && !s.probes.empty())
         h.probe_rows = read_file(s.probe_file);

@@ -1,7 +1,7 @@
 // The model 'DEM RVE where needed' on its own (issue 18), with an equilibrated 60-grain packing:
 // - a point without its RVE follows the continuum law: its stress increment is C e of the
-//   packing's measured tangent C for a strain increment e (and a rigid spin only rotates its
-//   stress, the Jaumann terms);
+//   packing's measured tangent C for a strain increment e, softened in shear (and a rigid spin
+//   only rotates its stress, the Jaumann terms);
 // - a point is promoted when its accumulated strain passes the threshold, and not before; a point
 //   within the neighbourhood distance of a firing point is promoted with it, one further away is
 //   not; promotion is one-way (the criterion stops firing, the RVE stays);
@@ -12,7 +12,10 @@
 //   shear, expansion) or a small ice history (S_c = 0.016) is at most a quarter of the stress
 //   change the history caused: the promoted RVE, driven through the point's history, carries the
 //   stress the continuum law predicted to that accuracy;
-// - the pool holds only the promoted RVEs.
+// - the pool holds only the promoted RVEs;
+// - the continuum law's shear softening (a hyperbolic law measured on the packing) brings it
+//   at least twice as close to the packing's own stress in pure shear of 5e-4 and 2e-3 as the
+//   linear law of the tangent.
 #include <frost/coupling/rve_pool.h>
 #include <frost/coupling/rve_where_needed.h>
 #include <frost/dem/packing.h>
@@ -64,6 +67,22 @@ namespace
   norm(const dealii::SymmetricTensor<2, 2> &s)
   {
     return std::sqrt(s * s);
+  }
+
+  /// Adds the hyperbolic law's shear softening at the strain @p e (xx, yy, xy) from zero, as
+  /// doc/coupling.md states it: -2 G_0 (gamma / gamma_r) / (1 + gamma / gamma_r) e_dev with
+  /// gamma = sqrt(e_dev : e_dev / 2).
+  void
+  add_softening(const coupling::RveWhereNeeded::ShearSoftening &soft,
+                const std::array<double, 3>                    &e,
+                double                                         *stress)
+  {
+    const double mean   = 0.5 * (e[0] + e[1]);
+    const double dev[3] = {e[0] - mean, e[1] - mean, e[2]};
+    const double gamma = std::sqrt(0.5 * (dev[0] * dev[0] + dev[1] * dev[1] + 2 * dev[2] * dev[2]));
+    const double x     = gamma / soft.gamma_r;
+    for (unsigned int c = 0; c < 3; ++c)
+      stress[c] -= soft.two_G0 * x / (1 + x) * dev[c];
   }
 } // namespace
 
@@ -135,12 +154,15 @@ main(int argc, char **argv)
   p.inc[5].ice_saturation                    = 1e-3;
   model.update_stresses(p.ids, p.inc, p.stress, p.history);
   {
-    const double expect_0[3] = {-C[0][1] * e, -C[1][1] * e, -C[2][1] * e};
-    const double expect_2[3] = {(C[0][0] + C[0][1]) * e,
-                                (C[1][0] + C[1][1]) * e,
-                                (C[2][0] + C[2][1]) * e};
-    const double expect_1[3] = {C[0][2] * 0.5 * e, C[1][2] * 0.5 * e, C[2][2] * 0.5 * e};
-    double       worst       = 0;
+    double expect_0[3] = {-C[0][1] * e, -C[1][1] * e, -C[2][1] * e};
+    double expect_2[3] = {(C[0][0] + C[0][1]) * e,
+                          (C[1][0] + C[1][1]) * e,
+                          (C[2][0] + C[2][1]) * e};
+    double expect_1[3] = {C[0][2] * 0.5 * e, C[1][2] * 0.5 * e, C[2][2] * 0.5 * e};
+    add_softening(model.softening(0), {0, -e, 0}, expect_0);
+    add_softening(model.softening(0), {0, 0, 0.5 * e}, expect_1);
+    add_softening(model.softening(0), {e, e, 0}, expect_2);
+    double worst = 0;
     for (unsigned int c = 0; c < 3; ++c)
     {
       const unsigned int i = c == 2 ? 0 : c, j = c == 2 ? 1 : c;
@@ -222,5 +244,108 @@ main(int argc, char **argv)
   model.update_stresses(p.ids, p.inc, p.stress, p.history);
   frost_tests::check(p.history[0].rve == 1 && p.history[3].rve == 1 && model.rve_pool().size() == 5,
                      "promotion is one-way: a point whose criterion stops firing keeps its RVE");
+
+  // The shear softening against the packing itself: pure shear (eps_yy = -eps_xx = gamma) of
+  // 5e-4 and 2e-3 in 2000 increments, for the continuum law (no criterion fires: S_c stays 0)
+  // with and without softening, and for the RVE loaded as slowly (one DEM step per increment,
+  // then relaxed). The 420-grain packing of the Sec. 7 examples: the 60 grains above are too few
+  // to show the softening (their secant at 1e-3 is within a few percent of the tangent).
+  {
+    // Table 3's contacts (E_c0 0.6 GPa, Delta E_c^max 3 GPa: the frozen stiffness sets the DEM
+    // step, hence how slowly 100 steps load), as examples/freeze_thaw/medium.prm has them.
+    dem::RveState big = dem_test::compacted_packing(420,
+                                                    1,
+                                                    [](dem::ContactParameters &c)
+                                                    {
+                                                      c.bond_law.dE_c_max = 3e9;
+                                                      c.bond_law.C_n0     = 2e5;
+                                                      c.bond_law.C_t0     = 2e5;
+                                                      c.bond_law.dC_n_max = 5e7;
+                                                      c.bond_law.dC_t_max = 5e7;
+                                                      c.ice_volume_factor = 0.083;
+                                                    });
+    dem::equilibrate_isotropically(big, 1e5, 1e-4, 2.353e7);
+    const dem::Mat2               big_stress = dem::Rve(big).stress();
+    dealii::SymmetricTensor<2, 2> start;
+    start[0][0]                        = big_stress.xx;
+    start[1][1]                        = big_stress.yy;
+    start[0][1]                        = 0.5 * (big_stress.xy + big_stress.yx);
+    physics::PromotionParameters never = where;
+    never.criteria                     = {physics::PromotionParameters::Criterion::ice_saturation};
+    double error[2][2] = {}, closed_form = 0;
+    for (const unsigned int soft : {0u, 1u})
+    {
+      never.softening_strain = soft ? 1e-3 : 0.0;
+      coupling::RveWhereNeeded law(
+          std::make_unique<coupling::RvePool>(std::vector<dem::RveState>{big},
+                                              control,
+                                              0.0,
+                                              2.353e7,
+                                              MPI_COMM_SELF),
+          never);
+      if (soft)
+        std::printf("shear softening of the 420-grain packing: 2G_0 %.2f MPa, gamma_r %.3e "
+                    "(measured at %.0e)\n",
+                    law.softening(0).two_G0 / 1e6,
+                    law.softening(0).gamma_r,
+                    never.softening_strain);
+      const double gammas[2] = {5e-4, 2e-3};
+      for (unsigned int g = 0; g < 2; ++g)
+      {
+        Points q;
+        q.add(0, 0, 0);
+        q.stress[0] = start;
+        law.initial_stresses(q.ids, q.inc, q.stress, q.history);
+        const unsigned int steps = 2000;
+        q.clear_increments();
+        q.inc[0].velocity_gradient_increment[0][0] = -gammas[g] / steps;
+        q.inc[0].velocity_gradient_increment[1][1] = gammas[g] / steps;
+        for (unsigned int k = 0; k < steps; ++k)
+          law.update_stresses(q.ids, q.inc, q.stress, q.history);
+        dem::Rve        rve(big);
+        const dem::Mat2 d{-gammas[g] / steps, 0, 0, gammas[g] / steps};
+        for (unsigned int k = 0; k < steps; ++k)
+          rve.apply(d, 0.0, {1, 0});
+        const dem::Mat2 r = rve.apply(dem::Mat2{}, 0.0, {100, 0}).stress;
+        // The RVE's own drift over as many steps, taken out.
+        dem::Rve                      idle(big);
+        const dem::Mat2               i = idle.apply(dem::Mat2{}, 0.0, {steps + 100, 0}).stress;
+        dealii::SymmetricTensor<2, 2> dr;
+        dr[0][0]      = r.xx - i.xx;
+        dr[1][1]      = r.yy - i.yy;
+        dr[0][1]      = 0.5 * (r.xy + r.yx - i.xy - i.yx);
+        const auto dl = q.stress[0] - start;
+        // The law itself: C e plus the softening at the final strain, whatever the steps.
+        {
+          const auto  &Cb    = law.tangent(0).C;
+          const double eg[3] = {-gammas[g], gammas[g], 0};
+          double       law_s[3];
+          for (unsigned int c = 0; c < 3; ++c)
+            law_s[c] = Cb[c][0] * eg[0] + Cb[c][1] * eg[1] + Cb[c][2] * eg[2];
+          add_softening(law.softening(0), {eg[0], eg[1], eg[2]}, law_s);
+          closed_form = std::max({closed_form,
+                                  std::abs(dl[0][0] - law_s[0]) / norm(dl),
+                                  std::abs(dl[1][1] - law_s[1]) / norm(dl),
+                                  std::abs(dl[0][1] - law_s[2]) / norm(dl)});
+        }
+        error[soft][g] = norm(dl - dr) / norm(dr);
+        std::printf(
+            "pure shear %.0e: RVE d(s_yy - s_xx)/2 %.0f Pa, %s law %.0f Pa (error %.1f%%)\n",
+            gammas[g],
+            0.5 * (dr[1][1] - dr[0][0]),
+            soft ? "softened" : "linear",
+            0.5 * (dl[1][1] - dl[0][0]),
+            100 * error[soft][g]);
+      }
+    }
+    frost_tests::check(closed_form < 1e-9,
+                       "after 2000 increments the continuum law's stress is its closed form C e "
+                       "- 2 G_0 x / (1 + x) e_dev at the final strain, with and without softening "
+                       "(relative deviation " +
+                           frost_tests::sig(closed_form, 2) + "; below 1e-9)");
+    frost_tests::check(error[1][0] <= 0.5 * error[0][0] && error[1][1] <= 0.5 * error[0][1],
+                       "in pure shear of 5e-4 and 2e-3 the softened continuum law is at least "
+                       "twice as close to its packing's stress as the linear one");
+  }
   return frost_tests::finish();
 }

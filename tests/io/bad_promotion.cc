@@ -1,7 +1,8 @@
 // Bad input to 'DEM RVE where needed' (issue 18) is refused with one clear message naming the
 // entry, exit status 1 and nothing written, before any packing is prepared: a negative
 // neighbourhood distance, an ice-saturation threshold of 1, an unknown criterion, a region that
-// does not parse, and a scene with phase change whose criteria cannot see the soil freeze.
+// does not parse, a scene with phase change whose criteria cannot see the soil freeze, and a
+// softening shear strain past the strains a packing survives.
 #include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
@@ -64,5 +65,8 @@ main()
                             "    set Criteria = strain\n",
                             "subsection Material\n  set Phase change = true\nend\n"),
                  "Where needed/Criteria");
+  expect_refused("softening strain beyond failure",
+                 write_file("p6.prm", "    set Softening shear strain = 0.1\n"),
+                 "Where needed/Softening shear strain");
   return frost_tests::finish();
 }

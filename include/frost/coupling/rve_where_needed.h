@@ -4,7 +4,9 @@
 #include <frost/physics/dem_rve_parameters.h>
 #include <frost/physics/effective_stress_model.h>
 
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -87,6 +89,28 @@ namespace frost
       ice_stress(const unsigned int k) const
       {
         return ice_stresses[k];
+      }
+
+      /**
+       * The continuum law's shear softening for packing @p k: its shear stiffness 2 G_0 (of the
+       * tangent: the mean of its pure- and simple-shear terms) falls to 2 G_0 / (1 + gamma /
+       * gamma_r) at the accumulated shear strain gamma. gamma_r is infinite without softening.
+       */
+      struct ShearSoftening
+      {
+        double two_G0  = 0;
+        double gamma_r = std::numeric_limits<double>::infinity();
+
+        /// The correction to the tangent's stress at the accumulated strain @p e (xx, yy, xy):
+        /// -2 G_0 (1 - 1 / (1 + gamma / gamma_r)) e_dev, gamma = sqrt(e_dev : e_dev / 2).
+        std::array<double, 3>
+        correction(const std::array<double, 3> &e) const;
+      };
+
+      const ShearSoftening &
+      softening(const unsigned int k) const
+      {
+        return softenings[k];
       }
 
       /// The S_c the ice stress is measured at (from 0).
@@ -213,6 +237,7 @@ namespace frost
       std::unique_ptr<Expression<2>>     region;
       std::vector<ElasticTangent>        tangents;
       std::vector<std::array<double, 3>> ice_stresses;
+      std::vector<ShearSoftening>        softenings;
       double                             beta_s;
       PromotionStatistics                stats;
       double                             jump_sum        = 0;

@@ -49,6 +49,8 @@ namespace frost
       double                 drive_strain     = 1e-5;
       unsigned int           relaxation_steps = 100;
       unsigned int           tangent_steps    = 100;
+      /// The shear strain at which the continuum law's softening is measured (0: no softening).
+      double softening_strain = 0;
 
       bool
       has(const Criterion c) const
