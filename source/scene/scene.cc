@@ -84,6 +84,14 @@ namespace frost
     mechanics.parse_parameters(prm);
     hydraulics.parse_parameters(prm);
     rve_parameters.parse_parameters(prm);
+    // The entry is the RVE laboratory's; an MPM scene would ignore it without a word.
+    if (!rve_parameters.save_packing_file.empty())
+      throw InputError("Entry 'DEM RVE/Packing/Save packing to' = '" +
+                       rve_parameters.save_packing_file +
+                       "' has no effect in an MPM scene: the RVE laboratory ('Scene = rve "
+                       "laboratory') saves the packings it prepares. Prepare and save one there, "
+                       "and load it here with 'DEM RVE/Packing/Packing file' (the scene then "
+                       "equilibrates it as it does its own).");
     output_parameters.parse_parameters(prm);
     checkpoint_parameters.parse_parameters(prm);
     signature = scene_signature(prm);

@@ -1,6 +1,7 @@
 // Bad input is refused with one clear message, exit status 1 and nothing written: unknown entry or
 // subsection, a value outside its pattern, a missing file, a malformed expression, an occupied
-// output directory. Under MPI the message is printed once.
+// output directory, an entry that only the RVE laboratory reads ('Save packing to') in an MPM
+// scene. Under MPI the message is printed once.
 #include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
@@ -164,6 +165,11 @@ main()
                                 lab + "subsection RVE laboratory\n  set Ice saturation = 0.9\nend\n"
                                       "subsection DEM RVE\n  subsection Packing\n    set Packing "
                                       "file = packing_dir/packing.state\n  end\nend\n"));
+  expect_refused("packing to save in an MPM scene",
+                 frost + " " +
+                     write_file("b15.prm",
+                                "subsection DEM RVE\n  subsection Packing\n    set Save packing "
+                                "to = packing.state\n  end\nend\n"));
 
   // A bad file under two MPI ranks: the message appears exactly once.
   {
