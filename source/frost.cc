@@ -28,6 +28,32 @@ namespace
            "                                 parameter file; markdown: the reference page)\n"
            "       frost --help              this text\n";
   }
+
+  /// A message as one printable line: a line break or tab becomes a space, any other control
+  /// character (a carriage return of a file edited elsewhere, a byte of a damaged checkpoint that
+  /// a message quotes) is written as \xNN, so that the terminal shows what the file holds.
+  std::string
+  one_line(const char *message)
+  {
+    std::string out;
+    for (const char *c = message; *c != '\0'; ++c)
+    {
+      const auto b = static_cast<unsigned char>(*c);
+      if (b == '\n' || b == '\t')
+        out += ' ';
+      else if (b < 0x20 || b == 0x7f)
+      {
+        const char hex[] = "0123456789abcdef";
+        out += "\\x";
+        out += hex[b >> 4];
+        out += hex[b & 15];
+      }
+      else
+        out += *c;
+    }
+    out.erase(out.find_last_not_of(' ') + 1);
+    return out;
+  }
 } // namespace
 
 
@@ -119,20 +145,20 @@ main(int argc, char **argv)
   catch (const frost::InputError &e)
   {
     if (is_root)
-      std::cerr << "frost: error: " << e.what() << std::endl;
+      std::cerr << "frost: error: " << one_line(e.what()) << std::endl;
     return 1;
   }
   catch (const frost::RunStopped &e)
   {
     if (is_root)
-      std::cerr << "frost: stopped: " << e.what() << std::endl;
+      std::cerr << "frost: stopped: " << one_line(e.what()) << std::endl;
     return e.exit_code;
   }
   catch (const frost::WriteError &e)
   {
     // Thrown on every rank (what rank 0 alone writes is checked collectively).
     if (is_root)
-      std::cerr << "frost: stopped: " << e.what() << "." << std::endl;
+      std::cerr << "frost: stopped: " << one_line(e.what()) << "." << std::endl;
     return 5;
   }
   catch (const std::bad_alloc &)
@@ -147,7 +173,7 @@ main(int argc, char **argv)
   catch (const std::exception &e)
   {
     std::cerr << "frost: internal error on rank " << dealii::Utilities::MPI::this_mpi_process(comm)
-              << ": " << e.what() << std::endl;
+              << ": " << one_line(e.what()) << std::endl;
     MPI_Abort(comm, 2);
   }
   return 0;

@@ -3,7 +3,12 @@
 checkpoint, and prints a table of what happened.
 
   contrib/faults/mutate.py FROST --kind prm|packing|checkpoint [-n 1000] [--seed 1] [--jobs 2]
-                           [--timeout 60] [--work DIR] [--keep DIR]
+                           [--timeout 60] [--work DIR] [--keep DIR] [--ranks N]
+
+With --ranks N every run is 'mpirun -np N FROST' (use --jobs 1 on 2 cores). mpirun's own notices
+(a rank's non-zero exit) are not counted as messages; one that reports a signal is a crash. A
+run that times out on N ranks is run again on one: if it ends there, it is a hang (ranks waiting
+for each other), otherwise a long run.
 
 Every run must end in one of three ways:
   ran      exit 0;
@@ -178,15 +183,40 @@ def limit_memory():
     resource.setrlimit(resource.RLIMIT_AS, (6 << 30, 6 << 30))
 
 
-def run_frost(frost, prm, cwd, timeout):
+ranks = 1  # --ranks: every run is 'mpirun -np N FROST'
+
+
+def mpirun_notices(stderr):
+    """Splits mpirun's own notices (blocks between lines of dashes: a rank's non-zero exit, a
+    signal) off a run's stderr. Returns the rest and whether a notice reports a signal."""
+    blocks = re.findall(r"^-{20,}\n.*?^-{20,}\n", stderr, flags=re.S | re.M)
+    rest = stderr
+    for b in blocks:
+        rest = rest.replace(b, "", 1)
+    return rest, any("signal" in b for b in blocks)
+
+
+def run_frost(frost, prm, cwd, timeout, n_ranks=None):
+    n_ranks = n_ranks or ranks
+    command = [frost, prm] if n_ranks == 1 else ["mpirun", "-np", str(n_ranks), frost, prm]
+    # Bytes, decoded here: text mode would turn a carriage return inside a message into a line
+    # break.
+    p = subprocess.Popen(command, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         env=run_env(), start_new_session=True, preexec_fn=limit_memory)
     try:
-        p = subprocess.run([frost, prm], cwd=cwd, capture_output=True, text=True,
-                           errors="replace", timeout=timeout, env=run_env(),
-                           preexec_fn=limit_memory)
-        return p.returncode, p.stderr, p.stdout
-    except subprocess.TimeoutExpired as e:
-        out = e.stdout.decode(errors="replace") if e.stdout else ""
-        return None, (e.stderr.decode(errors="replace") if e.stderr else ""), out
+        out, err = p.communicate(timeout=timeout)
+        out, err = out.decode(errors="replace"), err.decode(errors="replace")
+    except subprocess.TimeoutExpired:
+        # The whole process group: mpirun and its ranks.
+        os.killpg(p.pid, 9)
+        out, err = p.communicate()
+        return None, err.decode(errors="replace"), out.decode(errors="replace")
+    status = p.returncode
+    if n_ranks > 1:
+        err, signalled = mpirun_notices(err)
+        if signalled:
+            status = -9
+    return status, err, out
 
 
 def classify(status, stderr, stdout, output_dir, output_before):
@@ -276,7 +306,12 @@ def main():
     ap.add_argument("--work", default=None)
     ap.add_argument("--keep", default=None)
     ap.add_argument("--first", type=int, default=0, help="first case number (to rerun one)")
+    ap.add_argument("--ranks", type=int, default=1,
+                    help="MPI ranks per run (mpirun -np N); a run that times out on N ranks and "
+                    "not on one is a hang")
     args = ap.parse_args()
+    global ranks
+    ranks = args.ranks
     frost = os.path.abspath(args.frost)
     work = os.path.abspath(args.work or "/tmp/frost-mutate-" + args.kind)
     keep = os.path.abspath(args.keep or os.path.join(work, "failures"))
@@ -293,6 +328,13 @@ def main():
         before = os.path.exists(out) and sorted(os.listdir(out))
         status, err, stdout = run_frost(frost, prm, d, args.timeout)
         result = classify(status, err, stdout, out, before)
+        if result in ("long run", "hang") and ranks > 1:
+            # A long run or ranks waiting for each other: the same input on one rank tells.
+            if not keeps_output_dir:
+                shutil.rmtree(out, ignore_errors=True)
+            one_rank = run_frost(frost, prm, d, args.timeout, 1)[0]
+            if one_rank is not None:
+                result = "hang"
         if result not in ("ran", "refused", "stopped", "long run"):
             os.makedirs(keep, exist_ok=True)
             kd = os.path.join(keep, "case-%04d" % k)
@@ -312,7 +354,8 @@ def main():
             else:
                 key = re.sub(r"'[^']*'", "'...'", first)[:90]
                 messages[key] = messages.get(key, 0) + 1
-    print("Mutation campaign: %d mutated %s inputs, seed %d" % (args.n, args.kind, args.seed))
+    print("Mutation campaign: %d mutated %s inputs, seed %d, %d rank%s per run"
+          % (args.n, args.kind, args.seed, ranks, "" if ranks == 1 else "s"))
     print("%-20s %6s" % ("outcome", "runs"))
     for r in ["ran", "refused", "stopped", "long run", "crash", "hang", "unclear message",
               "refused with output", "ran with message"]:

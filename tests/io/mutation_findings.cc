@@ -6,7 +6,9 @@
 //   - checkpoint seed 1: a rank file with its checksum and length repaired but its contents
 //     malformed (the refusal came with deal.II's TimerOutput banner);
 //   - packing: a state file, checksum repaired, with a grain position that is not finite or a
-//     radius that is negative (was loaded and run).
+//     radius that is negative (was loaded and run);
+//   - checkpoint seed 1 on two ranks, case 762: a header, checksum repaired, with a carriage
+//     return in the scene's parameters, which the refusal quoted as it was (now \x0d).
 #include <frost/dem/state_file.h>
 
 #include <cmath>
@@ -48,7 +50,8 @@ namespace
            extra;
   }
 
-  void
+  /// Returns what the run wrote to stderr.
+  std::string
   expect_refused(const std::string &label,
                  const std::string &prm_text,
                  const std::string &directory,
@@ -73,6 +76,7 @@ namespace
         exists ? std::distance(fs::directory_iterator(directory), fs::directory_iterator()) : 0;
     frost_tests::check(exists == directory_existed && std::size_t(after) == before,
                        label + ": nothing written");
+    return r.output;
   }
 
   std::uint64_t
@@ -129,6 +133,31 @@ main()
                          "finding-saved\nend\n"),
                    "finding-good",
                    true);
+  }
+
+  // A checkpoint whose header (checksum repaired) has a carriage return in the scene's
+  // parameters: the refusal quotes the entry, and must stay one line (checkpoint seed 1 on two
+  // ranks, case 762: the terminal showed the line overwritten from its start).
+  {
+    fs::remove_all("finding-saved");
+    fs::copy("finding-good/checkpoint", "finding-saved");
+    std::string       bytes = frost_tests::read_file("finding-saved/header.bin");
+    const std::string entry = "Where needed/Drive strain per increment = 1e-5";
+    const std::size_t at    = bytes.find(entry);
+    frost_tests::check(at != std::string::npos, "the header holds the scene's parameters");
+    bytes[at + entry.size() - 2] = '\r';
+    put_u64(bytes, bytes.size() - 8, frost::dem::fnv1a(bytes.data(), bytes.size() - 8));
+    write("finding-saved/header.bin", bytes);
+    const std::string message = expect_refused("checkpoint header with a control character",
+                                               scene("finding-good",
+                                                     "subsection Checkpoint\n  set Restart from = "
+                                                     "finding-saved\nend\n"),
+                                               "finding-good",
+                                               true);
+    frost_tests::check(message.find('\r') == std::string::npos &&
+                           message.find("1e\\x0d5") != std::string::npos,
+                       "checkpoint header with a control character: the message shows it as "
+                       "\\x0d, not as a carriage return");
   }
 
   // Packing files, written with a valid checksum, with a value no run writes.
