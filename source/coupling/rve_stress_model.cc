@@ -196,8 +196,7 @@ namespace frost
                         model->softening(0).gamma_r);
           context.log << line;
         }
-        std::snprintf(line, sizeof(line), "\n");
-        context.log << line;
+        context.log << '\n';
         return model;
       }
     } // namespace

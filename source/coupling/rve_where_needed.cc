@@ -294,7 +294,7 @@ namespace frost
           ds[0][1] += b[2] - a[2];
         }
         // The ice of Eq. 45 expands the grains: its stress per unit S_c, measured on the packing.
-        const auto &h = ice_stresses[ids[k] % n_packings];
+        const auto &h = ice_stresses[p];
         ds[0][0] += h[0] * dS_c;
         ds[1][1] += h[1] * dS_c;
         ds[0][1] += h[2] * dS_c;
