@@ -73,7 +73,7 @@ def main():
         for i, r in enumerate(rows):
             ax.plot(r[1], r[k], "o", color="tab:blue")
             ax.annotate("%s (memory %.2f)" % (r[0], r[2]), (r[1], r[k]), fontsize=7,
-                        xytext=(5, 7 if i % 2 == 0 else -10), textcoords="offset points")
+                        xytext=(6, 6 - 14 * (i % 2)), textcoords="offset points")
         ax.plot([1], [0], "s", color="black")
         ax.annotate(" all-DEM", (1, 0), fontsize=7)
         if k == 3:
@@ -81,7 +81,7 @@ def main():
                     alpha=0.5, label="front")
             ax.axhspan(0, 2, xmin=0, xmax=0.25 / 1.05, color="tab:green", alpha=0.15,
                        label="goal of issue 18 (2%, 1/4 of the work)")
-            ax.legend(fontsize=8, loc="upper right")
+            ax.legend(fontsize=8, loc="center right")
         else:
             ax.axhline(20, color="tab:green", alpha=0.5, label="goal: 20 kPa")
             ax.legend(fontsize=8, loc="upper right")
