@@ -44,8 +44,10 @@ namespace frost
                entry == "Simulation control/Time step" || entry == "Simulation control/Start time");
           // An entry added after the checkpoint format, at its default, changes nothing: leaving
           // it out keeps older checkpoints valid.
-          const std::string value     = trim(line.substr(eq + 1));
-          const bool added_at_default = entry == "Material points/Material id" && value == "0";
+          const std::string value            = trim(line.substr(eq + 1));
+          const bool        added_at_default = (entry == "Material points/Material id" ||
+                                         entry == "DEM RVE/Where needed/Softening shear strain") &&
+                                        value == "0";
           if (relevant && !added_at_default)
             out += entry + " = " + value + "\n";
         }
