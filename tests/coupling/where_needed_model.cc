@@ -1,7 +1,7 @@
 // The model 'DEM RVE where needed' on its own (issue 18), with an equilibrated 60-grain packing:
 // - a point without its RVE follows the continuum law: its stress increment is C e of the
-//   packing's measured tangent C for a strain increment e, softened in shear (and a rigid spin
-//   only rotates its stress, the Jaumann terms);
+//   packing's measured tangent C for a strain increment e (the shear softening off, as by
+//   default; and a rigid spin only rotates its stress, the Jaumann terms);
 // - a point is promoted when its accumulated strain passes the threshold, and not before; a point
 //   within the neighbourhood distance of a firing point is promoted with it, one further away is
 //   not; promotion is one-way (the criterion stops firing, the RVE stays);
@@ -159,6 +159,7 @@ main(int argc, char **argv)
                           (C[1][0] + C[1][1]) * e,
                           (C[2][0] + C[2][1]) * e};
     double expect_1[3] = {C[0][2] * 0.5 * e, C[1][2] * 0.5 * e, C[2][2] * 0.5 * e};
+    // No softening here (gamma_r infinite): these add nothing unless the default changes.
     add_softening(model.softening(0), {0, -e, 0}, expect_0);
     add_softening(model.softening(0), {0, 0, 0.5 * e}, expect_1);
     add_softening(model.softening(0), {e, e, 0}, expect_2);
