@@ -72,17 +72,9 @@ main(int argc, char **argv)
   compact_isotropically(packing, pk, nullptr);
   equilibrate_isotropically(packing, 1e5, 1e-4, 2.353e7);
 
-  const auto   C      = secant_stiffness(packing, 0.0, 1e-6, {100, 100});
-  const double two_G0 = 0.5 * (0.5 * (C[0][0] + C[1][1] - C[0][1] - C[1][0]) + C[2][2]);
-  double       two_Gs = 0;
-  {
-    const double g = 1e-3;
-    Rve          pure(packing), simple(packing), idle(packing);
-    const Mat2   a = pure.apply(Mat2{-g, 0, 0, g}, 0.0, {1000, 100}).stress;
-    const Mat2   b = simple.apply(Mat2{0, g, g, 0}, 0.0, {1000, 100}).stress;
-    const Mat2   c = idle.apply(Mat2{}, 0.0, {1000, 100}).stress;
-    two_Gs         = 0.25 * ((a.yy - c.yy) - (a.xx - c.xx) + (b.xy + b.yx - c.xy - c.yx)) / g;
-  }
+  const auto   C       = secant_stiffness(packing, 0.0, 1e-6, {100, 100});
+  const double two_G0  = 0.5 * (0.5 * (C[0][0] + C[1][1] - C[0][1] - C[1][0]) + C[2][2]);
+  const double two_Gs  = shear_secant(packing, 0.0, 1e-3, {1000, 100});
   const double f       = two_Gs / two_G0;
   const double gamma_r = 1e-3 * f / (1 - f);
   std::printf("%u grains, seed %u: tangent C_11 %.4e C_22 %.4e C_12 %.4e C_33 %.4e Pa; 2G_0 "

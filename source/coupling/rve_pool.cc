@@ -142,23 +142,6 @@ namespace frost
     }
 
 
-    double
-    RvePool::measure_shear_secant(const dem::RveState         &packing,
-                                  const double                 gamma,
-                                  const dem::IncrementControl &increment) const
-    {
-      dem::Rve             pure(packing), simple(packing), idle(packing);
-      const double         S_c = packing.ice_saturation;
-      const dem::RveResult a   = pure.apply(dem::Mat2{-gamma, 0, 0, gamma}, S_c, increment);
-      const dem::RveResult b   = simple.apply(dem::Mat2{0, gamma, gamma, 0}, S_c, increment);
-      const dem::RveResult c   = idle.apply(dem::Mat2{}, S_c, increment);
-      const double         G_pure =
-          0.5 * ((a.stress.yy - c.stress.yy) - (a.stress.xx - c.stress.xx)) / gamma;
-      const double G_simple = 0.5 * (b.stress.xy + b.stress.yx - c.stress.xy - c.stress.yx) / gamma;
-      return 0.5 * (G_pure + G_simple);
-    }
-
-
     void
     RvePool::assign_owners_once(const std::vector<unsigned long long> &ids)
     {

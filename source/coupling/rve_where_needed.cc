@@ -2,6 +2,7 @@
 #include <frost/base/input_error.h>
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_where_needed.h>
+#include <frost/dem/rve.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -64,7 +65,8 @@ namespace frost
           const unsigned int n =
               std::max(where.tangent_steps, static_cast<unsigned int>(std::ceil(g / 1e-6 - 1e-9)));
           const double f =
-              this->pool->measure_shear_secant(packing, g, {n, where.tangent_steps}) / soft.two_G0;
+              dem::shear_secant(packing, packing.ice_saturation, g, {n, where.tangent_steps}) /
+              soft.two_G0;
           if (!(f > 0.05))
             throw InputError("The packing " + std::to_string(softenings.size()) + " keeps only " +
                              std::to_string(f) + " of its shear stiffness at a shear strain of " +

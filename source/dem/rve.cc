@@ -330,6 +330,22 @@ namespace frost
     }
 
 
+    double
+    shear_secant(const RveState         &state,
+                 const double            S_c,
+                 const double            gamma,
+                 const IncrementControl &increment)
+    {
+      Rve          pure(state), simple(state), idle(state);
+      const Mat2   a        = pure.apply(Mat2{-gamma, 0, 0, gamma}, S_c, increment).stress;
+      const Mat2   b        = simple.apply(Mat2{0, gamma, gamma, 0}, S_c, increment).stress;
+      const Mat2   c        = idle.apply(Mat2{}, S_c, increment).stress;
+      const double G_pure   = 0.5 * ((a.yy - c.yy) - (a.xx - c.xx)) / gamma;
+      const double G_simple = 0.5 * (b.xy + b.yx - c.xy - c.yx) / gamma;
+      return 0.5 * (G_pure + G_simple);
+    }
+
+
     std::array<std::array<double, 3>, 3>
     secant_stiffness(const RveState         &state,
                      const double            S_c,

@@ -206,17 +206,6 @@ namespace frost
                          double                       S_c,
                          const dem::IncrementControl &increment) const;
 
-      /**
-       * The secant shear stiffness 2G of @p packing at the shear strain @p gamma: the mean of
-       * its response to pure shear (eps_yy = -eps_xx = gamma, Delta (sigma_yy - sigma_xx) / 2)
-       * and to simple shear (eps_xy = gamma, Delta sigma_xy), each over gamma, minus the drift of
-       * an idle copy, the strain spread as @p increment says (on fresh copies).
-       */
-      double
-      measure_shear_secant(const dem::RveState         &packing,
-                           double                       gamma,
-                           const dem::IncrementControl &increment) const;
-
       /// The packings the RVEs start from.
       const std::vector<dem::RveState> &
       starting_packings() const

@@ -148,5 +148,19 @@ namespace frost
                      double                  S_c,
                      double                  strain,
                      const IncrementControl &increment);
+
+    /**
+     * The secant shear stiffness 2G of @p state at the shear strain @p gamma and ice saturation
+     * @p S_c: the mean of its response to pure shear (eps_yy = -eps_xx = gamma, Delta (sigma_yy -
+     * sigma_xx) / 2) and to simple shear (eps_xy = gamma, Delta sigma_xy), each over gamma, minus
+     * the drift of an idle copy, the strain spread as @p increment says (on fresh copies). Pure
+     * shear is applied as such: at strains where the packing softens, the columns of
+     * secant_stiffness() do not add up to it.
+     */
+    double
+    shear_secant(const RveState         &state,
+                 double                  S_c,
+                 double                  gamma,
+                 const IncrementControl &increment);
   } // namespace dem
 } // namespace frost
