@@ -5,8 +5,9 @@
 //   - points leaving the grid: a column lifted by 0.05 m into 0.1 m of room runs; lifted by
 //     0.15 m it stops with one message naming the first point that left (exit 4), where the
 //     points used to vanish with their mass;
-//   - the sealed box frozen over 0.01 s (no flow, the skeleton held, no thermal expansion): its
-//     pore pressure against the closed form of the mass balance, p = -K_l zeta ln S_l(T);
+//   - the sealed box frozen over 0.01 s and in one step (no flow, the skeleton held, no thermal
+//     expansion): its pore pressure against the closed form of the mass balance,
+//     p = -K_l zeta ln S_l(T);
 //   - a packing file whose grains overlap heavily (100 grains, radii scaled by 1.3: porosity
 //     -0.39): the RVE laboratory refuses it with one message before anything is written (it ran
 //     to a mean stress of -4e11 Pa and a negative modulus without a word); scaled by 1.05 it
@@ -161,8 +162,16 @@ main()
   }
 
   // The sealed box: the soil fills the grid, every face held and closed, every node cooled to
-  // -5 C over 0.01 s.
+  // -5 C over 0.01 s at dt = 1e-5 s, or at once (in the first step of 1e-4 s). Gradually frozen,
+  // the pressure meets the closed form of Eq. 17 with constant coefficients, p = -K_l zeta ln S_l,
+  // to first order in dt. Frozen in one step, it is the pressure that keeps the H2O mass
+  // rho_l (1 + p / K_l) phi S_l + rho_c phi (1 - S_l) of the linearised storage, K_l zeta
+  // (1 - S_l) / S_l: at p / K_l of order 1 the two part (5.1 times at -5 C; doc/extremes.md).
+  for (const bool one_step : {false, true})
   {
+    const std::string name    = one_step ? "in one step" : "over 0.01 s";
+    const std::string cooling = one_step ? "-5" : "max(-5, -500 * t)";
+    const std::string dt      = one_step ? "1e-4" : "1e-5";
     const std::string sealed =
         "subsection Grid\n  set Upper corner = 0.1, 2\n  set Cells = 1, 20\nend\n"
         "subsection Material points\n  set Region = 1\nend\n"
@@ -171,21 +180,26 @@ main()
         "top: x = 0, y = 0; left: x = 0; right: x = 0\nend\n"
         "subsection Hydraulics\n  set Pore pressure =\n  set Liquid velocity = bottom: x = 0, "
         "y = 0; top: x = 0, y = 0; left: x = 0; right: x = 0\nend\n"
-        "subsection Heat transfer\n  set Fixed temperature = where(y < 3): max(-5, -500 * t)\n"
-        "end\nsubsection Simulation control\n  set Time step = 1e-5\nend\n";
+        "subsection Heat transfer\n  set Fixed temperature = where(y < 3): " +
+        cooling + "\nend\nsubsection Simulation control\n  set Time step = " + dt + "\nend\n";
     const Run    r = run(column(sealed));
     const double p = number_after(r.out, "\\|p\\| up to ");
     // Eq. 3 at -5 C with the defaults (P0 = 1e5 Pa, lambda = 0.4, rho_c = 917, L = 334e3).
     const double x      = -917.0 * 334e3 / 1e5 * std::log1p(-5 / 273.15);
     const double S      = std::pow(1 + std::pow(x, 1 / (1 - 0.4)), -0.4);
-    const double closed = -2.2e9 * (1 - 917.0 / 1000.0) * std::log(S);
-    std::printf("sealed box: S_l(-5 C) = %.6f, |p| = %.5e Pa, closed form %.5e Pa (ratio %.4f)\n",
+    const double zeta   = 1 - 917.0 / 1000.0;
+    const double closed = one_step ? 2.2e9 * zeta * (1 - S) / S : -2.2e9 * zeta * std::log(S);
+    std::printf("sealed box frozen %s: S_l(-5 C) = %.6f, |p| = %.5e Pa, closed form %.5e Pa "
+                "(ratio %.4f)\n",
+                name.c_str(),
                 S,
                 p,
                 closed,
                 p / closed);
-    frost_tests::check(r.status == 0 && std::abs(p / closed - 1) < 0.01,
-                       "the sealed box's pressure within 1% of -K_l zeta ln S_l");
+    frost_tests::check(
+        r.status == 0 && std::abs(p / closed - 1) < (one_step ? 1e-3 : 1e-2),
+        "the sealed box frozen " + name + ": its pressure within " +
+            (one_step ? "0.1% of K_l zeta (1 - S_l) / S_l" : "1% of -K_l zeta ln S_l"));
   }
   // Overlapping packings in the RVE laboratory.
   {
