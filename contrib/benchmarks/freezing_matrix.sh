@@ -22,7 +22,7 @@ cases=(
   "cool_from_+2|reference_cells=225 T0=2 top=-5 times=0.05,0.1,0.2,0.5"
   "cool_from_-0.5|reference_cells=225 T0=-0.5 top=-5 times=0.05,0.1,0.2,0.5"
   "thaw_from_-5|reference_cells=900 T0=-5 top=5 times=0.05,0.1,0.2,0.5"
-  "sine_top|reference_cells=225 T0=0 top=-5 sine=1 times=0.05,0.1,0.25,0.4,0.6,0.8,1"
+  "sine_top|reference_cells=225 T0=0 top=-5 sine=1 times=0.05,0.1,0.15,0.2,0.25,0.3,0.35,0.4,0.45,0.5,0.55,0.6,0.65,0.7,0.75,0.8,0.85,0.9,0.95,1"
 )
 variants=(
   "APIC_GIMP_1col|transfer=APIC shape=GIMP columns=1"

@@ -13,9 +13,13 @@
 # dt = 1e-4 s (half the explicit limit of 0.1 m cells, as 2e-4 s is of 0.2 m cells) and every 100
 # steps (the same 0.01 s between adaptations); 'adaptive_dt'
 # is 'adaptive' at that time step, so that 'fine' against it shows the cell size alone (each RVE
-# takes one DEM step per MPM step, so the time step changes the RVEs' loading rate too).
+# takes one DEM step per MPM step, so the time step changes the RVEs' loading rate too). 'deep'
+# starts from 0.8 m cells (15 x 12) and refines two levels, to the same 0.2 m, so that the far
+# field has a quarter of the points; 'deep_merging' is that with the narrowed band and merging,
+# as 'merging'.
 #   [FROST=path/to/frost] ./adaptive_study.sh [END [RUN ...]]
-# RUN: uniform, adaptive, merging, narrow, front, fine, adaptive_dt; by default uniform and adaptive.
+# RUN: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging; by
+# default uniform and adaptive.
 # A run whose log already says "Finished" is not run again (delete its directory to redo it).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -36,7 +40,9 @@ for name in "${runs[@]}"; do
     front) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, region\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
     fine) base=adaptive_medium.prm; extra="subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Interval = 100\n  end\nend\n" ;;
     adaptive_dt) base=adaptive_medium.prm; extra="subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Interval = 100\n  end\nend\n" ;;
-    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt)" >&2; exit 2 ;;
+    deep) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
+    deep_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging)" >&2; exit 2 ;;
   esac
   if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then
     continue
@@ -66,7 +72,7 @@ def report(name, pattern):
     m = re.search(pattern, open(f"{study}/{name}.log").read())
     return m.groups() if m else None
 import os
-runs = [n for n in ("uniform", "adaptive", "merging", "narrow", "front", "fine", "adaptive_dt") if os.path.exists(f"{study}/{n}/probes.csv")]
+runs = [n for n in ("uniform", "adaptive", "merging", "narrow", "front", "fine", "adaptive_dt", "deep", "deep_merging") if os.path.exists(f"{study}/{n}/probes.csv")]
 p = {n: probes(n) for n in runs}
 print("| t (s) | S0 heave (mm) | M0 p (kPa) | M1 p (kPa) | front at y = 6 m (m) |")
 print("|---|---|---|---|---|")
