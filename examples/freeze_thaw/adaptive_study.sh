@@ -15,8 +15,10 @@
 # is 'adaptive' at that time step, so that 'fine' against it shows the cell size alone (each RVE
 # takes one DEM step per MPM step, so the time step changes the RVEs' loading rate too). 'deep'
 # starts from 0.8 m cells (15 x 12) and refines two levels, to the same 0.2 m, so that the far
-# field has a quarter of the points; 'deep_merging' is that with the narrowed band and merging,
-# as 'merging'.
+# field has a quarter of the points; its surface region is 7.9 < y < 9.3, which holds the centres
+# of the 0.8 m cells 8.0-8.8 and 8.8-9.6 (the region tests a cell's centre: the 0.4 m cells'
+# region has them on its edges); 'deep_merging' is that with the narrowed band and merging, as
+# 'merging'.
 #   [FROST=path/to/frost] ./adaptive_study.sh [END [RUN ...]]
 # RUN: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging; by
 # default uniform and adaptive.
@@ -40,8 +42,8 @@ for name in "${runs[@]}"; do
     front) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, region\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
     fine) base=adaptive_medium.prm; extra="subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Interval = 100\n  end\nend\n" ;;
     adaptive_dt) base=adaptive_medium.prm; extra="subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Interval = 100\n  end\nend\n" ;;
-    deep) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
-    deep_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    deep) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
+    deep_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
     *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging)" >&2; exit 2 ;;
   esac
   if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then
