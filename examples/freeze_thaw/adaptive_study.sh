@@ -52,7 +52,9 @@ for name in "${runs[@]}"; do
   printf 'include %s\n%b%b' "$base" "$extra" "$common" > "$study/$name.prm"
   printf 'subsection Output\n  set Directory = %s/%s\n  set Progress = false\n  set Snapshot times = 0.25, 0.5, %s\nend\n' \
     "$study" "$name" "$end" >> "$study/$name.prm"
-  /usr/bin/time -f "wall %e s, peak memory %M kB" $frost "$study/$name.prm" > "$study/$name.log" 2>&1
+  # A run that stops (an RVE failure, say) is reported and the others still run and are tabled.
+  /usr/bin/time -f "wall %e s, peak memory %M kB" $frost "$study/$name.prm" > "$study/$name.log" 2>&1 ||
+    echo "adaptive_study.sh: run '$name' did not finish (see $study/$name.log)" >&2
 done
 /usr/bin/python3 - "$study" "$end" <<'PY'
 import re
