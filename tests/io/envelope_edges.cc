@@ -6,8 +6,9 @@
 //     0.15 m it stops with one message naming the first point that left (exit 4), where the
 //     points used to vanish with their mass;
 //   - the sealed box frozen over 0.01 s and in one step (no flow, the skeleton held, no thermal
-//     expansion): its pore pressure against the closed form of the mass balance,
-//     p = -K_l zeta ln S_l(T);
+//     expansion): its pore pressure against the closed forms of the mass balance, p = -K_l zeta
+//     ln S_l(T) when it freezes over many steps, K_l zeta (1 - S_l) / S_l (the H2O mass of the
+//     linearised storage kept) when it freezes in one;
 //   - a packing file whose grains overlap heavily (100 grains, radii scaled by 1.3: porosity
 //     -0.39): the RVE laboratory refuses it with one message before anything is written (it ran
 //     to a mean stress of -4e11 Pa and a negative modulus without a word); scaled by 1.05 it
