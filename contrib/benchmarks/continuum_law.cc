@@ -14,6 +14,7 @@
 // step each, then 100 relaxation steps). Prints figures; asserts nothing.
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
+#include <frost/dem/shear_stiffness.h>
 
 #include <algorithm>
 #include <array>
@@ -73,10 +74,10 @@ main(int argc, char **argv)
   equilibrate_isotropically(packing, 1e5, 1e-4, 2.353e7);
 
   const auto   C       = secant_stiffness(packing, 0.0, 1e-6, {100, 100});
-  const double two_G0  = 0.5 * (0.5 * (C[0][0] + C[1][1] - C[0][1] - C[1][0]) + C[2][2]);
+  const double two_G0  = tangent_shear_stiffness(C);
   const double two_Gs  = shear_secant(packing, 0.0, 1e-3, {1000, 100});
   const double f       = two_Gs / two_G0;
-  const double gamma_r = 1e-3 * f / (1 - f);
+  const double gamma_r = hyperbolic_reference_strain(1e-3, f);
   std::printf("%u grains, seed %u: tangent C_11 %.4e C_22 %.4e C_12 %.4e C_33 %.4e Pa; 2G_0 "
               "%.4e Pa, secant at 1e-3 %.4e Pa, gamma_r %.4e\n",
               pk.n_grains,

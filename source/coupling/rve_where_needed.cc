@@ -3,6 +3,7 @@
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_where_needed.h>
 #include <frost/dem/rve.h>
+#include <frost/dem/shear_stiffness.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -58,7 +59,7 @@ namespace frost
         // tangent (1e-6 per DEM step at most), against the tangent's shear stiffness.
         const auto    &C = tangents.back().C;
         ShearSoftening soft;
-        soft.two_G0 = 0.5 * (0.5 * (C[0][0] + C[1][1] - C[0][1] - C[1][0]) + C[2][2]);
+        soft.two_G0 = dem::tangent_shear_stiffness(C);
         if (where.softening_strain > 0)
         {
           const double       g = where.softening_strain;
@@ -74,7 +75,7 @@ namespace frost
                              ": it fails in shear before that. Choose a smaller 'DEM RVE/Where "
                              "needed/Softening shear strain' (0: no softening).");
           if (f < 1)
-            soft.gamma_r = g * f / (1 - f);
+            soft.gamma_r = dem::hyperbolic_reference_strain(g, f);
         }
         softenings.push_back(soft);
       }

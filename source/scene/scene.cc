@@ -5,6 +5,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <sstream>
+#include <utility>
 
 namespace frost
 {
@@ -44,10 +45,13 @@ namespace frost
                entry == "Simulation control/Time step" || entry == "Simulation control/Start time");
           // An entry added after the checkpoint format, at its default, changes nothing: leaving
           // it out keeps older checkpoints valid.
-          const std::string value            = trim(line.substr(eq + 1));
-          const bool        added_at_default = (entry == "Material points/Material id" ||
-                                         entry == "DEM RVE/Where needed/Softening shear strain") &&
-                                        value == "0";
+          const std::string                                  value   = trim(line.substr(eq + 1));
+          static const std::pair<const char *, const char *> added[] = {
+              {"Material points/Material id", "0"},
+              {"DEM RVE/Where needed/Softening shear strain", "0"}};
+          bool added_at_default = false;
+          for (const auto &[name, default_value] : added)
+            added_at_default = added_at_default || (entry == name && value == default_value);
           if (relevant && !added_at_default)
             out += entry + " = " + value + "\n";
         }
