@@ -18,9 +18,13 @@
 # field has a quarter of the points; its surface region is 7.9 < y < 9.3, which holds the centres
 # of the 0.8 m cells 8.0-8.8 and 8.8-9.6 (the region tests a cell's centre: the 0.4 m cells'
 # region has them on its edges); 'deep_merging' is that with the narrowed band and merging, as
-# 'merging'.
+# 'merging'. 'local' and 'local_merging' are 'deep' and 'deep_merging' with the surface strip held
+# at 0.2 m within 3.2 m of the source only and at 0.4 m beyond (the level function (y > 7.9 & y <
+# 9.3) * (1 + (x < 3.3)) in place of the region): 0.4 m cells still put the ground surface at
+# y = 9 (0.8 m cells would put it at 8.8 m), and the probes S0 and S1 stay in 0.2 m cells.
 #   [FROST=path/to/frost] ./adaptive_study.sh [END [RUN ...]]
-# RUN: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging; by
+# RUN: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local,
+# local_merging; by
 # default uniform and adaptive.
 # A run whose log already says "Finished" is not run again (delete its directory to redo it).
 set -euo pipefail
@@ -44,7 +48,9 @@ for name in "${runs[@]}"; do
     adaptive_dt) base=adaptive_medium.prm; extra="subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Interval = 100\n  end\nend\n" ;;
     deep) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
     deep_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging)" >&2; exit 2 ;;
+    local) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
+    local_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local, local_merging)" >&2; exit 2 ;;
   esac
   if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then
     continue
@@ -76,7 +82,7 @@ def report(name, pattern):
     m = re.search(pattern, open(f"{study}/{name}.log").read())
     return m.groups() if m else None
 import os
-runs = [n for n in ("uniform", "adaptive", "merging", "narrow", "front", "fine", "adaptive_dt", "deep", "deep_merging") if os.path.exists(f"{study}/{n}/probes.csv")]
+runs = [n for n in ("uniform", "adaptive", "merging", "narrow", "front", "fine", "adaptive_dt", "deep", "deep_merging", "local", "local_merging") if os.path.exists(f"{study}/{n}/probes.csv")]
 p = {n: probes(n) for n in runs}
 print("| t (s) | S0 heave (mm) | M0 p (kPa) | M1 p (kPa) | front at y = 6 m (m) |")
 print("|---|---|---|---|---|")

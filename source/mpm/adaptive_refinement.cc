@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace frost
 {
@@ -65,6 +66,9 @@ namespace frost
         , points_per_direction(points_per_direction)
         , region(std::make_unique<Expression<dim>>(parameters.region,
                                                    "Grid/Adaptive refinement/Region"))
+        , level_function(
+              std::make_unique<Expression<dim>>(parameters.level_function,
+                                                "Grid/Adaptive refinement/Level function"))
     {
       using Tria = dealii::Triangulation<dim>;
       // The weight of a cell is that of the points it will hold: a refined cell's points are
@@ -100,6 +104,28 @@ namespace frost
 
 
     template <int dim>
+    double
+    AdaptiveRefinement<dim>::least_level(
+        const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+        const double                                                     time,
+        std::string                                                     &error) const
+    {
+      const double least = level_function->value(cell->center(), time);
+      if (!std::isfinite(least) && error.empty())
+      {
+        std::ostringstream where;
+        where << "Entry 'Grid/Adaptive refinement/Level function' (" << level_function->text()
+              << ") is " << least << " at the centre (" << cell->center()
+              << ") of a cell at t = " << time
+              << "; it must give a finite level (at most 'Maximum level' is used) everywhere "
+                 "in the grid.";
+        error = where.str();
+      }
+      return least;
+    }
+
+
+    template <int dim>
     std::pair<unsigned long long, unsigned long long>
     AdaptiveRefinement<dim>::flag_cells(const double time, const bool pinned_only)
     {
@@ -107,6 +133,7 @@ namespace frost
       using Indicator             = AdaptiveRefinementParameters::Indicator;
       const auto        &P        = parameters;
       unsigned long long n_refine = 0, n_coarsen = 0;
+      std::string        error;
       for (const auto &cell : grid.triangulation.active_cell_iterators())
       {
         if (!cell->is_locally_owned())
@@ -167,6 +194,16 @@ namespace frost
         }
         if (P.uses(Indicator::region) && region->value(cell->center(), time) != 0.0)
           refine = keep = true;
+        if (P.uses(Indicator::level_function))
+        {
+          // The least level here: a cell below it is refined, a cell at it is not coarsened.
+          const double least = least_level(cell, time, error);
+          const int    level = cell->level();
+          if (least >= level + 1)
+            refine = keep = true;
+          else if (least >= level)
+            keep = true;
+        }
         if (refine && cell->level() < static_cast<int>(P.maximum_level))
         {
           cell->set_refine_flag();
@@ -178,6 +215,7 @@ namespace frost
           ++n_coarsen;
         }
       }
+      throw_on_every_rank(error, grid.comm);
       return {dealii::Utilities::MPI::sum(n_refine, grid.comm),
               dealii::Utilities::MPI::sum(n_coarsen, grid.comm)};
     }
@@ -198,6 +236,15 @@ namespace frost
     AdaptiveRefinement<dim>::adapt_initial_grid(const double                 time,
                                                 const std::function<void()> &generate)
     {
+      // A level function that is not finite somewhere stops the run here, before any output.
+      if (parameters.uses(AdaptiveRefinementParameters::Indicator::level_function))
+      {
+        std::string error;
+        for (const auto &cell : grid.triangulation.active_cell_iterators())
+          if (cell->is_locally_owned())
+            least_level(cell, time, error);
+        throw_on_every_rank(error, grid.comm);
+      }
       for (unsigned int cycle = 0;; ++cycle)
       {
         const bool pinned_only = cycle >= parameters.initial_cycles;

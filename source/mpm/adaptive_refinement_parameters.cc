@@ -18,7 +18,8 @@ namespace frost
     namespace
     {
       const char *const indicator_names =
-          "temperature gradient|ice saturation band|ice saturation gradient|strain|region";
+          "temperature gradient|ice saturation band|ice saturation gradient|strain|region|"
+          "level function";
 
       std::string
       number(const double v)
@@ -51,7 +52,8 @@ namespace frost
           "cell's size above 'Temperature gradient'; ice saturation band: a point's S_c inside "
           "'Ice saturation band' (the front); ice saturation gradient: the same difference of "
           "S_c above 'Ice saturation gradient'; strain: a point's accumulated strain norm "
-          "sqrt(e:e) above 'Strain'; region: 'Region' nonzero at the cell's centre. The gradient "
+          "sqrt(e:e) above 'Strain'; region: 'Region' nonzero at the cell's centre; level "
+          "function: the cell's level below 'Level function' at its centre. The gradient "
           "indicators need 'Material points/Points per cell direction' of 2 or more.");
       prm.declare_entry("Temperature gradient",
                         "5",
@@ -74,6 +76,14 @@ namespace frost
                         dealii::Patterns::Anything(),
                         "Expression of x, y (, z) and t: cells whose centre it is nonzero at are "
                         "refined to 'Maximum level' (indicator region).");
+      prm.declare_entry("Level function",
+                        "0",
+                        dealii::Patterns::Anything(),
+                        "Expression of x, y (, z) and t (indicator level function): its value at "
+                        "a cell's centre, rounded down and at most 'Maximum level', is the least "
+                        "level that cell is refined to and kept at, so that different parts of "
+                        "the grid can be held at different sizes (e.g. '(y > 8) * (1 + (x < 4))': "
+                        "level 2 near x = 0 and 1 elsewhere above y = 8).");
       prm.declare_entry("Minimum level",
                         "0",
                         Integer(0, 12),
@@ -106,14 +116,17 @@ namespace frost
                         "Split each point of a refined cell into 2^dim, so that every cell keeps "
                         "'Points per cell direction'. The children share the parent's mass, "
                         "volume, heat content and water mass exactly and copy its state.");
-      prm.declare_entry("Merge points",
-                        "false",
-                        Bool(),
-                        "When cells are coarsened, merge the 2^dim points of each 1/k-th of a "
-                        "coarse cell (k = 'Points per cell direction') into one, so that every "
-                        "cell keeps its target: masses, volumes, grain volume, momentum and "
-                        "energy (with latent heat) are summed, the other fields averaged "
-                        "(doc/mpm.md). Points with an RVE are not merged.");
+      prm.declare_entry(
+          "Merge points",
+          "false",
+          Bool(),
+          "When cells are coarsened, merge the 2^dim points of each 1/k-th of a "
+          "coarse cell (k = 'Points per cell direction') into one, so that every "
+          "cell keeps its target: masses, volumes, grain volume, momentum and "
+          "energy (with latent heat) are summed, the other fields averaged "
+          "(doc/mpm.md). Points with an RVE merge with points with an RVE only, and the "
+          "merged point goes on with one of their RVEs: that whose stress is nearest "
+          "their mean, and takes its stress.");
       prm.declare_entry("Refine at fixed temperatures",
                         "true",
                         Bool(),
@@ -139,7 +152,8 @@ namespace frost
                              : name == "ice saturation gradient"
                                  ? Indicator::ice_saturation_gradient
                              : name == "strain" ? Indicator::strain
-                                                : Indicator::region);
+                             : name == "region" ? Indicator::region
+                                                : Indicator::level_function);
       temperature_gradient = prm.get_double("Temperature gradient");
       const auto band      = dealii::Utilities::string_to_double(
           dealii::Utilities::split_string_list(prm.get("Ice saturation band")));
@@ -147,6 +161,7 @@ namespace frost
       ice_saturation_gradient      = prm.get_double("Ice saturation gradient");
       strain                       = prm.get_double("Strain");
       region                       = prm.get("Region");
+      level_function               = prm.get("Level function");
       minimum_level                = prm.get_integer("Minimum level");
       maximum_level                = prm.get_integer("Maximum level");
       coarsening_fraction          = prm.get_double("Coarsening fraction");
@@ -160,9 +175,15 @@ namespace frost
       const std::string where = "Grid/Adaptive refinement/";
       // Parsed here, so that a bad expression stops the run before anything is built.
       if (dim == 2)
+      {
         Expression<2>(region, where + "Region");
+        Expression<2>(level_function, where + "Level function");
+      }
       else
+      {
         Expression<3>(region, where + "Region");
+        Expression<3>(level_function, where + "Level function");
+      }
       if (!(ice_saturation_band[0] < ice_saturation_band[1]))
         throw InputError("Entry '" + where +
                          "Ice saturation band' must name a lower S_c below "

@@ -48,7 +48,8 @@ namespace frost
           const std::string                                  value   = trim(line.substr(eq + 1));
           static const std::pair<const char *, const char *> added[] = {
               {"Material points/Material id", "0"},
-              {"DEM RVE/Where needed/Softening shear strain", "0"}};
+              {"DEM RVE/Where needed/Softening shear strain", "0"},
+              {"Grid/Adaptive refinement/Level function", "0"}};
           bool added_at_default = false;
           for (const auto &[name, default_value] : added)
             added_at_default = added_at_default || (entry == name && value == default_value);

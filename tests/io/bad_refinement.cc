@@ -1,8 +1,9 @@
 // Bad input to 'Grid/Adaptive refinement' (issue 19) is refused with one clear message naming the
 // entry, exit status 1 and nothing written: levels out of order, an initial grid outside the
-// levels, a band out of order, an unknown indicator, a region that does not parse, a maximum level
-// whose cells could not hold a point without splitting and gradient indicators with one
-// point per cell.
+// levels, a band out of order, an unknown indicator, a region that does not parse, a level function
+// that does not parse or is not finite somewhere in the initial grid (refused before the first
+// output), a maximum level whose cells could not hold a point without splitting and gradient
+// indicators with one point per cell.
 #include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
@@ -69,6 +70,17 @@ main()
                             "    set Indicators = region\n    set Region = y <* 2\n"
                             "    set Maximum level = 1\n"),
                  "Adaptive refinement/Region");
+  expect_refused("level function that does not parse",
+                 write_file("r8.prm",
+                            "    set Indicators = level function\n    set Level function = 1 +\n"
+                            "    set Maximum level = 1\n"),
+                 "Adaptive refinement/Level function");
+  expect_refused("level function not finite in the grid",
+                 write_file("r9.prm",
+                            "    set Indicators = level function\n"
+                            "    set Level function = 1 / (y - 0.625)\n"
+                            "    set Maximum level = 1\n"),
+                 "Adaptive refinement/Level function");
   expect_refused("cells without a point",
                  write_file("r6.prm",
                             "    set Indicators = temperature gradient\n"

@@ -172,6 +172,13 @@ namespace frost
       unsigned long long most_cells = 0, most_points = 0;
 
     private:
+      /// 'Level function' at the centre of @p cell; the first value that is not finite sets
+      /// @p error (if it is empty) to a message naming the place.
+      double
+      least_level(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+                  double                                                           time,
+                  std::string                                                     &error) const;
+
       /// Splits every point whose domain is more than sqrt(2) times the target of its cell in
       /// some direction into 2^dim children; returns the global number of points split.
       unsigned long long
@@ -188,6 +195,7 @@ namespace frost
       const AdaptiveRefinementParameters &parameters;
       const unsigned int                  points_per_direction;
       std::unique_ptr<Expression<dim>>    region;
+      std::unique_ptr<Expression<dim>>    level_function;
       std::function<bool(const typename dealii::Triangulation<dim>::active_cell_iterator &)> pinned;
       boost::signals2::connection        weight_connection;
       Statistics                         last;

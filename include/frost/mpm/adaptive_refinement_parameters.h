@@ -26,7 +26,8 @@ namespace frost
         ice_saturation_band,     ///< some point of the cell has S_c inside the band: the front
         ice_saturation_gradient, ///< (max S_c - min S_c) / cell size above a value
         strain,                  ///< largest accumulated strain norm of the cell's points
-        region                   ///< an expression of x, y, t nonzero at the cell's centre
+        region,                  ///< an expression of x, y, t nonzero at the cell's centre
+        level_function           ///< an expression of x, y, t: the least level at the centre
       };
 
       /// Empty: the grid does not adapt.
@@ -36,6 +37,8 @@ namespace frost
       double                 ice_saturation_gradient = 0.5;
       double                 strain                  = 1e-2;
       std::string            region                  = "0";
+      /// Its value at a cell's centre, rounded down, is the least level the cell is kept at.
+      std::string level_function = "0";
       /// Levels of the forest, 0 being the cells of 'Grid/Cells'.
       unsigned int minimum_level = 0, maximum_level = 0;
       /// A cell is coarsened when every indicator is below this fraction of its threshold (the
