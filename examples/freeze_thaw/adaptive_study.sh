@@ -21,10 +21,14 @@
 # 'merging'. 'local' and 'local_merging' are 'deep' and 'deep_merging' with the surface strip held
 # at 0.2 m within 3.2 m of the source only and at 0.4 m beyond (the level function (y > 7.9 & y <
 # 9.3) * (1 + (x < 3.3)) in place of the region): 0.4 m cells still put the ground surface at
-# y = 9 (0.8 m cells would put it at 8.8 m), and the probes S0 and S1 stay in 0.2 m cells.
+# y = 9 (0.8 m cells would put it at 8.8 m), and the probes S0 and S1 stay in 0.2 m cells;
+# 'local_thawed' is 'local' with 'Merge points' and the full band, so that only the soil that has
+# thawed again (S_c below 0.02) coarsens and merges; 'local_thawed_lean' is that with the
+# strip at 0.2 m for x < 1.6 m only (S0 and S1) and the gradient threshold raised to 5 C/m, so
+# that thawed soil whose temperature still changes coarsens as well.
 #   [FROST=path/to/frost] ./adaptive_study.sh [END [RUN ...]]
 # RUN: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local,
-# local_merging; by
+# local_merging, local_thawed, local_thawed_lean; by
 # default uniform and adaptive.
 # A run whose log already says "Finished" is not run again (delete its directory to redo it).
 set -euo pipefail
@@ -50,7 +54,9 @@ for name in "${runs[@]}"; do
     deep_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
     local) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
     local_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local, local_merging)" >&2; exit 2 ;;
+    local_thawed) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Merge points = true\n  end\nend\n" ;;
+    local_thawed_lean) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 1.7))\n    set Temperature gradient = 5\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Merge points = true\n  end\nend\n" ;;
+    *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local, local_merging, local_thawed, local_thawed_lean)" >&2; exit 2 ;;
   esac
   if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then
     continue
@@ -82,7 +88,7 @@ def report(name, pattern):
     m = re.search(pattern, open(f"{study}/{name}.log").read())
     return m.groups() if m else None
 import os
-runs = [n for n in ("uniform", "adaptive", "merging", "narrow", "front", "fine", "adaptive_dt", "deep", "deep_merging", "local", "local_merging") if os.path.exists(f"{study}/{n}/probes.csv")]
+runs = [n for n in ("uniform", "adaptive", "merging", "narrow", "front", "fine", "adaptive_dt", "deep", "deep_merging", "local", "local_merging", "local_thawed", "local_thawed_lean") if os.path.exists(f"{study}/{n}/probes.csv")]
 p = {n: probes(n) for n in runs}
 print("| t (s) | S0 heave (mm) | M0 p (kPa) | M1 p (kPa) | front at y = 6 m (m) |")
 print("|---|---|---|---|---|")
