@@ -4,7 +4,7 @@ at those times, found in solution.pvd), with the points where S_l < 1/2 (frozen)
 line source (x = 0, 3 m <= y <= 9 m) in green. Writes FIGURE (default FOLDER/adaptive_front.png).
 
 usage: plot.py [FOLDER=output-adaptive] [FIGURE]
-(for example ../freeze_thaw/output-study-adaptive/adaptive ../../doc/figures/adaptive_medium.png)
+(for example ../freeze_thaw/output-study-adaptive/local_thawed ../../doc/figures/adaptive_medium.png)
 """
 import os
 import re

@@ -1,31 +1,34 @@
 #!/bin/bash
-# The first cycle (t <= END, default 1 s) of the Sec. 7 scene with its DEM RVEs on the adaptive
-# grid of adaptive_medium.prm (0.4 m cells refined to 0.2 m) against the uniform 0.2 m grid on the
-# same 12 m x 9.6 m domain (medium.prm with 60 x 48 cells), one after the other, each under
-# /usr/bin/time, into output-study-adaptive/{uniform,adaptive}. Then prints a markdown table of the
-# S0 heave, the pore pressure at M0 and M1, the front (the outer edge of S_c >= 1/2 at y = 6 m)
-# and the cells, points, RVEs, wall time and peak memory of the runs. The run 'merging' is
-# adaptive_medium.prm with the S_c band narrowed to 0.02-0.6 (the front, not the frozen zone) and
-# 'Merge points' on (the points of coarsened cells merge, keeping one RVE); 'narrow' is that with
-# the temperature-gradient threshold raised from 2 to 5 C/m; 'front' refines by the narrowed band
-# and the surface region only (no temperature gradient), with merging. 'fine' refines one level
-# further, to 0.1 m cells where the indicators ask (Maximum level = 2, two initial cycles), at
-# dt = 1e-4 s (half the explicit limit of 0.1 m cells, as 2e-4 s is of 0.2 m cells) and every 100
-# steps (the same 0.01 s between adaptations); 'adaptive_dt'
-# is 'adaptive' at that time step, so that 'fine' against it shows the cell size alone (each RVE
-# takes one DEM step per MPM step, so the time step changes the RVEs' loading rate too). 'deep'
-# starts from 0.8 m cells (15 x 12) and refines two levels, to the same 0.2 m, so that the far
-# field has a quarter of the points; its surface region is 7.9 < y < 9.3, which holds the centres
-# of the 0.8 m cells 8.0-8.8 and 8.8-9.6 (the region tests a cell's centre: the 0.4 m cells'
-# region has them on its edges); 'deep_merging' is that with the narrowed band and merging, as
-# 'merging'. 'local' and 'local_merging' are 'deep' and 'deep_merging' with the surface strip held
-# at 0.2 m within 3.2 m of the source only and at 0.4 m beyond (the level function (y > 7.9 & y <
-# 9.3) * (1 + (x < 3.3)) in place of the region): 0.4 m cells still put the ground surface at
-# y = 9 (0.8 m cells would put it at 8.8 m), and the probes S0 and S1 stay in 0.2 m cells;
-# 'local_thawed' is 'local' with 'Merge points' and the full band, so that only the soil that has
-# thawed again (S_c below 0.02) coarsens and merges; 'local_thawed_lean' is that with the
-# strip at 0.2 m for x < 1.6 m only (S0 and S1) and the gradient threshold raised to 5 C/m, so
-# that thawed soil whose temperature still changes coarsens as well.
+# The first cycle (t <= END, default 1 s) of the Sec. 7 scene with its DEM RVEs on adaptive grids
+# against the uniform 0.2 m grid on the same 12 m x 9.6 m domain (medium.prm with 60 x 48 cells),
+# one after the other, each under /usr/bin/time, into output-study-adaptive/NAME. Then prints a
+# markdown table of the S0 heave, the pore pressure at M0 and M1, the front (the outer edge of
+# S_c >= 1/2 at y = 6 m) and the cells, points, RVEs, wall time and peak memory of the runs.
+# Every adaptive run is adaptive_medium.prm's scene; all but local_thawed start from the grid
+# that file had first, 'adaptive': 0.4 m cells (30 x 24) refined once, to 0.2 m, by the S_c band
+# 0.02-0.98, a temperature change above 2 C/m across a cell and the surface region
+# 8.4 < y < 9.2, without merging. On it: 'merging' narrows the band to 0.02-0.6 (the front, not
+# the frozen zone) and sets 'Merge points' (the points of coarsened cells merge, keeping one
+# RVE); 'narrow' is that with the temperature-gradient threshold raised from 2 to 5 C/m; 'front'
+# refines by the narrowed band and the surface region only (no temperature gradient), with
+# merging. 'fine' refines one level further, to 0.1 m cells where the indicators ask (Maximum
+# level = 2, two initial cycles), at dt = 1e-4 s (half the explicit limit of 0.1 m cells, as
+# 2e-4 s is of 0.2 m cells) and every 100 steps (the same 0.01 s between adaptations);
+# 'adaptive_dt' is 'adaptive' at that time step, so that 'fine' against it shows the cell size
+# alone (each RVE takes one DEM step per MPM step, so the time step changes the RVEs' loading
+# rate too). 'deep' starts from 0.8 m cells (15 x 12) and refines two levels, to the same 0.2 m,
+# so that the far field has a quarter of the points; its surface region is 7.9 < y < 9.3, which
+# holds the centres of the 0.8 m cells 8.0-8.8 and 8.8-9.6 (the region tests a cell's centre:
+# the 0.4 m cells' region has them on its edges); 'deep_merging' is that with the narrowed band
+# and merging, as 'merging'. 'local' and 'local_merging' are 'deep' and 'deep_merging' with the
+# surface strip held at 0.2 m within 3.2 m of the source only and at 0.4 m beyond (the level
+# function (y > 7.9 & y < 9.3) * (1 + (x < 3.3)) in place of the region): 0.4 m cells still put
+# the ground surface at y = 9 (0.8 m cells would put it at 8.8 m), and the probes S0 and S1 stay
+# in 0.2 m cells. 'local_thawed' is adaptive_medium.prm as it is now: 'local' with 'Merge points'
+# and the full band, so that only the soil that has thawed again (S_c below 0.02) coarsens and
+# merges; 'local_thawed_lean' is that with the strip at 0.2 m for x < 1.6 m only (S0 and S1) and
+# the gradient threshold raised to 5 C/m, so that thawed soil whose temperature still changes
+# coarsens as well.
 #   [FROST=path/to/frost] ./adaptive_study.sh [END [RUN ...]]
 # RUN: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local,
 # local_merging, local_thawed, local_thawed_lean; by
@@ -40,22 +43,24 @@ study=output-study-adaptive
 mkdir -p "$study"
 runs=("$@")
 [ ${#runs[@]} -gt 0 ] || runs=(uniform adaptive)
+# adaptive_medium.prm's first grid, under every adaptive run but local_thawed (the file's grid now).
+grid04="subsection Grid\n  set Cells = 30, 24\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, region\n    set Region = y > 8.4 & y < 9.2\n    set Maximum level = 1\n    set Initial cycles = 1\n    set Merge points = false\n  end\nend\n"
 common="subsection Simulation control\n  set End time = $end\nend\nsubsection Checkpoint\n  set Interval = 0\nend\n"
 for name in "${runs[@]}"; do
   case $name in
     uniform) base=medium.prm; extra="subsection Grid\n  set Upper corner = 12, 9.6\n  set Cells = 60, 48\nend\n" ;;
-    adaptive) base=adaptive_medium.prm; extra="" ;;
-    merging) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    narrow) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Temperature gradient = 5\n    set Merge points = true\n  end\nend\n" ;;
-    front) base=adaptive_medium.prm; extra="subsection Grid\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, region\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    fine) base=adaptive_medium.prm; extra="subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Interval = 100\n  end\nend\n" ;;
-    adaptive_dt) base=adaptive_medium.prm; extra="subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Interval = 100\n  end\nend\n" ;;
-    deep) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
-    deep_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    local) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
-    local_merging) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    local_thawed) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Merge points = true\n  end\nend\n" ;;
-    local_thawed_lean) base=adaptive_medium.prm; extra="subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 1.7))\n    set Temperature gradient = 5\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Merge points = true\n  end\nend\n" ;;
+    adaptive) base=adaptive_medium.prm; extra="${grid04}" ;;
+    merging) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    narrow) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Temperature gradient = 5\n    set Merge points = true\n  end\nend\n" ;;
+    front) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, region\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    fine) base=adaptive_medium.prm; extra="${grid04}subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Interval = 100\n  end\nend\n" ;;
+    adaptive_dt) base=adaptive_medium.prm; extra="${grid04}subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Interval = 100\n  end\nend\n" ;;
+    deep) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
+    deep_merging) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    local) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
+    local_merging) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    local_thawed) base=adaptive_medium.prm; extra="" ;;
+    local_thawed_lean) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 1.7))\n    set Temperature gradient = 5\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Merge points = true\n  end\nend\n" ;;
     *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local, local_merging, local_thawed, local_thawed_lean)" >&2; exit 2 ;;
   esac
   if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then

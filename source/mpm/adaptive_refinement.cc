@@ -356,6 +356,7 @@ namespace frost
           if (cell->is_locally_owned())
             before.push_back(flags(cell));
         tria.prepare_coarsening_and_refinement();
+        keep_corner_balance();
         bool        changed = false;
         std::size_t k       = 0;
         for (const auto &cell : tria.active_cell_iterators())
@@ -365,6 +366,39 @@ namespace frost
           break;
         AssertThrow(round < 100,
                     dealii::ExcMessage("The refinement flags did not settle in 100 rounds."));
+      }
+    }
+
+
+    template <int dim>
+    void
+    AdaptiveRefinement<dim>::keep_corner_balance()
+    {
+      auto      &tria         = grid.triangulation;
+      const auto vertex_cells = dealii::GridTools::vertex_to_cell_map(tria);
+      for (const auto &cell : tria.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned() || !cell->coarsen_flag_set() || cell->level() == 0)
+          continue;
+        // The parent, at level - 1, may not meet a cell of level + 1 (after this adaptation:
+        // a neighbour flagged for coarsening has its whole family flagged) at any of its
+        // vertices: those of the children hold them all. Flags are only cleared, and a family
+        // unbalanced stays so when others lose flags, so the rounds of prepare_flags() end in
+        // the same flags whatever the order of the cells (and the ranks).
+        bool unbalanced = false;
+        for (const unsigned int v : cell->vertex_indices())
+          for (const auto &neighbour : vertex_cells[cell->vertex_index(v)])
+            unbalanced |= !neighbour->is_artificial() &&
+                          neighbour->level() + (neighbour->refine_flag_set() ? 1 : 0) -
+                                  (neighbour->coarsen_flag_set() ? 1 : 0) >
+                              cell->level();
+        if (unbalanced)
+        {
+          const auto parent = cell->parent();
+          for (unsigned int c = 0; c < parent->n_children(); ++c)
+            if (parent->child(c)->is_active())
+              parent->child(c)->clear_coarsen_flag();
+        }
       }
     }
 

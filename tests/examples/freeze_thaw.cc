@@ -84,8 +84,9 @@ main()
 
   // adaptive_medium.prm, its RVEs reduced to 100 grains, through its preparation stage and the
   // first 0.02 s: the grid starts refined along the surface and the source, adapts during the run
-  // to 0.2 m, only where something happens, keeps fewer cells than medium.prm's uniform 0.2 m
-  // grid (2820), gives every point its RVE and keeps the grain mass exactly.
+  // from 0.8 m to 0.2 m (level 2), only where something happens, keeps fewer cells than
+  // medium.prm's uniform 0.2 m grid (2820), gives every point its RVE and keeps the grain mass
+  // exactly.
   const std::string adaptive = (fs::current_path() / "adaptive.prm").string();
   std::ofstream(adaptive) << "include adaptive_medium.prm\n"
                           << "subsection Simulation control\n  set End time = 0.02\nend\n"
@@ -118,12 +119,13 @@ main()
               most,
               n_points,
               rves);
-  frost_tests::check(a.status == 0 && level == 1 && most < 2820,
+  frost_tests::check(a.status == 0 && level == 2 && most < 2820,
                      "adaptive_medium.prm runs, adapting to 0.2 m with fewer cells than the "
                      "uniform grid");
   // Every 50 steps from t = -0.05 s: five adaptations in the preparation stage, where nothing
-  // changes (the grid changed at each while a pinned coarse cell's children were not pinned),
-  // and two after t = 0, where the front forms.
+  // changes (the grid changed at each while a pinned coarse cell's children were not pinned, and
+  // on the 0.8 m grid while one family next to the 0.2 m strip was coarsened and then refined
+  // again by p4est's corner balance), and two after t = 0, where the front forms.
   frost_tests::check(adaptations == 2,
                      "its grid changes at the two adaptations after t = 0 and at none of the "
                      "five before");

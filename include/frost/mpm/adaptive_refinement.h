@@ -172,6 +172,16 @@ namespace frost
       unsigned long long most_cells = 0, most_points = 0;
 
     private:
+      /**
+       * Clears the coarsening flags of every locally owned family whose parent would meet a
+       * cell two levels finer at a vertex. p4est balances the forest across corners as well as
+       * faces, and refines such a parent again within the same adaptation: the grid is the same
+       * afterwards, but the adaptation counted as a change and its points went through it (in
+       * adaptive_medium.prm's preparation stage one family did so at every adaptation).
+       */
+      void
+      keep_corner_balance();
+
       /// 'Level function' at the centre of @p cell; the first value that is not finite sets
       /// @p error (if it is empty) to a message naming the place.
       double
