@@ -46,21 +46,32 @@ runs=("$@")
 # adaptive_medium.prm's first grid, under every adaptive run but local_thawed (the file's grid now).
 grid04="subsection Grid\n  set Cells = 30, 24\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, region\n    set Region = y > 8.4 & y < 9.2\n    set Maximum level = 1\n    set Initial cycles = 1\n    set Merge points = false\n  end\nend\n"
 common="subsection Simulation control\n  set End time = $end\nend\nsubsection Checkpoint\n  set Interval = 0\nend\n"
+# refine [CELLS] ENTRIES: a Grid subsection setting 'Cells' (if given) and the adaptive entries.
+refine() {
+  local cells=""
+  [ $# -lt 2 ] || { cells="  set Cells = $1\n"; shift; }
+  printf '%s' "subsection Grid\n${cells}  subsection Adaptive refinement\n$1  end\nend\n"
+}
+dt4="subsection Simulation control\n  set Time step = 1e-4\nend\n"
+narrowed="    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n"
+two_levels="    set Maximum level = 2\n    set Initial cycles = 2\n"
+deep_region="    set Region = y > 7.9 & y < 9.3\n$two_levels"
+strip="    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n$two_levels"
 for name in "${runs[@]}"; do
   case $name in
     uniform) base=medium.prm; extra="subsection Grid\n  set Upper corner = 12, 9.6\n  set Cells = 60, 48\nend\n" ;;
     adaptive) base=adaptive_medium.prm; extra="${grid04}" ;;
-    merging) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    narrow) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  subsection Adaptive refinement\n    set Ice saturation band = 0.02, 0.6\n    set Temperature gradient = 5\n    set Merge points = true\n  end\nend\n" ;;
-    front) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, region\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    fine) base=adaptive_medium.prm; extra="${grid04}subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Interval = 100\n  end\nend\n" ;;
-    adaptive_dt) base=adaptive_medium.prm; extra="${grid04}subsection Simulation control\n  set Time step = 1e-4\nend\nsubsection Grid\n  subsection Adaptive refinement\n    set Interval = 100\n  end\nend\n" ;;
-    deep) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
-    deep_merging) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Region = y > 7.9 & y < 9.3\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
-    local) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n  end\nend\n" ;;
-    local_merging) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 3.3))\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Ice saturation band = 0.02, 0.6\n    set Merge points = true\n  end\nend\n" ;;
+    merging) base=adaptive_medium.prm; extra="${grid04}$(refine "$narrowed")" ;;
+    narrow) base=adaptive_medium.prm; extra="${grid04}$(refine "    set Ice saturation band = 0.02, 0.6\n    set Temperature gradient = 5\n    set Merge points = true\n")" ;;
+    front) base=adaptive_medium.prm; extra="${grid04}$(refine "    set Indicators = ice saturation band, region\n$narrowed")" ;;
+    fine) base=adaptive_medium.prm; extra="${grid04}${dt4}$(refine "${two_levels}    set Interval = 100\n")" ;;
+    adaptive_dt) base=adaptive_medium.prm; extra="${grid04}${dt4}$(refine "    set Interval = 100\n")" ;;
+    deep) base=adaptive_medium.prm; extra="${grid04}$(refine "15, 12" "$deep_region")" ;;
+    deep_merging) base=adaptive_medium.prm; extra="${grid04}$(refine "15, 12" "$deep_region$narrowed")" ;;
+    local) base=adaptive_medium.prm; extra="${grid04}$(refine "15, 12" "$strip")" ;;
+    local_merging) base=adaptive_medium.prm; extra="${grid04}$(refine "15, 12" "$strip$narrowed")" ;;
     local_thawed) base=adaptive_medium.prm; extra="" ;;
-    local_thawed_lean) base=adaptive_medium.prm; extra="${grid04}subsection Grid\n  set Cells = 15, 12\n  subsection Adaptive refinement\n    set Indicators = ice saturation band, temperature gradient, level function\n    set Level function = (y > 7.9 & y < 9.3) * (1 + (x < 1.7))\n    set Temperature gradient = 5\n    set Maximum level = 2\n    set Initial cycles = 2\n    set Merge points = true\n  end\nend\n" ;;
+    local_thawed_lean) base=adaptive_medium.prm; extra="${grid04}$(refine "15, 12" "${strip/x < 3.3/x < 1.7}    set Temperature gradient = 5\n    set Merge points = true\n")" ;;
     *) echo "adaptive_study.sh: unknown run '$name' (allowed: uniform, adaptive, merging, narrow, front, fine, adaptive_dt, deep, deep_merging, local, local_merging, local_thawed, local_thawed_lean)" >&2; exit 2 ;;
   esac
   if [ -f "$study/$name.log" ] && grep -q "^Finished" "$study/$name.log"; then
