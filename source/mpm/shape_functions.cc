@@ -37,6 +37,7 @@ namespace frost
       offset.clear();
       home_cell.clear();
       local_node.clear();
+      slot.clear();
       cells.assign(tria.n_active_cells(), CellData());
       relevant = grid.locally_relevant_dofs;
       relevant_nodes.clear();
@@ -72,12 +73,61 @@ namespace frost
                   data.neighbors.end(),
                   [&](const unsigned int a, const unsigned int b)
                   { return position_less(cells[a].lower, cells[b].lower); });
+      for (const auto &cell : grid.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          build_patch(cells[cell->active_cell_index()]);
     }
 
 
     template <int dim>
     void
-    ParticleGridWeights<dim>::add_overlap(const CellData           &cell,
+    ParticleGridWeights<dim>::build_patch(CellData &data) const
+    {
+      data.patch.clear();
+      data.vertices.clear();
+      data.masters.clear();
+      auto slot_of = [&](const dealii::types::global_dof_index dof)
+      {
+        const auto found = std::find(data.patch.begin(), data.patch.end(), dof);
+        if (found != data.patch.end())
+          return static_cast<unsigned short>(found - data.patch.begin());
+        data.patch.push_back(dof);
+        return static_cast<unsigned short>(data.patch.size() - 1);
+      };
+      auto resolve = [&](const std::vector<dealii::types::global_dof_index> &dofs)
+      {
+        for (const auto dof : dofs)
+        {
+          typename CellData::Vertex vertex;
+          if (grid.constraints.is_constrained(dof))
+          {
+            const auto &entries = *grid.constraints.get_constraint_entries(dof);
+            AssertThrow(!entries.empty() && entries.size() < 65536, dealii::ExcInternalError());
+            vertex.first_master = data.masters.size();
+            vertex.n_masters    = entries.size();
+            for (const auto &[master, w] : entries)
+              data.masters.push_back({w, slot_of(master)});
+          }
+          else
+            vertex.slot = slot_of(dof);
+          data.vertices.push_back(vertex);
+        }
+      };
+      resolve(data.dofs);
+      for (const unsigned int other : data.neighbors)
+        resolve(cells[other].dofs);
+      AssertThrow(data.patch.size() < 65536, dealii::ExcInternalError());
+      data.patch_local.resize(data.patch.size());
+      for (unsigned int k = 0; k < data.patch.size(); ++k)
+        data.patch_local[k] = relevant.index_within_set(data.patch[k]);
+    }
+
+
+    template <int dim>
+    void
+    ParticleGridWeights<dim>::add_overlap(const CellData           &home,
+                                          const unsigned int        q,
+                                          const CellData           &cell,
                                           const dealii::Point<dim> &x_p,
                                           const dealii::Point<dim> &a,
                                           const dealii::Point<dim> &b,
@@ -114,23 +164,25 @@ namespace frost
       }
       scratch.volume += point_only ? 1.0 : piece;
 
-      auto add = [&](const dealii::types::global_dof_index node,
-                     const double                          s,
-                     const dealii::Tensor<1, dim>         &g)
+      // The first contribution to a slot makes its entry; the entries are thus in the order in
+      // which the point reaches their nodes.
+      auto add = [&](const unsigned short slot, const double s, const dealii::Tensor<1, dim> &g)
       {
-        for (unsigned int k = 0; k < scratch.node.size(); ++k)
-          if (scratch.node[k] == node)
-          {
-            scratch.value[k] += s;
-            scratch.gradient[k] += g;
-            return;
-          }
-        scratch.node.push_back(node);
+        int &k = scratch.entry_of_slot[slot];
+        if (k >= 0)
+        {
+          scratch.value[k] += s;
+          scratch.gradient[k] += g;
+          return;
+        }
+        k = scratch.slot.size();
+        scratch.slot.push_back(slot);
         scratch.value.push_back(s);
         scratch.gradient.push_back(g);
       };
 
-      for (unsigned int v = 0; v < cell.dofs.size(); ++v)
+      const unsigned int n_vertices = cell.dofs.size();
+      for (unsigned int v = 0; v < n_vertices; ++v)
       {
         // FE_Q(1) numbers the vertices of a box lexicographically: bit d of v selects the hat.
         double                 s = 1;
@@ -144,15 +196,20 @@ namespace frost
             if (e != d)
               g[d] *= I[e][(v >> e) & 1];
         }
-        const auto dof = cell.dofs[v];
-        if (grid.constraints.is_constrained(dof))
-        {
-          scratch.constrained = true;
-          for (const auto &[master, w] : *grid.constraints.get_constraint_entries(dof))
-            add(master, w * s, w * g);
-        }
+        const auto &vertex = home.vertices[n_vertices * q + v];
+        if (vertex.n_masters == 0)
+          add(vertex.slot, s, g);
         else
-          add(dof, s, g);
+        {
+          // A hanging node: its weight goes to its masters.
+          scratch.constrained = true;
+          for (unsigned int e = vertex.first_master; e < vertex.first_master + vertex.n_masters;
+               ++e)
+          {
+            const double w = home.masters[e].weight;
+            add(home.masters[e].slot, w * s, w * g);
+          }
+        }
       }
     }
 
@@ -172,6 +229,7 @@ namespace frost
       offset.clear();
       home_cell.clear();
       local_node.clear();
+      slot.clear();
       node.reserve(n * (type == ShapeFunctionType::gimp ? 9 : 4));
       start_numbering();
       ids.reserve(n);
@@ -206,6 +264,7 @@ namespace frost
         gradient.insert(gradient.end(), block.gradient.begin(), block.gradient.end());
         offset.insert(offset.end(), block.offset.begin(), block.offset.end());
         local_node.insert(local_node.end(), block.local_node.begin(), block.local_node.end());
+        slot.insert(slot.end(), block.slot.begin(), block.slot.end());
         for (const unsigned int count : block.n_entries)
         {
           offsets[p + 1] = offsets[p] + count;
@@ -250,10 +309,11 @@ namespace frost
       block.gradient.clear();
       block.offset.clear();
       block.local_node.clear();
+      block.slot.clear();
       Scratch &scratch = block.scratch;
       for (unsigned int p = begin; p < end; ++p)
       {
-        scratch.node.clear();
+        scratch.slot.clear();
         scratch.value.clear();
         scratch.gradient.clear();
         scratch.volume           = 0;
@@ -262,8 +322,10 @@ namespace frost
         const auto      props    = particle->get_properties();
         const auto      x_p      = particle->get_location();
         const CellData &home     = cells[home_cell[p]];
+        if (scratch.entry_of_slot.size() < home.patch.size())
+          scratch.entry_of_slot.resize(home.patch.size(), -1);
         if (type == ShapeFunctionType::standard)
-          add_overlap(home, x_p, x_p, x_p, true, scratch);
+          add_overlap(home, 0, home, x_p, x_p, x_p, true, scratch);
         else
         {
           dealii::Point<dim> a = x_p, b = x_p;
@@ -272,16 +334,18 @@ namespace frost
             a[d] -= props[Layout::domain_half_length + d];
             b[d] += props[Layout::domain_half_length + d];
           }
-          add_overlap(home, x_p, a, b, false, scratch);
-          for (const unsigned int other : home.neighbors)
-            add_overlap(cells[other], x_p, a, b, false, scratch);
+          add_overlap(home, 0, home, x_p, a, b, false, scratch);
+          for (unsigned int q = 0; q < home.neighbors.size(); ++q)
+            add_overlap(home, q + 1, cells[home.neighbors[q]], x_p, a, b, false, scratch);
         }
+        for (const unsigned short slot : scratch.slot)
+          scratch.entry_of_slot[slot] = -1;
         const double inverse_volume = 1.0 / scratch.volume;
         // The entries in an order of the nodes' positions, so that the sums over a point's
         // nodes (grid to point) do not depend on how the DoFs are numbered: next to a hanging
         // node the order of its masters would otherwise follow the partition.
         auto &order = scratch.order;
-        order.resize(scratch.node.size());
+        order.resize(scratch.slot.size());
         for (unsigned int k = 0; k < order.size(); ++k)
           order[k] = k;
         if (scratch.constrained && grid.rank_independent)
@@ -289,20 +353,21 @@ namespace frost
                     order.end(),
                     [&](const unsigned int i, const unsigned int j)
                     {
-                      return position_less(
-                          node_position[relevant.index_within_set(scratch.node[i])],
-                          node_position[relevant.index_within_set(scratch.node[j])]);
+                      return position_less(node_position[home.patch_local[scratch.slot[i]]],
+                                           node_position[home.patch_local[scratch.slot[j]]]);
                     });
         for (const unsigned int k : order)
         {
-          block.node.push_back(scratch.node[k]);
+          const unsigned short slot = scratch.slot[k];
+          const unsigned int   j    = home.patch_local[slot];
+          block.node.push_back(home.patch[slot]);
           block.value.push_back(scratch.value[k] * inverse_volume);
           block.gradient.push_back(scratch.gradient[k] * inverse_volume);
-          const unsigned int j = relevant.index_within_set(scratch.node[k]);
           block.local_node.push_back(j);
+          block.slot.push_back(slot);
           block.offset.push_back(node_position[j] - x_p);
         }
-        block.n_entries.push_back(scratch.node.size());
+        block.n_entries.push_back(scratch.slot.size());
       }
     }
 

@@ -135,6 +135,10 @@ namespace frost
       // ParticleGridWeights::relevant_nodes, with sorted columns (assemble_exactly).
       std::vector<unsigned int>                    local_row_start;
       std::vector<dealii::types::global_dof_index> local_column;
+      /// Per locally owned cell c with patch size P (ParticleGridWeights::patch): the position in
+      /// #local_column of the entry (row of slot i, column of slot j) is
+      /// entry_table[table_start[c] + P * i + j]. Built with the pattern, once per mesh.
+      std::vector<unsigned int> table_start, entry_table;
       struct AssemblySink
       {
         ExactSums           sums;

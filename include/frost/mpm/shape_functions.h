@@ -83,6 +83,18 @@ namespace frost
                       const dealii::Point<dim>                                        &x,
                       std::vector<std::pair<dealii::types::global_dof_index, double>> &out) const;
 
+      /**
+       * The nodes that points in the locally owned cell @p c can reach (those of the cell and of
+       * the cells that share a vertex with it, hanging nodes replaced by their masters), as
+       * indices among the locally relevant nodes. Entry e of a point in cell c has node
+       * relevant_nodes[patch(c)[slot[e]]].
+       */
+      const std::vector<unsigned int> &
+      patch(const unsigned int c) const
+      {
+        return cells[c].patch_local;
+      }
+
       /// Position of the locally relevant node @p i.
       const dealii::Point<dim> &
       position(const dealii::types::global_dof_index i) const
@@ -111,6 +123,9 @@ namespace frost
       /// Index of each entry's node among the locally relevant nodes (relevant_nodes), for
       /// sums into per-thread arrays (NodalScatter).
       std::vector<unsigned int> local_node;
+      /// Index of each entry's node in the patch of its point's cell (patch()), for assembly
+      /// into a matrix through a table per cell instead of a search per entry.
+      std::vector<unsigned short> slot;
       /// The locally relevant nodes in increasing order: relevant_nodes[local_node[e]] == node[e].
       std::vector<dealii::types::global_dof_index> relevant_nodes;
       /// The particle of each point: random access for loops over the points on threads
@@ -126,15 +141,37 @@ namespace frost
         std::vector<dealii::types::global_dof_index> dofs;
         std::vector<unsigned int>                    neighbors; ///< active cell indices
         bool                                         valid = false;
+        /// Locally owned cells only: the nodes its points reach, in the order in which they
+        /// first occur over the cell's vertices and then its neighbours' (global and relevant
+        /// indices; patch()), and each vertex of the cell (q = 0) and of its neighbours (q = 1,
+        /// 2, ...) resolved to the patch: vertex v of q is vertices[n * q + v] (n vertices per
+        /// cell). Built once per mesh, so that the per-point loop neither looks constraints up
+        /// nor searches its entries.
+        std::vector<dealii::types::global_dof_index> patch;
+        std::vector<unsigned int>                    patch_local;
+        struct Vertex
+        {
+          unsigned int   first_master = 0; ///< into masters, for a hanging node
+          unsigned short n_masters    = 0; ///< 0: not a hanging node, its own node is slot
+          unsigned short slot         = 0;
+        };
+        struct Master
+        {
+          double         weight;
+          unsigned short slot;
+        };
+        std::vector<Vertex> vertices;
+        std::vector<Master> masters;
       };
 
       /// The entries of one point while they are added up.
       struct Scratch
       {
-        std::vector<dealii::types::global_dof_index> node;
-        std::vector<double>                          value;
-        std::vector<dealii::Tensor<1, dim>>          gradient;
-        double                                       volume = 0;
+        std::vector<unsigned short>         slot;          ///< patch slot of each entry
+        std::vector<int>                    entry_of_slot; ///< -1 where no entry yet
+        std::vector<double>                 value;
+        std::vector<dealii::Tensor<1, dim>> gradient;
+        double                              volume = 0;
         /// Whether a hanging node passed its weight on to its masters: the entries are then in
         /// the order of the masters' DoF indices, which depends on the partition.
         bool                      constrained = false;
@@ -149,12 +186,20 @@ namespace frost
         std::vector<double>                          value;
         std::vector<dealii::Tensor<1, dim>>          gradient, offset;
         std::vector<unsigned int>                    local_node;
+        std::vector<unsigned short>                  slot;
         Scratch                                      scratch;
       };
 
-      /// Adds the contributions of the box [a, b] clipped to @p cell into @p scratch.
+      /// Resolves the vertices of a locally owned cell and its neighbours to its patch.
       void
-      add_overlap(const CellData           &cell,
+      build_patch(CellData &data) const;
+
+      /// Adds the contributions of the box [a, b] clipped to @p cell, overlap cell @p q of
+      /// @p home's patch, into @p scratch.
+      void
+      add_overlap(const CellData           &home,
+                  unsigned int              q,
+                  const CellData           &cell,
                   const dealii::Point<dim> &x_p,
                   const dealii::Point<dim> &a,
                   const dealii::Point<dim> &b,
