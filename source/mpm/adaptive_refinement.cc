@@ -152,7 +152,7 @@ namespace frost
         }
         // The indicators from the cell's points: extremes, independent of the points' order.
         double       T_min = std::numeric_limits<double>::infinity(), T_max = -T_min;
-        double       S_min = T_min, S_max = -T_min, strain_max = 0;
+        double       S_min = T_min, S_max = -T_min, p_min = T_min, p_max = -T_min, strain_max = 0;
         bool         in_band  = false;
         unsigned int n_points = 0;
         for (const auto &particle : points.particle_handler.particles_in_cell(cell))
@@ -164,6 +164,8 @@ namespace frost
           T_max              = std::max(T_max, T);
           S_min              = std::min(S_min, S_c);
           S_max              = std::max(S_max, S_c);
+          p_min              = std::min(p_min, props[Layout::pore_pressure]);
+          p_max              = std::max(p_max, props[Layout::pore_pressure]);
           in_band |= S_c > P.ice_saturation_band[0] && S_c < P.ice_saturation_band[1];
           double e2 = 0;
           for (unsigned int c = 0; c < Layout::n_sym; ++c)
@@ -189,6 +191,8 @@ namespace frost
             consider((S_max - S_min) / h, P.ice_saturation_gradient);
           if (P.uses(Indicator::strain))
             consider(strain_max, P.strain);
+          if (P.uses(Indicator::pore_pressure_gradient))
+            consider((p_max - p_min) / h, P.pore_pressure_gradient);
           if (P.uses(Indicator::ice_saturation_band) && in_band)
             refine = keep = true;
         }

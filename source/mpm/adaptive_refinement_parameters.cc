@@ -19,7 +19,7 @@ namespace frost
     {
       const char *const indicator_names =
           "temperature gradient|ice saturation band|ice saturation gradient|strain|region|"
-          "level function";
+          "level function|pore pressure gradient";
 
       std::string
       number(const double v)
@@ -53,7 +53,9 @@ namespace frost
           "'Ice saturation band' (the front); ice saturation gradient: the same difference of "
           "S_c above 'Ice saturation gradient'; strain: a point's accumulated strain norm "
           "sqrt(e:e) above 'Strain'; region: 'Region' nonzero at the cell's centre; level "
-          "function: the cell's level below 'Level function' at its centre. The gradient "
+          "function: the cell's level below 'Level function' at its centre; pore pressure "
+          "gradient: the difference of p across the cell's points over its size above 'Pore "
+          "pressure gradient' (a drained boundary's layer, a consolidation front). The gradient "
           "indicators need 'Material points/Points per cell direction' of 2 or more.");
       prm.declare_entry("Temperature gradient",
                         "5",
@@ -67,6 +69,10 @@ namespace frost
                         "0.5",
                         Double(0),
                         "Threshold of the ice-saturation-gradient indicator (1/m).");
+      prm.declare_entry("Pore pressure gradient",
+                        "1e5",
+                        Double(0),
+                        "Threshold of the pore-pressure-gradient indicator (Pa/m).");
       prm.declare_entry("Strain",
                         "1e-2",
                         Double(0),
@@ -151,15 +157,17 @@ namespace frost
                              : name == "ice saturation band" ? Indicator::ice_saturation_band
                              : name == "ice saturation gradient"
                                  ? Indicator::ice_saturation_gradient
-                             : name == "strain" ? Indicator::strain
-                             : name == "region" ? Indicator::region
-                                                : Indicator::level_function);
+                             : name == "strain"         ? Indicator::strain
+                             : name == "region"         ? Indicator::region
+                             : name == "level function" ? Indicator::level_function
+                                                        : Indicator::pore_pressure_gradient);
       temperature_gradient = prm.get_double("Temperature gradient");
       const auto band      = dealii::Utilities::string_to_double(
           dealii::Utilities::split_string_list(prm.get("Ice saturation band")));
       ice_saturation_band          = {{band[0], band[1]}};
       ice_saturation_gradient      = prm.get_double("Ice saturation gradient");
       strain                       = prm.get_double("Strain");
+      pore_pressure_gradient       = prm.get_double("Pore pressure gradient");
       region                       = prm.get("Region");
       level_function               = prm.get("Level function");
       minimum_level                = prm.get_integer("Minimum level");

@@ -153,7 +153,8 @@ namespace frost
     const auto &P   = grid_parameters.adaptive;
     const auto  k   = point_parameters.points_per_direction;
     if (k < 2 &&
-        (P.uses(Indicator::temperature_gradient) || P.uses(Indicator::ice_saturation_gradient)))
+        (P.uses(Indicator::temperature_gradient) || P.uses(Indicator::ice_saturation_gradient) ||
+         P.uses(Indicator::pore_pressure_gradient)))
       throw InputError("'Grid/Adaptive refinement/Indicators': the gradient indicators compare "
                        "the points of a cell and need 'Material points/Points per cell "
                        "direction' of 2 or more (have " +

@@ -27,7 +27,8 @@ namespace frost
         ice_saturation_gradient, ///< (max S_c - min S_c) / cell size above a value
         strain,                  ///< largest accumulated strain norm of the cell's points
         region,                  ///< an expression of x, y, t nonzero at the cell's centre
-        level_function           ///< an expression of x, y, t: the least level at the centre
+        level_function,          ///< an expression of x, y, t: the least level at the centre
+        pore_pressure_gradient   ///< (max p - min p of the cell's points) / cell size above a value
       };
 
       /// Empty: the grid does not adapt.
@@ -36,6 +37,7 @@ namespace frost
       std::array<double, 2>  ice_saturation_band     = {{0.02, 0.98}};
       double                 ice_saturation_gradient = 0.5;
       double                 strain                  = 1e-2;
+      double                 pore_pressure_gradient  = 1e5;
       std::string            region                  = "0";
       /// Its value at a cell's centre, rounded down, is the least level the cell is kept at.
       std::string level_function = "0";
