@@ -15,7 +15,8 @@
 //       temperature gradient above gradient=G C/m, every interval=K steps; columns 8-11: cells,
 //       points, point-steps so far, wall seconds of Frost's steps and adaptations so far;
 //       band=LO,HI: the S_c band (0.02,0.98); merge=1: 'Merge points'; fixed=0: the top cells not
-//       kept at the finest level, 'Refine at fixed temperatures')
+//       kept at the finest level, 'Refine at fixed temperatures'); region=EXPR: refine where the
+//       expression of x, y is nonzero as well; front=0: by the region alone)
 //
 // It asserts nothing (a benchmark); the tests in tests/mpm check the bounds.
 #include <array>
@@ -105,6 +106,15 @@ main(int argc, char **argv)
     // temperatures = false'): they are split during the run (doc/mpm.md).
     c.adaptive.refine_at_fixed_temperatures = get("fixed", "1") == "1";
     c.adaptive.merge_points                 = get("merge", "0") == "1";
+    // region=EXPR: also refine where EXPR (of x, y) is nonzero; front=0: by the region alone, a
+    // fixed grid whose levels meet where the front passes.
+    if (args.count("region"))
+    {
+      c.adaptive.region = args["region"];
+      c.adaptive.indicators.push_back(Indicator::region);
+    }
+    if (get("front", "1") == "0")
+      c.adaptive.indicators = {Indicator::region};
     if (args.count("band"))
     {
       const auto comma               = args["band"].find(',');
