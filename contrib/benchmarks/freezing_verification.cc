@@ -122,6 +122,16 @@ main(int argc, char **argv)
           {std::stod(args["band"].substr(0, comma)), std::stod(args["band"].substr(comma + 1))}};
     }
   }
+  if ((args.count("region") || args.count("front")) && !c.adaptive.enabled())
+  {
+    std::fprintf(stderr, "freezing_verification: region= and front= need levels=N (N > 0)\n");
+    return 2;
+  }
+  if (get("front", "1") == "0" && !args.count("region"))
+  {
+    std::fprintf(stderr, "freezing_verification: front=0 refines by region= alone: give one\n");
+    return 2;
+  }
   std::vector<double> times;
   {
     std::stringstream in(get("times", "0.05,0.1,0.2,0.5"));

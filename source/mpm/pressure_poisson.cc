@@ -58,28 +58,36 @@ namespace frost
           local_column.push_back(entry->column());
         local_row_start.push_back(local_column.size());
       }
-      // Each cell's table of positions, searched once here instead of at every entry of every
-      // point in every assembly.
+      // Each cell's table of positions for the exact assembly, searched once here instead of
+      // at every entry of every point in every assembly. Nodes outside the relevant ones (no
+      // point reaches them) get no position.
       const unsigned int n_cells = grid.triangulation.n_active_cells();
       table_start.assign(n_cells + 1, 0);
       entry_table.clear();
-      for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        const auto &patch = weights.patch(c);
-        for (const unsigned int row : patch)
+      if (grid.rank_independent)
+        for (unsigned int c = 0; c < n_cells; ++c)
         {
-          const auto *first = local_column.data() + local_row_start[row];
-          const auto *last  = local_column.data() + local_row_start[row + 1];
-          for (const unsigned int column : patch)
+          const auto &patch = weights.patch(c);
+          for (const unsigned int row : patch)
           {
-            const auto *entry = std::lower_bound(first, last, weights.relevant_nodes[column]);
-            AssertThrow(entry != last && *entry == weights.relevant_nodes[column],
-                        dealii::ExcInternalError());
-            entry_table.push_back(entry - local_column.data());
+            for (const unsigned int column : patch)
+            {
+              constexpr unsigned int none = dealii::numbers::invalid_unsigned_int;
+              if (row == none || column == none)
+              {
+                entry_table.push_back(none);
+                continue;
+              }
+              const auto *first = local_column.data() + local_row_start[row];
+              const auto *last  = local_column.data() + local_row_start[row + 1];
+              const auto *entry = std::lower_bound(first, last, weights.relevant_nodes[column]);
+              AssertThrow(entry != last && *entry == weights.relevant_nodes[column],
+                          dealii::ExcInternalError());
+              entry_table.push_back(entry - local_column.data());
+            }
           }
+          table_start[c + 1] = entry_table.size();
         }
-        table_start[c + 1] = entry_table.size();
-      }
       dealii::SparsityTools::distribute_sparsity_pattern(pattern,
                                                          grid.locally_owned_dofs,
                                                          grid.comm,
@@ -435,16 +443,16 @@ namespace frost
             for (unsigned int p = range.begin(); p < range.end(); ++p)
             {
               const unsigned int  b = weights.begin(p), n = weights.end(p) - b;
-              const auto         &data  = points[p];
-              const unsigned int  cell  = weights.home_cell[p];
-              const unsigned int  P     = weights.patch(cell).size();
-              const unsigned int *table = entry_table.data() + table_start[cell];
+              const auto         &data       = points[p];
+              const unsigned int  cell       = weights.home_cell[p];
+              const unsigned int  patch_size = weights.patch(cell).size();
+              const unsigned int *table      = entry_table.data() + table_start[cell];
               for (unsigned int i = 0; i < n; ++i)
               {
                 const double                  S_i       = weights.value[b + i];
                 const dealii::Tensor<1, dim> &G_i       = weights.gradient[b + i];
                 const unsigned int            row       = weights.local_node[b + i];
-                const unsigned int           *positions = table + P * weights.slot[b + i];
+                const unsigned int           *positions = table + patch_size * weights.slot[b + i];
                 for (unsigned int j = 0; j < n; ++j)
                   sink.matrix[positions[weights.slot[b + j]]] +=
                       sink.sums(0,

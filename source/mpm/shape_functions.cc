@@ -81,7 +81,7 @@ namespace frost
 
     template <int dim>
     void
-    ParticleGridWeights<dim>::build_patch(CellData &data) const
+    ParticleGridWeights<dim>::build_patch(CellData &data)
     {
       data.patch.clear();
       data.vertices.clear();
@@ -117,9 +117,14 @@ namespace frost
       for (const unsigned int other : data.neighbors)
         resolve(cells[other].dofs);
       AssertThrow(data.patch.size() < 65536, dealii::ExcInternalError());
+      // A master of a hanging node on a ghost neighbour's far side can lie outside the locally
+      // relevant nodes on some partitions; no point of this cell reaches it (compute_block
+      // checks), and the pressure equation's table skips it.
       data.patch_local.resize(data.patch.size());
       for (unsigned int k = 0; k < data.patch.size(); ++k)
-        data.patch_local[k] = relevant.index_within_set(data.patch[k]);
+        data.patch_local[k] = relevant.is_element(data.patch[k])
+                                  ? relevant.index_within_set(data.patch[k])
+                                  : dealii::numbers::invalid_unsigned_int;
     }
 
 
@@ -322,6 +327,7 @@ namespace frost
         const auto      props    = particle->get_properties();
         const auto      x_p      = particle->get_location();
         const CellData &home     = cells[home_cell[p]];
+        Assert(!home.vertices.empty(), dealii::ExcInternalError());
         if (scratch.entry_of_slot.size() < home.patch.size())
           scratch.entry_of_slot.resize(home.patch.size(), -1);
         if (type == ShapeFunctionType::standard)
@@ -360,6 +366,11 @@ namespace frost
         {
           const unsigned short slot = scratch.slot[k];
           const unsigned int   j    = home.patch_local[slot];
+          AssertThrow(j != dealii::numbers::invalid_unsigned_int,
+                      dealii::ExcMessage("A material point reaches grid node " +
+                                         std::to_string(home.patch[slot]) +
+                                         ", which is not among this rank's locally relevant "
+                                         "nodes."));
           block.node.push_back(home.patch[slot]);
           block.value.push_back(scratch.value[k] * inverse_volume);
           block.gradient.push_back(scratch.gradient[k] * inverse_volume);

@@ -159,6 +159,9 @@ namespace frost
                        "the points of a cell and need 'Material points/Points per cell "
                        "direction' of 2 or more (have " +
                        std::to_string(k) + ").");
+    if (P.uses(Indicator::pore_pressure_gradient) && !hydraulics.enabled)
+      throw InputError("'Grid/Adaptive refinement/Indicators': the pore pressure gradient "
+                       "indicator needs the pore pressure, 'Hydraulics/Enabled = true'.");
     if (!P.split_points)
     {
       // Without splitting, a cell refined n levels below the initial grid holds k / 2^n points

@@ -2,8 +2,8 @@
 // entry, exit status 1 and nothing written: levels out of order, an initial grid outside the
 // levels, a band out of order, an unknown indicator, a region that does not parse, a level function
 // that does not parse or is not finite somewhere in the initial grid (refused before the first
-// output), a maximum level whose cells could not hold a point without splitting and gradient
-// indicators with one point per cell.
+// output), a maximum level whose cells could not hold a point without splitting, gradient
+// indicators with one point per cell and the pore-pressure indicator without hydraulics.
 #include <filesystem>
 #include <frost_test_paths.h>
 #include <frost_tests.h>
@@ -92,5 +92,10 @@ main()
                             "subsection Material points\n  set Points per cell direction = 1\n"
                             "end\n"),
                  "Points per cell direction");
+  expect_refused("pore pressure gradient without hydraulics",
+                 write_file("r10.prm",
+                            "    set Indicators = pore pressure gradient\n"
+                            "    set Maximum level = 1\n"),
+                 "Hydraulics/Enabled");
   return frost_tests::finish();
 }

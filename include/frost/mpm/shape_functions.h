@@ -87,7 +87,9 @@ namespace frost
        * The nodes that points in the locally owned cell @p c can reach (those of the cell and of
        * the cells that share a vertex with it, hanging nodes replaced by their masters), as
        * indices among the locally relevant nodes. Entry e of a point in cell c has node
-       * relevant_nodes[patch(c)[slot[e]]].
+       * relevant_nodes[patch(c)[slot[e]]]. A node outside the locally relevant ones (a master
+       * beyond a ghost neighbour, which no point of the cell reaches) is
+       * numbers::invalid_unsigned_int.
        */
       const std::vector<unsigned int> &
       patch(const unsigned int c) const
@@ -155,6 +157,7 @@ namespace frost
           unsigned short n_masters    = 0; ///< 0: not a hanging node, its own node is slot
           unsigned short slot         = 0;
         };
+        /// A master of a hanging node: its constraint coefficient and its slot in the patch.
         struct Master
         {
           double         weight;
@@ -192,7 +195,7 @@ namespace frost
 
       /// Resolves the vertices of a locally owned cell and its neighbours to its patch.
       void
-      build_patch(CellData &data) const;
+      build_patch(CellData &data);
 
       /// Adds the contributions of the box [a, b] clipped to @p cell, overlap cell @p q of
       /// @p home's patch, into @p scratch.
