@@ -11,6 +11,8 @@
 //     phase_change=1 flip=F (FLIP fraction, for transfer=FLIP)
 //     scene=line_source h_reference=0.1 (the thermal part of Sec. 7 in 2D; h, dt, times)
 //     profile=FILE (the points of the first column against the reference, at every time)
+//     energy=1: three more columns, the energy gained since t = 0 (J/m^2) by the points and by
+//       the reference, and the part of the points' that came with adaptations
 //     levels=N (adaptive refinement up to N levels below h, following the front: S_c band and
 //       temperature gradient above gradient=G C/m, every interval=K steps; columns 8-11: cells,
 //       points, point-steps so far, wall seconds of Frost's steps and adaptations so far;
@@ -92,6 +94,7 @@ main(int argc, char **argv)
   c.latent_heat     = std::stod(get("latent", "334e3"));
   c.reference_cells = std::stoul(get("reference_cells", "450"));
   c.phase_change    = get("phase_change", "1") == "1";
+  c.track_energy    = get("energy", "0") == "1";
   if (args.count("flip"))
     c.flip_fraction = std::stod(args["flip"]);
   if (args.count("levels") && std::stoul(args["levels"]) > 0)
@@ -236,6 +239,8 @@ main(int argc, char **argv)
   {
     std::printf("%8.4f %10.4f %10.4f %10.4f", s.time, s.max_error, s.front, s.front_ref);
     std::printf(" %8llu %8llu %12.0f %8.2f", s.cells, s.points, s.point_steps, s.seconds);
+    if (c.track_energy)
+      std::printf(" %12.5e %12.5e %12.5e", s.energy_gain, s.energy_gain_ref, s.adaptation_gain);
     if (neumann)
       std::printf(" %10.4f %10.4f %10.4f",
                   stefan.front(s.time),

@@ -53,6 +53,8 @@ namespace freezing_column
     double                                 P0 = 1e5, lambda = 0.4, latent_heat = 334e3;
     double                                 conductivity_scale = 365 * 86400.0;
     bool                                   phase_change       = true;
+    /// Record the energies of Sample (their evaluations at adaptations count in its seconds).
+    bool track_energy = false;
     /// Reference resolution (cells over H).
     unsigned int reference_cells = 450;
     /// Adaptive refinement of Frost's grid (none unless an indicator is given); the levels
@@ -104,6 +106,10 @@ namespace freezing_column
     unsigned long long cells = 0, points = 0;
     double             point_steps = 0;
     double             seconds     = 0; ///< wall time of Frost's steps and adaptations
+    /// Energy gained since t = 0 (J per unit area of the column's cross-section): the points'
+    /// (sum V e(T_p; phi_p) over the column's width), the reference's, and the part of the
+    /// points' that came with adaptations (their energy after an adaptation less before).
+    double energy_gain = 0, energy_gain_ref = 0, adaptation_gain = 0;
   };
 
   /// Depth of the first S_l = 1/2 crossing from the top, linear between rows of points (the
@@ -194,7 +200,11 @@ namespace freezing_column
     using Layout = mpm::PropertyLayout<2>;
     std::vector<Sample> samples;
     double              t = 0, point_steps = 0, seconds = 0;
-    unsigned int        n_steps = 0;
+    unsigned int        n_steps         = 0;
+    const double        width           = c.columns * c.h;
+    const double        E0              = c.track_energy ? heat.energy(points) / width : 0;
+    const double        E0_ref          = reference.total_energy();
+    double              adaptation_gain = 0;
     for (const double t_sample : times)
     {
       while (t < t_sample * (1 - 1e-12))
@@ -204,16 +214,27 @@ namespace freezing_column
         heat.step(points, weights, t, step);
         t += step;
         point_steps += points.n_global_points();
-        if (adaptive && adaptive->due(++n_steps) && adaptive->adapt(t))
-          weights.compute(points, c.shape);
+        if (adaptive && adaptive->due(++n_steps))
+        {
+          const double before = c.track_energy ? heat.energy(points) / width : 0;
+          if (adaptive->adapt(t))
+          {
+            weights.compute(points, c.shape);
+            if (c.track_energy)
+              adaptation_gain += heat.energy(points) / width - before;
+          }
+        }
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       }
       reference.advance_to(t_sample);
       Sample s{t_sample, 0, points_front(points, c.H), c.H - reference.front(0.5)};
-      s.cells       = grid.triangulation.n_global_active_cells();
-      s.points      = points.n_global_points();
-      s.point_steps = point_steps;
-      s.seconds     = seconds;
+      s.cells           = grid.triangulation.n_global_active_cells();
+      s.points          = points.n_global_points();
+      s.point_steps     = point_steps;
+      s.seconds         = seconds;
+      s.energy_gain     = c.track_energy ? heat.energy(points) / width - E0 : 0;
+      s.energy_gain_ref = reference.total_energy() - E0_ref;
+      s.adaptation_gain = adaptation_gain;
       for (const auto &p : points.particle_handler)
         s.max_error = worst(s.max_error,
                             std::abs(p.get_properties()[Layout::temperature] -
