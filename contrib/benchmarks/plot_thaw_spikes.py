@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The figure of doc/extremes.md on the thaw-onset pressures (doc/figures/thaw_spikes.png).
 
-  contrib/benchmarks/plot_thaw_spikes.py FIGURE --column DIR [--cells DIR]... WORK [WORK ...]
+  contrib/benchmarks/plot_thaw_spikes.py FIGURE --column DIR [--cells DIR]... [--strip DIR]...
+                                         WORK [WORK ...]
 
 Each WORK is a work directory of thaw_spikes.py (one --period, h = 0.5 m, several dt); its
 period is read from the runs' parameter files. --column is the directory of the test
@@ -13,7 +14,11 @@ against t / P; (d) the lowest p at M0 in the onset (0.49 P < t < 0.52 P, solid) 
 p at M0 after it (0.52 P < t < 0.75 P, dashed), against dt / P for every WORK. Each --cells
 names a work directory of thaw_spikes.py runs at P = 1 s; their cell sizes differ, and the runs
 at the smallest dt they all have give (e) the pressure at M0 around the onset for each h and (f)
-the lowest p at M0, M1 and M2 in the onset against h.
+the lowest p at M0, M1 and M2 in the onset against h. Each --strip names a work directory of one
+thaw_spikes.py run whose grid was refined next to the source ('Grid/Adaptive refinement'); its
+cell size there, h / 2^L with L its 'Maximum level', places it in (e) and (f) (M0 only: M1 and M2
+lie in its coarse cells). The onset at M0 is its lowest p between t = 0.49 s and the moment M0
+has thawed (S_l > 0.99), so that the waves after it do not count.
 """
 
 import argparse
@@ -42,11 +47,21 @@ def runs(work):
     return sorted(out, key=lambda r: r[0])
 
 
+def onset_at_m0(d):
+    """The lowest p at M0 (kPa, as a positive suction) while M0 thaws: 0.49 s < t until its
+    S_l first exceeds 0.99."""
+    t = d["time"]
+    thawed = t[(t > 0.45) & (d["M0Sl"] > 0.99)]
+    end = thawed[0] if len(thawed) else t[-1]
+    return -d["M0p"][(t > 0.49) & (t <= end)].min() / 1e3
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("figure")
     ap.add_argument("--column", required=True)
     ap.add_argument("--cells", action="append", default=[])
+    ap.add_argument("--strip", action="append", default=[])
     ap.add_argument("work", nargs="+")
     args = ap.parse_args()
 
@@ -131,6 +146,17 @@ def main():
             csv = os.path.join(prm[:-4], "probes.csv")
             if os.path.exists(csv):
                 by_h.setdefault(float(h), {})[float(dt)] = csv
+    strips = []  # (h at the source, dt, probes)
+    for work in args.strip:
+        for prm in glob.glob(os.path.join(work, "out-h*-dt*.prm")):
+            text = open(prm).read()
+            levels = re.findall(r"set Maximum level = (\d+)", text)
+            h, dt = re.match(r"out-h(\S+)-dt(\S+)\.prm", os.path.basename(prm)).groups()
+            csv = os.path.join(prm[:-4], "probes.csv")
+            if levels and os.path.exists(csv):
+                strips.append((float(h) / 2 ** int(levels[-1]), float(dt),
+                               np.genfromtxt(csv, delimiter=",", names=True)))
+    strips.sort(key=lambda r: -r[0])
     if by_h:
         common = set.intersection(*(set(v) for v in by_h.values()))
         if not common:
@@ -142,20 +168,33 @@ def main():
             w = (d["time"] > 0.49) & (d["time"] < 0.56)
             ax[4].plot((d["time"][w] - 0.5) * 1e3, d["M0p"][w] / 1e3, lw=0.9, label="h = %g m" % h)
             onset = (d["time"] > 0.49) & (d["time"] < 0.515)
-            for probe in low:
+            low["M0"].append(onset_at_m0(d))
+            for probe in ("M1", "M2"):
                 low[probe].append(-d[probe + "p"][onset].min() / 1e3)
+        for h_strip, dt_strip, d in strips:
+            if dt_strip != dt:
+                continue
+            w = (d["time"] > 0.49) & (d["time"] < 0.56)
+            ax[4].plot((d["time"][w] - 0.5) * 1e3, d["M0p"][w] / 1e3, lw=0.9,
+                       label="h = %g m next to the source" % h_strip)
         ax[4].set_xlabel("t - P/2 (ms), P = 1 s")
         ax[4].set_ylabel("p at M0 (kPa)")
         ax[4].set_title("(e) quickstart, linear thermo-elastic, dt = %.3g s" % dt)
         ax[4].legend(fontsize=7)
         for probe, v in low.items():
             pos = [(h, x) for h, x in zip(hs, v) if x > 0]
-            ax[5].loglog([a for a, _ in pos], [b for _, b in pos], "o-", label=probe + ": onset, -min p")
-        h = np.array(hs)
-        ax[5].loglog(h, low["M0"][0] * h / h[0], "k:", lw=0.8, label="slope 1")
-        ax[5].set_xlabel("h (m)")
+            ax[5].loglog([a for a, _ in pos], [b for _, b in pos], "o-",
+                         label=probe + (": while M0 thaws, -min p" if probe == "M0" else
+                                        ": 0.49-0.515 s, -min p"))
+        local = [(h_strip, onset_at_m0(d)) for h_strip, dt_strip, d in strips if dt_strip == dt]
+        if local:
+            ax[5].loglog([a for a, _ in local], [b for _, b in local], "D", color="C0", mfc="none",
+                         ms=8, label="M0, grid refined next to the source")
+        h = np.array(sorted(set(hs) | {a for a, _ in local}))
+        ax[5].loglog(h, low["M0"][-1] * h / hs[-1], "k:", lw=0.8, label="slope 1")
+        ax[5].set_xlabel("h (m; next to the source for the refined grids)")
         ax[5].set_ylabel("kPa")
-        ax[5].set_title("(f) against the cell size (0.49 s < t < 0.515 s)")
+        ax[5].set_title("(f) the onset against the cell size")
         ax[5].legend(fontsize=7)
         ax[5].grid(True, which="both", lw=0.3)
     else:
