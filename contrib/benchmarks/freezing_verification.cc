@@ -11,14 +11,17 @@
 //     phase_change=1 flip=F (FLIP fraction, for transfer=FLIP)
 //     scene=line_source h_reference=0.1 (the thermal part of Sec. 7 in 2D; h, dt, times)
 //     profile=FILE (the points of the first column against the reference, at every time)
-//     energy=1: three more columns, the energy gained since t = 0 (J/m^2) by the points and by
-//       the reference, and the part of the points' that came with adaptations
+//     energy=1: columns 9-11, the energy gained since t = 0 (J/m^2) by the points and by the
+//       reference, and the part of the points' that came with adaptations (not with scene=)
 //     levels=N (adaptive refinement up to N levels below h, following the front: S_c band and
-//       temperature gradient above gradient=G C/m, every interval=K steps; columns 8-11: cells,
-//       points, point-steps so far, wall seconds of Frost's steps and adaptations so far;
+//       temperature gradient above gradient=G C/m, every interval=K steps;
 //       band=LO,HI: the S_c band (0.02,0.98); merge=1: 'Merge points'; fixed=0: the top cells not
 //       kept at the finest level, 'Refine at fixed temperatures'); region=EXPR: refine where the
 //       expression of x, y is nonzero as well; front=0: by the region alone)
+//
+// Columns: t, the largest error, the fronts of Frost and of the reference; 5-8: cells, points,
+// point-steps so far, wall seconds of Frost's steps and adaptations so far; then those of
+// energy=1 and of neumann=1, in this order.
 //
 // It asserts nothing (a benchmark); the tests in tests/mpm check the bounds.
 #include <array>
@@ -144,6 +147,11 @@ main(int argc, char **argv)
   }
   if (get("scene", "column") == "line_source")
   {
+    if (c.track_energy)
+    {
+      std::fprintf(stderr, "freezing_verification: energy=1 is for the column, not scene=\n");
+      return 2;
+    }
     // The thermal part of Sec. 7 (freezing_column::run_line_source): h, dt, h_reference, times.
     const double h_ref = std::stod(get("h_reference", "0.1"));
     const double dt    = std::stod(get("dt", "2e-4"));
@@ -224,9 +232,11 @@ main(int argc, char **argv)
   };
   unsigned int k = 0;
   if (neumann)
-    std::printf("# Neumann: Lambda = %.6f; columns 5-7: its front (m), the largest |T - T_N| of "
+    std::printf("# Neumann: Lambda = %.6f; columns %d-%d: its front (m), the largest |T - T_N| of "
                 "Frost and of the reference at the points (C)\n",
-                stefan.Lambda);
+                stefan.Lambda,
+                c.track_energy ? 12 : 9,
+                c.track_energy ? 14 : 11);
   if (c.adaptive.enabled())
     std::printf("# adaptive: up to %u levels below h, S_c band %g-%g and |grad T| > %g C/m, "
                 "every %u steps\n",

@@ -25,6 +25,7 @@ import argparse
 import glob
 import os
 import re
+import sys
 
 import matplotlib
 
@@ -49,11 +50,16 @@ def runs(work):
 
 def onset_at_m0(d):
     """The lowest p at M0 (kPa, as a positive suction) while M0 thaws: 0.49 s < t until its
-    S_l first exceeds 0.99."""
+    S_l first exceeds 0.99; if it never does, or has already at 0.49 s, the window 0.49-0.515 s
+    of the other probes, with a warning."""
     t = d["time"]
-    thawed = t[(t > 0.45) & (d["M0Sl"] > 0.99)]
-    end = thawed[0] if len(thawed) else t[-1]
-    return -d["M0p"][(t > 0.49) & (t <= end)].min() / 1e3
+    thawed = t[(t > 0.49) & (d["M0Sl"] > 0.99)]
+    window = (t > 0.49) & (t <= thawed[0]) if len(thawed) else np.zeros(len(t), bool)
+    if not window.any():
+        print("plot_thaw_spikes.py: M0 does not thaw after t = 0.49 s in a run; its onset is read "
+              "over 0.49-0.515 s", file=sys.stderr)
+        window = (t > 0.49) & (t < 0.515)
+    return -d["M0p"][window].min() / 1e3
 
 
 def main():
@@ -157,6 +163,9 @@ def main():
                 strips.append((float(h) / 2 ** int(levels[-1]), float(dt),
                                np.genfromtxt(csv, delimiter=",", names=True)))
     strips.sort(key=lambda r: -r[0])
+    if strips and not by_h:
+        print("plot_thaw_spikes.py: --strip runs are drawn only next to --cells runs; none given",
+              file=sys.stderr)
     if by_h:
         common = set.intersection(*(set(v) for v in by_h.values()))
         if not common:
@@ -173,6 +182,8 @@ def main():
                 low[probe].append(-d[probe + "p"][onset].min() / 1e3)
         for h_strip, dt_strip, d in strips:
             if dt_strip != dt:
+                print("plot_thaw_spikes.py: a --strip run at dt = %g s left out: the --cells runs "
+                      "share dt = %g s" % (dt_strip, dt), file=sys.stderr)
                 continue
             w = (d["time"] > 0.49) & (d["time"] < 0.56)
             ax[4].plot((d["time"][w] - 0.5) * 1e3, d["M0p"][w] / 1e3, lw=0.9,

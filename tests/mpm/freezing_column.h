@@ -203,7 +203,7 @@ namespace freezing_column
     unsigned int        n_steps         = 0;
     const double        width           = c.columns * c.h;
     const double        E0              = c.track_energy ? heat.energy(points) / width : 0;
-    const double        E0_ref          = reference.total_energy();
+    const double        E0_ref          = c.track_energy ? reference.total_energy() : 0;
     double              adaptation_gain = 0;
     for (const double t_sample : times)
     {
@@ -233,7 +233,7 @@ namespace freezing_column
       s.point_steps     = point_steps;
       s.seconds         = seconds;
       s.energy_gain     = c.track_energy ? heat.energy(points) / width - E0 : 0;
-      s.energy_gain_ref = reference.total_energy() - E0_ref;
+      s.energy_gain_ref = c.track_energy ? reference.total_energy() - E0_ref : 0;
       s.adaptation_gain = adaptation_gain;
       for (const auto &p : points.particle_handler)
         s.max_error = worst(s.max_error,
