@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The pore-pressure spikes at the onset of the thaw in the quickstart (doc/extremes.md): the
-largest |p| at the probes M0, M1, M2 between t = 0.45 s and 0.75 s (the source's temperature
-turns positive at t = 0.5 s), for time steps and cell sizes halved, with the probes recorded
-every 1e-3 s. Prints one row per run and the rows' largest |p| against the finest run.
+lowest and highest p at the probes M0, M1, M2 between t = 0.45 s and 0.75 s (the source's
+temperature turns positive at t = 0.5 s), and the lowest p at M0 while M0 thaws (0.49 s < t until
+its S_l first exceeds 0.99, the onset of doc/extremes.md; the waves after it do not count), for
+time steps and cell sizes halved, with the probes recorded every 1e-3 s. Prints one row per run.
 
   contrib/benchmarks/thaw_spikes.py FROST [--work DIR] [--runs h:dt,h:dt,...] [--extra KEY=VALUE,...]
                                     [--probe-interval S] [--end S] [--period P]
@@ -77,8 +78,9 @@ def main():
     os.makedirs(work)
     extra = [e for e in args.extra.split(",") if e]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    print("%6s %9s %8s | %-26s | %-26s | %-26s" % ("h m", "dt s", "wall s", "M0: min p (t), max p",
-                                                   "M1", "M2"))
+    print("%6s %9s %8s | %-26s | %-26s | %-26s | %s" % ("h m", "dt s", "wall s",
+                                                        "M0: min p (t), max p", "M1", "M2",
+                                                        "M0 while it thaws: min p (t)"))
     results = []
     for run in args.runs.split(","):
         h, dt = (float(x) for x in run.split(":"))
@@ -100,9 +102,18 @@ def main():
             pm = d[m + "p"][w]
             k = np.argmin(pm)
             cols.append((pm[k], t[w][k], pm.max()))
+        # The onset: M0's lowest p from 0.49 P until M0 has thawed (none if it has not).
+        thawed = t[(t > 0.49 * args.period) & (d["M0Sl"] > 0.99)]
+        onset = "-"
+        if len(thawed):
+            o = (t > 0.49 * args.period) & (t <= thawed[0])
+            if o.any():
+                k = np.argmin(d["M0p"][o])
+                onset = "%9.1f kPa (%.4g)" % (d["M0p"][o][k] / 1e3, t[o][k])
         results.append((h, dt, cols))
-        print("%6g %9g %8.1f | %s" % (h, dt, wall, " | ".join(
-            "%9.1f kPa (%.4g) %7.1f" % (c[0] / 1e3, c[1], c[2] / 1e3) for c in cols)), flush=True)
+        print("%6g %9g %8.1f | %s | %s" % (h, dt, wall, " | ".join(
+            "%9.1f kPa (%.4g) %7.1f" % (c[0] / 1e3, c[1], c[2] / 1e3) for c in cols), onset),
+              flush=True)
     return 0
 
 
