@@ -33,6 +33,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+import thaw_spikes  # the onset's definition; this script's directory is on the path
+
 
 def runs(work):
     """(dt, period, probes) of every run in WORK on the 0.5 m grid, smallest dt first."""
@@ -49,17 +51,15 @@ def runs(work):
 
 
 def onset_at_m0(d):
-    """The lowest p at M0 (kPa, as a positive suction) while M0 thaws: 0.49 s < t until its
-    S_l first exceeds 0.99; if it never does, or has already at 0.49 s, the window 0.49-0.515 s
-    of the other probes, with a warning."""
-    t = d["time"]
-    thawed = t[(t > 0.49) & (d["M0Sl"] > 0.99)]
-    window = (t > 0.49) & (t <= thawed[0]) if len(thawed) else np.zeros(len(t), bool)
-    if not window.any():
-        print("plot_thaw_spikes.py: M0 does not thaw after t = 0.49 s in a run; its onset is read "
-              "over 0.49-0.515 s", file=sys.stderr)
-        window = (t > 0.49) & (t < 0.515)
-    return -d["M0p"][window].min() / 1e3
+    """The lowest p at M0 (kPa, as a positive suction) while M0 thaws (thaw_spikes.onset_at_m0);
+    if M0 does not thaw after t = 0.49 s, the window 0.49-0.515 s of the other probes, with a
+    warning."""
+    low = thaw_spikes.onset_at_m0(d)
+    if low:
+        return -low[0] / 1e3
+    print("plot_thaw_spikes.py: M0 does not thaw after t = 0.49 s in a run; its onset is read "
+          "over 0.49-0.515 s", file=sys.stderr)
+    return -d["M0p"][(d["time"] > 0.49) & (d["time"] < 0.515)].min() / 1e3
 
 
 def main():

@@ -62,6 +62,18 @@ def scene(h, dt, out, extra, probe_interval, end, period):
     return text
 
 
+def onset_at_m0(d, period=1):
+    """The onset of doc/extremes.md in probes.csv data @p d: M0's lowest p and its time, from
+    t = 0.49 P until M0's S_l first exceeds 0.99; None if M0 does not thaw after 0.49 P."""
+    t = d["time"]
+    thawed = t[(t > 0.49 * period) & (d["M0Sl"] > 0.99)]
+    window = (t > 0.49 * period) & (t <= thawed[0]) if len(thawed) else np.zeros(len(t), bool)
+    if not window.any():
+        return None
+    k = np.argmin(d["M0p"][window])
+    return d["M0p"][window][k], t[window][k]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("frost")
@@ -102,14 +114,8 @@ def main():
             pm = d[m + "p"][w]
             k = np.argmin(pm)
             cols.append((pm[k], t[w][k], pm.max()))
-        # The onset: M0's lowest p from 0.49 P until M0 has thawed (none if it has not).
-        thawed = t[(t > 0.49 * args.period) & (d["M0Sl"] > 0.99)]
-        onset = "-"
-        if len(thawed):
-            o = (t > 0.49 * args.period) & (t <= thawed[0])
-            if o.any():
-                k = np.argmin(d["M0p"][o])
-                onset = "%9.1f kPa (%.4g)" % (d["M0p"][o][k] / 1e3, t[o][k])
+        low = onset_at_m0(d, args.period)
+        onset = "%9.1f kPa (%.4g)" % (low[0] / 1e3, low[1]) if low else "-"
         results.append((h, dt, cols))
         print("%6g %9g %8.1f | %s | %s" % (h, dt, wall, " | ".join(
             "%9.1f kPa (%.4g) %7.1f" % (c[0] / 1e3, c[1], c[2] / 1e3) for c in cols), onset),

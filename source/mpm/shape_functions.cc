@@ -81,7 +81,7 @@ namespace frost
 
     template <int dim>
     void
-    ParticleGridWeights<dim>::build_patch(CellData &data)
+    ParticleGridWeights<dim>::build_patch(CellData &data) const
     {
       data.patch.clear();
       data.vertices.clear();

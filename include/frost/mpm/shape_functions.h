@@ -195,7 +195,7 @@ namespace frost
 
       /// Resolves the vertices of a locally owned cell and its neighbours to its patch.
       void
-      build_patch(CellData &data);
+      build_patch(CellData &data) const;
 
       /// Adds the contributions of the box [a, b] clipped to @p cell, overlap cell @p q of
       /// @p home's patch, into @p scratch.
