@@ -7,7 +7,9 @@
 // 0.02 m grid's (doc/mpm.md, item 7a of issue 19). The pore-pressure-gradient indicator (10
 // kPa/m) refines them as the pressure arrives: by t = 0.005 s it has refined a cell more, and
 // the largest pressure error at 0.032 s against Eqs. 58-59, over the load, is no larger than the
-// uniform 0.02 m grid's.
+// uniform 0.02 m grid's. With thresholds low enough to refine ahead of both fields (0.01 C/m,
+// 100 Pa/m, every 5 steps) the grid is the fine one within its first steps, with an error no
+// larger than the fine grid's.
 #include <algorithm>
 #include <cmath>
 #include <frost_test_paths.h>
@@ -69,12 +71,24 @@ main()
   const Result with = run("with",
                           adaptive + "    set Indicators = region, temperature gradient, pore "
                                      "pressure gradient\n  end\n");
+  // Thresholds low enough to refine ahead of both fields (doc/mpm.md): the grid is the fine one
+  // within its first steps, and no error is larger than the fine grid's.
+  const Result ahead =
+      run("ahead",
+          "  set Cells = 1, 25\n  subsection Adaptive refinement\n"
+          "    set Region = y > 0.8\n    set Temperature gradient = 0.01\n"
+          "    set Pore pressure gradient = 100\n    set Maximum level = 1\n"
+          "    set Initial cycles = 1\n    set Interval = 5\n"
+          "    set Indicators = region, temperature gradient, pore pressure gradient\n  end\n");
   std::cout << "largest p error / q_s at t = 0.032 s: uniform 0.02 m "
             << frost_tests::sig(fine.error, 2) << ", adaptive without the pressure indicator "
             << frost_tests::sig(without.error, 2) << ", with it " << frost_tests::sig(with.error, 2)
             << std::endl;
   std::cout << "points at t = 0.005 s: without the pressure indicator " << without.early
             << ", with it " << with.early << std::endl;
+  std::cout << "refined ahead of both fields: p error " << frost_tests::sig(ahead.error, 3)
+            << " (uniform 0.02 m " << frost_tests::sig(fine.error, 3) << "), points at t = 0.005 s "
+            << ahead.early << " (uniform 0.02 m " << fine.early << ")" << std::endl;
   frost_tests::check(fine.error > 0 && fine.error < 0.01,
                      "the uniform 0.02 m grid is within 1% of the load");
   frost_tests::check(without.error > fine.error,
@@ -83,5 +97,9 @@ main()
                      "the pore-pressure-gradient indicator refines earlier than the temperature's");
   frost_tests::check(with.error >= 0 && with.error <= fine.error,
                      "with it the error is no larger than the fine grid's");
+  frost_tests::check(ahead.early == fine.early,
+                     "refined ahead of both fields, the grid is the fine one by t = 0.005 s");
+  frost_tests::check(ahead.error >= 0 && ahead.error <= fine.error,
+                     "refined ahead of both fields, the error is no larger than the fine grid's");
   return frost_tests::finish();
 }
