@@ -1,0 +1,130 @@
+#!/usr/bin/python3
+"""How close a piecewise-linear temperature on cells of size h can bring Frost's points to a
+converged reference profile: what the 0.15 C bound of doc/mpm.md asks of the nodal values, apart
+from how a scheme finds them.
+
+usage: p1_bounds.py PROFILE.csv [PROFILE.csv ...] [--h 0.2] [--H 9]
+
+PROFILE.csv is a profile of build/freezing_reference (columns depth, T, S_l; depth from the top).
+The points sit at a quarter and three quarters of each cell, as Frost's 2 x 2 points per cell;
+the node at the top keeps the boundary temperature. For each profile it prints the largest
+|T - T_ref| over the points when the nodal values are
+  - the reference's own values at the nodes (what a scheme exact at its nodes would give),
+  - the L2 projection of the reference onto the piecewise-linear space,
+  - the least-squares fit to the reference at the points,
+  - the best possible (the minimax over the nodal values, by bisection on the bound: each cell
+    couples two neighbouring nodes only, so the set of feasible values of a node given the cells
+    above it is an interval, carried down the column).
+No scheme that interpolates a piecewise-linear field on these cells gets below the last figure.
+"""
+import sys
+
+import numpy as np
+
+
+def read(path):
+    d = np.genfromtxt(path, delimiter=",", names=True)
+    order = np.argsort(d["depth"])
+    return d["depth"][order], d["T"][order]
+
+
+def layout(h, H):
+    n = int(round(H / h))
+    nodes = np.arange(n + 1) * h
+    points = np.concatenate([[k * h + 0.25 * h, k * h + 0.75 * h] for k in range(n)])
+    return n, nodes, points
+
+
+def feasible(top, T_points, n, eps):
+    """Whether nodal values exist (the first fixed to top) with every point within eps."""
+    lo = hi = top
+    for k in range(n):
+        # Point weights towards node k + 1: 1/4 and 3/4. Each point asks
+        # T_p - eps <= (1 - w) x + w y <= T_p + eps, with x = T_k in [lo, hi], y = T_{k+1}.
+        lowers = [(lo, 0.0)]  # x >= c + s y, as (c, s)
+        uppers = [(hi, 0.0)]  # x <= c + s y
+        for j, w in enumerate((0.25, 0.75)):
+            t = T_points[2 * k + j]
+            lowers.append(((t - eps) / (1 - w), -w / (1 - w)))
+            uppers.append(((t + eps) / (1 - w), -w / (1 - w)))
+        y_lo, y_hi = -np.inf, np.inf
+        for cl, sl in lowers:
+            for cu, su in uppers:
+                # cl + sl y <= cu + su y  <=>  (sl - su) y <= cu - cl
+                a, b = sl - su, cu - cl
+                if a > 0:
+                    y_hi = min(y_hi, b / a)
+                elif a < 0:
+                    y_lo = max(y_lo, b / a)
+                elif b < 0:
+                    return False
+        if y_lo > y_hi:
+            return False
+        lo, hi = y_lo, y_hi
+    return True
+
+
+def bounds(path, h, H):
+    z, T = read(path)
+    n, nodes, points = layout(h, H)
+    T_points = np.interp(points, z, T)
+    top = np.interp(0.0, z, T)
+    sampled = np.max(np.abs(np.interp(points, nodes, np.interp(nodes, z, T)) - T_points))
+
+    A = np.zeros((len(points), n + 1))
+    for p, x in enumerate(points):
+        k = min(int(x // h), n - 1)
+        w = (x - k * h) / h
+        A[p, k], A[p, k + 1] = 1 - w, w
+    fit, *_ = np.linalg.lstsq(A[:, 1:], T_points - A[:, 0] * top, rcond=None)
+    squares = np.max(np.abs(A[:, 1:] @ fit + A[:, 0] * top - T_points))
+
+    # L2 projection (consistent mass matrix), integrals on a fine grid of the profile.
+    fine = np.linspace(0, H, int(round(H / h)) * 2000 + 1)
+    T_fine = np.interp(fine, z, T)
+    M = np.zeros((n + 1, n + 1))
+    b = np.zeros(n + 1)
+    for k in range(n):
+        M[k:k + 2, k:k + 2] += h / 6 * np.array([[2.0, 1.0], [1.0, 2.0]])
+        m = (fine >= k * h) & (fine <= (k + 1) * h)
+        s = (fine[m] - k * h) / h
+        b[k] += np.trapz(T_fine[m] * (1 - s), fine[m])
+        b[k + 1] += np.trapz(T_fine[m] * s, fine[m])
+    projected = np.linalg.solve(M[1:, 1:], b[1:] - M[1:, 0] * top)
+    projection = np.max(
+        np.abs(np.interp(points, nodes, np.concatenate([[top], projected])) - T_points))
+
+    lo, hi = 0.0, squares
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if feasible(top, T_points, n, mid):
+            hi = mid
+        else:
+            lo = mid
+    return sampled, projection, squares, hi
+
+
+def main(argv):
+    h, H, paths = 0.2, 9.0, []
+    i = 0
+    while i < len(argv):
+        if argv[i] in ("--h", "--H") and i + 1 < len(argv):
+            if argv[i] == "--h":
+                h = float(argv[i + 1])
+            else:
+                H = float(argv[i + 1])
+            i += 2
+        else:
+            paths.append(argv[i])
+            i += 1
+    if not paths:
+        sys.exit(__doc__)
+    print(f"# h = {h} m, H = {H} m; largest |T - T_ref| over the points (C) with the nodal values:")
+    print("# profile, reference's at the nodes, L2 projection, least squares at the points, best")
+    for path in paths:
+        s, p, q, m = bounds(path, h, H)
+        print(f"{path}, {s:.3f}, {p:.3f}, {q:.3f}, {m:.3f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
