@@ -1,0 +1,203 @@
+#!/usr/bin/python3
+"""A 1D model of Frost's heat step with phase change, for trying other forms of the latent heat on
+the verification columns of doc/mpm.md before building one into Frost.
+
+usage: heat_step_model.py --profiles PREFIX [--h 0.2] [--dt 1e-4] [--T0 -5] [--top 5]
+                          [--forms lumped,consistent,theta=0.5] [--show T:N]
+
+The column 0 <= depth <= 9 m starts at T0 and its top is held at `top` from t = 0; the bottom is
+insulated. Material: porosity 0.3, Table 2's densities, heat capacities 800 / 4200 / 2060 J/kg/C,
+conductivities 2.4 / 0.6 / 2.2 W/m/C times 365 x 86400, the SFCC of Eq. 3 with P0 = 1e5 Pa,
+lambda = 0.4 and L = 334 kJ/kg, as `build/freezing_verification` (written anew here: no code is
+shared with Frost or the reference).
+
+Frost's step, as the model takes it: two points per cell at a quarter and three quarters of it,
+nodal temperatures interpolated linearly to the points, the conduction sum_p V_p kappa(T_p)
+grad N_I . grad T_h over the points (Eq. 24), explicit Euler. The forms differ in the energy a node
+holds:
+  lumped       V_I e(T_I): the energy of the node's mean temperature (Frost's enthalpy form);
+  consistent   sum_p V_p N_I(x_p) e(T_h(x_p)): the points' energies, so that the latent heat of
+               a cell the front is inside lies where the front is; the new temperatures solve the
+               nonlinear system sum_p V_p N_I e(T_h) = E_I by Newton's method at every step;
+  theta=X      X consistent + (1 - X) lumped.
+For each form it prints the largest |T - T_ref| over the points at t = 0.05, 0.1, 0.2 and 0.5 s,
+against the profiles PREFIX0.05.csv ... PREFIX0.5.csv of `build/freezing_reference column
+cells=N T0=.. top=.. times=T profile=PREFIXT.csv`. --show T:N also prints the first N points at
+time T (depth, T, T_ref, difference).
+"""
+import argparse
+
+import numpy as np
+
+TIMES = (0.05, 0.1, 0.2, 0.5)
+
+POROSITY = 0.3
+RHO_S, RHO_L, RHO_C = 2650.0, 1000.0, 917.0
+C_S, C_L, C_C = 800.0, 4200.0, 2060.0
+SCALE = 365 * 86400.0
+K_S, K_L, K_C = 2.4 * SCALE, 0.6 * SCALE, 2.2 * SCALE
+P0, LAMBDA, LATENT = 1e5, 0.4, 334e3
+KELVIN = 273.15
+A = RHO_C * LATENT / P0
+N_EXP = 1 / (1 - LAMBDA)
+
+
+def saturation(T):
+    T = np.asarray(T, float)
+    S = np.ones_like(T)
+    m = T < 0
+    x = -A * np.log1p(T[m] / KELVIN)
+    S[m] = (1 + x**N_EXP)**(-LAMBDA)
+    return S
+
+
+def saturation_derivative(T):
+    T = np.asarray(T, float)
+    d = np.zeros_like(T)
+    m = T < 0
+    x = -A * np.log1p(T[m] / KELVIN)
+    S = (1 + x**N_EXP)**(-LAMBDA)
+    # dS/dx without x^(n-1), which is 0/0 at x = 0.
+    dS_dx = -LAMBDA * N_EXP * S / (x + x**(1 - N_EXP))
+    d[m] = dS_dx * (-A / (T[m] + KELVIN))
+    return d
+
+
+def capacity(T):
+    S = saturation(T)
+    return (1 - POROSITY) * RHO_S * C_S + POROSITY * (S * RHO_L * C_L + (1 - S) * RHO_C * C_C)
+
+
+def conductivity(T):
+    S = saturation(T)
+    return (1 - POROSITY) * K_S + POROSITY * (S * K_L + (1 - S) * K_C)
+
+
+def apparent_capacity(T):
+    return capacity(T) + RHO_C * LATENT * POROSITY * saturation_derivative(T)
+
+
+class Energy:
+    """e(T) = int_0^T C - rho_c L phi (1 - S_l(T)), tabulated (trapezoids on a grid graded towards
+    0 C) and interpolated, with its inverse."""
+
+    def __init__(self):
+        cold = -200 * np.linspace(1, 0, 40001)**4
+        self.T = np.concatenate([cold, np.linspace(0, 100, 2001)[1:]])
+        C = capacity(self.T)
+        e = np.concatenate([[0], np.cumsum(0.5 * (C[1:] + C[:-1]) * np.diff(self.T))])
+        e -= e[np.searchsorted(self.T, 0.0)]
+        self.e = e - RHO_C * LATENT * POROSITY * (1 - saturation(self.T))
+
+    def __call__(self, T):
+        return np.interp(T, self.T, self.e)
+
+    def temperature(self, e):
+        return np.interp(e, self.e, self.T)
+
+
+class Column:
+    def __init__(self, h, H=9.0):
+        self.n = int(round(H / h))
+        self.h = h
+        n = self.n
+        self.points = np.concatenate([[k * h + 0.25 * h, k * h + 0.75 * h] for k in range(n)])
+        self.weight = np.full(len(self.points), h / 2)
+        self.cell = (self.points // h).astype(int)
+        s = (self.points - self.cell * h) / h
+        self.N0, self.N1 = 1 - s, s
+        self.V = np.full(n + 1, h)
+        self.V[0] = self.V[-1] = h / 2
+
+    def at_points(self, T):
+        return self.N0 * T[self.cell] + self.N1 * T[self.cell + 1]
+
+    def scatter(self, values_0, values_1):
+        out = np.zeros(self.n + 1)
+        np.add.at(out, self.cell, values_0)
+        np.add.at(out, self.cell + 1, values_1)
+        return out
+
+    def heat_flow(self, T):
+        Tp = self.at_points(T)
+        q = self.weight * conductivity(Tp) * (T[self.cell + 1] - T[self.cell]) / self.h**2
+        return self.scatter(q, -q)
+
+
+def run(column, energy, form, T0, top, dt):
+    theta = {"lumped": 0.0, "consistent": 1.0}.get(form)
+    if theta is None:
+        theta = float(form.split("=")[1])
+    c = column
+
+    def nodal_energy(T):
+        ep = c.weight * energy(c.at_points(T))
+        return theta * c.scatter(c.N0 * ep, c.N1 * ep) + (1 - theta) * c.V * energy(T)
+
+    T = np.full(c.n + 1, T0)
+    T[0] = top
+    E = nodal_energy(T)
+    t, k, result = 0.0, 0, {}
+    for t_out in TIMES:
+        while t < t_out - 1e-12:
+            E = E + dt * c.heat_flow(T)
+            if theta == 0:
+                T = energy.temperature(E / c.V)
+            else:
+                # Newton on the free nodes 1..n (the Jacobian is tridiagonal and SPD).
+                for _ in range(60):
+                    R = (nodal_energy(T) - E)[1:]
+                    if np.max(np.abs(R)) < 1e-12 * c.h * RHO_C * LATENT * POROSITY:
+                        break
+                    dq = theta * c.weight * apparent_capacity(c.at_points(T))
+                    diag = c.scatter(dq * c.N0**2, dq * c.N1**2) + (1 - theta) * c.V * \
+                        apparent_capacity(T)
+                    off = np.zeros(c.n)
+                    np.add.at(off, c.cell, dq * c.N0 * c.N1)
+                    J = np.diag(diag[1:]) + np.diag(off[1:], 1) + np.diag(off[1:], -1)
+                    step = np.linalg.solve(J, -R)
+                    largest = np.max(np.abs(step))
+                    if largest > 1:
+                        step /= largest
+                    T[1:] += step
+            T[0] = top
+            E[0] = nodal_energy(T)[0]
+            k += 1
+            t = k * dt
+        result[t_out] = c.at_points(T)
+    return result
+
+
+def reference(prefix, t, points):
+    d = np.genfromtxt(f"{prefix}{t:g}.csv", delimiter=",", names=True)
+    order = np.argsort(d["depth"])
+    return np.interp(points, d["depth"][order], d["T"][order])
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--profiles", required=True)
+    p.add_argument("--h", type=float, default=0.2)
+    p.add_argument("--dt", type=float, default=1e-4)
+    p.add_argument("--T0", type=float, default=-5.0)
+    p.add_argument("--top", type=float, default=5.0)
+    p.add_argument("--forms", default="lumped,consistent")
+    p.add_argument("--show", default="")
+    a = p.parse_args()
+    column, energy = Column(a.h), Energy()
+    print(f"# h = {a.h} m, dt = {a.dt} s, T0 = {a.T0}, top {a.top}; largest |T - T_ref| over "
+          f"the points (C) at t = {', '.join(f'{t:g}' for t in TIMES)} s")
+    for form in a.forms.split(","):
+        r = run(column, energy, form, a.T0, a.top, a.dt)
+        errors = [np.max(np.abs(r[t] - reference(a.profiles, t, column.points))) for t in TIMES]
+        print(f"{form:>12s}  " + "  ".join(f"{e:.3f}" for e in errors))
+        if a.show:
+            t, count = float(a.show.split(":")[0]), int(a.show.split(":")[1])
+            ref = reference(a.profiles, t, column.points)
+            for k in range(count):
+                print(f"    {column.points[k]:.3f}  {r[t][k]:+.4f}  {ref[k]:+.4f}  "
+                      f"{r[t][k] - ref[k]:+.4f}")
+
+
+if __name__ == "__main__":
+    main()
