@@ -19,7 +19,9 @@ holds:
   consistent   sum_p V_p N_I(x_p) e(T_h(x_p)): the points' energies, so that the latent heat of
                a cell the front is inside lies where the front is; the new temperatures solve the
                nonlinear system sum_p V_p N_I e(T_h) = E_I by Newton's method at every step;
-  theta=X      X consistent + (1 - X) lumped.
+  theta=X      X consistent + (1 - X) lumped;
+  latent       the sensible part lumped (V_I of the energy without latent heat at T_I), the latent
+               part consistent.
 For each form it prints the largest |T - T_ref| over the points at t = 0.05, 0.1, 0.2 and 0.5 s,
 against the profiles PREFIX0.05.csv ... PREFIX0.5.csv of `build/freezing_reference column
 cells=N T0=.. top=.. times=T profile=PREFIXT.csv`. --show T:N also prints the first N points at
@@ -124,15 +126,28 @@ class Column:
         return self.scatter(q, -q)
 
 
+def latent_energy(T):
+    return -RHO_C * LATENT * POROSITY * (1 - saturation(T))
+
+
 def run(column, energy, form, T0, top, dt):
-    theta = {"lumped": 0.0, "consistent": 1.0}.get(form)
+    # latent: the sensible part lumped, the latent part consistent.
+    latent_only = form == "latent"
+    theta = {"lumped": 0.0, "consistent": 1.0, "latent": 1.0}.get(form)
     if theta is None:
         theta = float(form.split("=")[1])
     c = column
 
+    def consistent_part(T):
+        return latent_energy(T) if latent_only else energy(T)
+
+    def lumped_part(T):
+        return energy(T) - latent_energy(T) if latent_only else energy(T)
+
     def nodal_energy(T):
-        ep = c.weight * energy(c.at_points(T))
-        return theta * c.scatter(c.N0 * ep, c.N1 * ep) + (1 - theta) * c.V * energy(T)
+        ep = c.weight * consistent_part(c.at_points(T))
+        lumped = (1.0 if latent_only else 1 - theta) * c.V * lumped_part(T)
+        return theta * c.scatter(c.N0 * ep, c.N1 * ep) + lumped
 
     T = np.full(c.n + 1, T0)
     T[0] = top
@@ -149,9 +164,14 @@ def run(column, energy, form, T0, top, dt):
                     R = (nodal_energy(T) - E)[1:]
                     if np.max(np.abs(R)) < 1e-12 * c.h * RHO_C * LATENT * POROSITY:
                         break
-                    dq = theta * c.weight * apparent_capacity(c.at_points(T))
-                    diag = c.scatter(dq * c.N0**2, dq * c.N1**2) + (1 - theta) * c.V * \
-                        apparent_capacity(T)
+                    Tp = c.at_points(T)
+                    if latent_only:
+                        dq = c.weight * (apparent_capacity(Tp) - capacity(Tp))
+                        lumped_slope = c.V * capacity(T)
+                    else:
+                        dq = theta * c.weight * apparent_capacity(Tp)
+                        lumped_slope = (1 - theta) * c.V * apparent_capacity(T)
+                    diag = c.scatter(dq * c.N0**2, dq * c.N1**2) + lumped_slope
                     off = np.zeros(c.n)
                     np.add.at(off, c.cell, dq * c.N0 * c.N1)
                     J = np.diag(diag[1:]) + np.diag(off[1:], 1) + np.diag(off[1:], -1)
