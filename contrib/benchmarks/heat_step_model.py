@@ -3,7 +3,7 @@
 the verification columns of doc/mpm.md before building one into Frost.
 
 usage: heat_step_model.py --profiles PREFIX [--h 0.2] [--dt 1e-4] [--T0 -5] [--top 5]
-                          [--forms lumped,consistent,theta=0.5] [--show T:N]
+                          [--forms lumped,consistent,theta=0.5,latent] [--show T:N] [--start T]
 
 The column 0 <= depth <= 9 m starts at T0 and its top is held at `top` from t = 0; the bottom is
 insulated. Material: porosity 0.3, Table 2's densities, heat capacities 800 / 4200 / 2060 J/kg/C,
@@ -25,7 +25,8 @@ holds:
 For each form it prints the largest |T - T_ref| over the points at t = 0.05, 0.1, 0.2 and 0.5 s,
 against the profiles PREFIX0.05.csv ... PREFIX0.5.csv of `build/freezing_reference column
 cells=N T0=.. top=.. times=T profile=PREFIXT.csv`. --show T:N also prints the first N points at
-time T (depth, T, T_ref, difference).
+time T (depth, T, T_ref, difference). --start T starts at time T from the reference's values at
+the nodes (PREFIX<T>.csv), to tell an error made early from one the front makes as it goes.
 """
 import argparse
 
@@ -130,7 +131,7 @@ def latent_energy(T):
     return -RHO_C * LATENT * POROSITY * (1 - saturation(T))
 
 
-def run(column, energy, form, T0, top, dt):
+def run(column, energy, form, T0, top, dt, start=None):
     # latent: the sensible part lumped, the latent part consistent.
     latent_only = form == "latent"
     theta = {"lumped": 0.0, "consistent": 1.0, "latent": 1.0}.get(form)
@@ -150,10 +151,17 @@ def run(column, energy, form, T0, top, dt):
         return theta * c.scatter(c.N0 * ep, c.N1 * ep) + lumped
 
     T = np.full(c.n + 1, T0)
+    t_start = 0.0
+    if start is not None:
+        # The reference's values at the nodes at t_start.
+        t_start, T = start
+        T = T.copy()
     T[0] = top
     E = nodal_energy(T)
-    t, k, result = 0.0, 0, {}
+    t, k, result = t_start, 0, {}
     for t_out in TIMES:
+        if t_out <= t_start:
+            continue
         while t < t_out - 1e-12:
             E = E + dt * c.heat_flow(T)
             if theta == 0:
@@ -183,7 +191,7 @@ def run(column, energy, form, T0, top, dt):
             T[0] = top
             E[0] = nodal_energy(T)[0]
             k += 1
-            t = k * dt
+            t = t_start + k * dt
         result[t_out] = c.at_points(T)
     return result
 
@@ -203,13 +211,21 @@ def main():
     p.add_argument("--top", type=float, default=5.0)
     p.add_argument("--forms", default="lumped,consistent")
     p.add_argument("--show", default="")
+    p.add_argument("--start", type=float, default=0.0,
+                   help="start at this time from the reference's values at the nodes "
+                   "(PREFIX<start>.csv) instead of from T0 at t = 0")
     a = p.parse_args()
     column, energy = Column(a.h), Energy()
+    start = None
+    if a.start > 0:
+        nodes = np.arange(column.n + 1) * column.h
+        start = (a.start, reference(a.profiles, a.start, nodes))
     print(f"# h = {a.h} m, dt = {a.dt} s, T0 = {a.T0}, top {a.top}; largest |T - T_ref| over "
           f"the points (C) at t = {', '.join(f'{t:g}' for t in TIMES)} s")
     for form in a.forms.split(","):
-        r = run(column, energy, form, a.T0, a.top, a.dt)
-        errors = [np.max(np.abs(r[t] - reference(a.profiles, t, column.points))) for t in TIMES]
+        r = run(column, energy, form, a.T0, a.top, a.dt, start)
+        errors = [np.max(np.abs(r[t] - reference(a.profiles, t, column.points)))
+                  if t in r else float("nan") for t in TIMES]
         print(f"{form:>12s}  " + "  ".join(f"{e:.3f}" for e in errors))
         if a.show:
             t, count = float(a.show.split(":")[0]), int(a.show.split(":")[1])
