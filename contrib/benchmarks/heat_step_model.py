@@ -150,7 +150,7 @@ def run(column, energy, form, T0, top, dt, start=None):
         lumped = (1.0 if latent_only else 1 - theta) * c.V * lumped_part(T)
         return theta * c.scatter(c.N0 * ep, c.N1 * ep) + lumped
 
-    T = np.full(c.n + 1, T0)
+    T = np.full(c.n + 1, float(T0))
     t_start = 0.0
     if start is not None:
         # The reference's values at the nodes at t_start.
@@ -168,10 +168,13 @@ def run(column, energy, form, T0, top, dt, start=None):
                 T = energy.temperature(E / c.V)
             else:
                 # Newton on the free nodes 1..n (the Jacobian is tridiagonal and SPD).
-                for _ in range(60):
+                for iteration in range(61):
                     R = (nodal_energy(T) - E)[1:]
                     if np.max(np.abs(R)) < 1e-12 * c.h * RHO_C * LATENT * POROSITY:
                         break
+                    if iteration == 60:
+                        raise RuntimeError(f"form {form}: Newton's method did not converge at "
+                                           f"t = {t:.6g} s (residual {np.max(np.abs(R)):.3g})")
                     Tp = c.at_points(T)
                     if latent_only:
                         dq = c.weight * (apparent_capacity(Tp) - capacity(Tp))
@@ -229,6 +232,9 @@ def main():
         print(f"{form:>12s}  " + "  ".join(f"{e:.3f}" for e in errors))
         if a.show:
             t, count = float(a.show.split(":")[0]), int(a.show.split(":")[1])
+            if t not in r:
+                raise SystemExit(f"--show {a.show}: the time must be one of the output times "
+                                 f"after the start ({', '.join(f'{x:g}' for x in r)})")
             ref = reference(a.profiles, t, column.points)
             for k in range(count):
                 print(f"    {column.points[k]:.3f}  {r[t][k]:+.4f}  {ref[k]:+.4f}  "

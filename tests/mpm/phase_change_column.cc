@@ -8,8 +8,8 @@
 // 3. a frozen column (-5 C) thawed from a +5 C top.
 // Each: the front (S_l = 1/2) within one point spacing (0.1 m) of the reference; every point's
 // temperature within 0.15 C of it from t = 0.05 s on (the thaw: from t = 0.5 s; before that the
-// thawed layer is 2-5 cells thick and the kink of the profile at the front costs up to 0.47 C
-// in the independent finite volumes at 0.2 m as well, to which Frost is compared instead).
+// thawed layer is 2-5 cells thick, and the independent enthalpy scheme at 0.2 m misses the
+// bound by as much, up to 0.47 C: Frost is compared with it instead; doc/mpm.md).
 #include <freezing_column.h>
 #include <frost_tests.h>
 #include <map>
@@ -19,8 +19,8 @@ namespace
   /**
    * Every point within 0.15 C of the reference from @p bound_from on, and the front within one
    * point spacing at every time. With @p same_resolution_fd, also no further from the reference
-   * than 1.25 times the independent finite volumes at Frost's own cell size (0.2 m): what a
-   * linear profile between nodes 0.2 m apart can resolve of a front, where the bound is tighter.
+   * than 1.25 times the independent finite volumes at Frost's own cell size (0.2 m): what an
+   * enthalpy scheme on nodes 0.2 m apart makes of a front, where the bound is tighter.
    */
   void
   check_against_reference(const std::string                    &label,

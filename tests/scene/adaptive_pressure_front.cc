@@ -8,8 +8,8 @@
 // kPa/m) refines them as the pressure arrives: by t = 0.005 s it has refined a cell more, and
 // the largest pressure error at 0.032 s against Eqs. 58-59, over the load, is no larger than the
 // uniform 0.02 m grid's. With thresholds low enough to refine ahead of both fields (0.01 C/m,
-// 100 Pa/m, every 5 steps) the grid is the fine one within its first steps, with an error no
-// larger than the fine grid's.
+// 100 Pa/m, every 5 steps) the grid is the fine one by t = 0.005 s (doc/mpm.md: from 0.0005
+// s), and its pressure error at 0.032 s is no larger than the fine grid's.
 #include <algorithm>
 #include <cmath>
 #include <frost_test_paths.h>
@@ -72,7 +72,7 @@ main()
                           adaptive + "    set Indicators = region, temperature gradient, pore "
                                      "pressure gradient\n  end\n");
   // Thresholds low enough to refine ahead of both fields (doc/mpm.md): the grid is the fine one
-  // within its first steps, and no error is larger than the fine grid's.
+  // by t = 0.005 s, and the pressure error at 0.032 s is no larger than the fine grid's.
   const Result ahead =
       run("ahead",
           "  set Cells = 1, 25\n  subsection Adaptive refinement\n"
@@ -100,6 +100,7 @@ main()
   frost_tests::check(ahead.early == fine.early,
                      "refined ahead of both fields, the grid is the fine one by t = 0.005 s");
   frost_tests::check(ahead.error >= 0 && ahead.error <= fine.error,
-                     "refined ahead of both fields, the error is no larger than the fine grid's");
+                     "refined ahead of both fields, the pressure error is no larger than the "
+                     "fine grid's");
   return frost_tests::finish();
 }
