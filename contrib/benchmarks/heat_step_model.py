@@ -32,6 +32,8 @@ import argparse
 
 import numpy as np
 
+import p1_bounds  # the points' layout and the profiles' reader (same directory)
+
 TIMES = (0.05, 0.1, 0.2, 0.5)
 
 POROSITY = 0.3
@@ -101,10 +103,9 @@ class Energy:
 
 class Column:
     def __init__(self, h, H=9.0):
-        self.n = int(round(H / h))
+        self.n, _, self.points = p1_bounds.layout(h, H)
         self.h = h
         n = self.n
-        self.points = np.concatenate([[k * h + 0.25 * h, k * h + 0.75 * h] for k in range(n)])
         self.weight = np.full(len(self.points), h / 2)
         self.cell = (self.points // h).astype(int)
         s = (self.points - self.cell * h) / h
@@ -167,12 +168,14 @@ def run(column, energy, form, T0, top, dt, start=None):
             if theta == 0:
                 T = energy.temperature(E / c.V)
             else:
-                # Newton on the free nodes 1..n (the Jacobian is tridiagonal and SPD).
-                for iteration in range(61):
-                    R = (nodal_energy(T) - E)[1:]
+                # Newton on the free nodes 1..n (the Jacobian is tridiagonal and SPD), with
+                # steps halved until the residual falls: from 0 C the tangent has no latent heat
+                # yet, and full steps cycle across the freezing point.
+                R = (nodal_energy(T) - E)[1:]
+                for iteration in range(201):
                     if np.max(np.abs(R)) < 1e-12 * c.h * RHO_C * LATENT * POROSITY:
                         break
-                    if iteration == 60:
+                    if iteration == 200:
                         raise RuntimeError(f"form {form}: Newton's method did not converge at "
                                            f"t = {t:.6g} s (residual {np.max(np.abs(R)):.3g})")
                     Tp = c.at_points(T)
@@ -190,7 +193,14 @@ def run(column, energy, form, T0, top, dt, start=None):
                     largest = np.max(np.abs(step))
                     if largest > 1:
                         step /= largest
-                    T[1:] += step
+                    for _ in range(40):
+                        trial = T.copy()
+                        trial[1:] += step
+                        R_trial = (nodal_energy(trial) - E)[1:]
+                        if np.max(np.abs(R_trial)) < np.max(np.abs(R)):
+                            break
+                        step /= 2
+                    T, R = trial, R_trial
             T[0] = top
             E[0] = nodal_energy(T)[0]
             k += 1
@@ -200,9 +210,8 @@ def run(column, energy, form, T0, top, dt, start=None):
 
 
 def reference(prefix, t, points):
-    d = np.genfromtxt(f"{prefix}{t:g}.csv", delimiter=",", names=True)
-    order = np.argsort(d["depth"])
-    return np.interp(points, d["depth"][order], d["T"][order])
+    depth, T = p1_bounds.read(f"{prefix}{t:g}.csv")
+    return np.interp(points, depth, T)
 
 
 def main():

@@ -60,26 +60,26 @@ namespace
 int
 main()
 {
-  const Result      fine     = run("fine", "  set Cells = 2, 50\n");
-  const std::string adaptive = "  set Cells = 1, 25\n  subsection Adaptive refinement\n"
-                               "    set Region = y > 0.8\n    set Temperature gradient = 1\n"
-                               "    set Pore pressure gradient = 10e3\n"
-                               "    set Maximum level = 1\n    set Initial cycles = 1\n"
-                               "    set Interval = 50\n";
-  const Result      without =
-      run("without", adaptive + "    set Indicators = region, temperature gradient\n  end\n");
-  const Result with = run("with",
-                          adaptive + "    set Indicators = region, temperature gradient, pore "
-                                     "pressure gradient\n  end\n");
+  const Result fine = run("fine", "  set Cells = 2, 50\n");
+  // 0.04 m cells refined once at the top (y > 0.8 m) and by the gradients given, every
+  // @p interval steps; with @p pressure the pore-pressure-gradient indicator too.
+  const auto adaptive = [](const std::string &temperature_gradient,
+                           const std::string &pressure_gradient,
+                           const std::string &interval,
+                           const bool         pressure)
+  {
+    return "  set Cells = 1, 25\n  subsection Adaptive refinement\n"
+           "    set Region = y > 0.8\n    set Temperature gradient = " +
+           temperature_gradient + "\n    set Pore pressure gradient = " + pressure_gradient +
+           "\n    set Maximum level = 1\n    set Initial cycles = 1\n    set Interval = " +
+           interval + "\n    set Indicators = region, temperature gradient" +
+           (pressure ? ", pore pressure gradient" : "") + "\n  end\n";
+  };
+  const Result without = run("without", adaptive("1", "10e3", "50", false));
+  const Result with    = run("with", adaptive("1", "10e3", "50", true));
   // Thresholds low enough to refine ahead of both fields (doc/mpm.md): the grid is the fine one
   // by t = 0.005 s, and the pressure error at 0.032 s is no larger than the fine grid's.
-  const Result ahead =
-      run("ahead",
-          "  set Cells = 1, 25\n  subsection Adaptive refinement\n"
-          "    set Region = y > 0.8\n    set Temperature gradient = 0.01\n"
-          "    set Pore pressure gradient = 100\n    set Maximum level = 1\n"
-          "    set Initial cycles = 1\n    set Interval = 5\n"
-          "    set Indicators = region, temperature gradient, pore pressure gradient\n  end\n");
+  const Result ahead = run("ahead", adaptive("0.01", "100", "5", true));
   std::cout << "largest p error / q_s at t = 0.032 s: uniform 0.02 m "
             << frost_tests::sig(fine.error, 2) << ", adaptive without the pressure indicator "
             << frost_tests::sig(without.error, 2) << ", with it " << frost_tests::sig(with.error, 2)
