@@ -3,7 +3,8 @@
 the verification columns of doc/mpm.md before building one into Frost.
 
 usage: heat_step_model.py --profiles PREFIX [--h 0.2] [--dt 1e-4] [--T0 -5] [--top 5]
-                          [--forms lumped,consistent,theta=0.5,latent] [--show T:N] [--start T]
+                          [--forms lumped,consistent,theta=0.5,latent,latent/8,points]
+                          [--show T:N] [--start T]
 
 The column 0 <= depth <= 9 m starts at T0 and its top is held at `top` from t = 0; the bottom is
 insulated. Material: porosity 0.3, Table 2's densities, heat capacities 800 / 4200 / 2060 J/kg/C,
@@ -21,7 +22,15 @@ holds:
                nonlinear system sum_p V_p N_I e(T_h) = E_I by Newton's method at every step;
   theta=X      X consistent + (1 - X) lumped;
   latent       the sensible part lumped (V_I of the energy without latent heat at T_I), the latent
-               part consistent.
+               part consistent;
+  latent/K     the same with the latent part integrated over K midpoints per cell instead of the
+               two points (the conduction and the printed temperatures stay at the points): a
+               Galerkin latent term, with the front resolved within the cell;
+  points       the points hold the energy (a FLIP of energy): the nodal temperatures are the
+               means of their points' temperatures, each node's change of energy density is
+               handed to the points in proportion to N_I, and each point's temperature is that
+               of its own energy (the fixed node hands the change that brings its points' mean
+               energy to that of the boundary temperature).
 For each form it prints the largest |T - T_ref| over the points at t = 0.05, 0.1, 0.2 and 0.5 s,
 against the profiles PREFIX0.05.csv ... PREFIX0.5.csv of `build/freezing_reference column
 cells=N T0=.. top=.. times=T profile=PREFIXT.csv`. --show T:N also prints the first N points at
@@ -29,6 +38,7 @@ time T (depth, T, T_ref, difference). --start T starts at time T from the refere
 the nodes (PREFIX<T>.csv), to tell an error made early from one the front makes as it goes.
 """
 import argparse
+import copy
 
 import numpy as np
 
@@ -112,6 +122,27 @@ class Column:
         self.N0, self.N1 = 1 - s, s
         self.V = np.full(n + 1, h)
         self.V[0] = self.V[-1] = h / 2
+        # Where the consistent (latent) part is integrated: the points, unless with_quadrature().
+        self.q_weight, self.q_cell, self.q_N0, self.q_N1 = self.weight, self.cell, self.N0, self.N1
+
+    def with_quadrature(self, K):
+        """A copy whose consistent part is integrated over K midpoints per cell."""
+        q = copy.copy(self)
+        x = np.concatenate([k * self.h + (np.arange(K) + 0.5) * self.h / K for k in range(self.n)])
+        q.q_weight = np.full(len(x), self.h / K)
+        q.q_cell = np.repeat(np.arange(self.n), K)
+        s = (x - q.q_cell * self.h) / self.h
+        q.q_N0, q.q_N1 = 1 - s, s
+        return q
+
+    def at_quadrature(self, T):
+        return self.q_N0 * T[self.q_cell] + self.q_N1 * T[self.q_cell + 1]
+
+    def scatter_quadrature(self, values_0, values_1):
+        out = np.zeros(self.n + 1)
+        np.add.at(out, self.q_cell, values_0)
+        np.add.at(out, self.q_cell + 1, values_1)
+        return out
 
     def at_points(self, T):
         return self.N0 * T[self.cell] + self.N1 * T[self.cell + 1]
@@ -122,8 +153,11 @@ class Column:
         np.add.at(out, self.cell + 1, values_1)
         return out
 
-    def heat_flow(self, T):
-        Tp = self.at_points(T)
+    def heat_flow(self, T, Tp=None):
+        """The nodal heat flow of Eq. 24, with kappa at the points' temperatures Tp (by default
+        interpolated from T)."""
+        if Tp is None:
+            Tp = self.at_points(T)
         q = self.weight * conductivity(Tp) * (T[self.cell + 1] - T[self.cell]) / self.h**2
         return self.scatter(q, -q)
 
@@ -132,13 +166,47 @@ def latent_energy(T):
     return -RHO_C * LATENT * POROSITY * (1 - saturation(T))
 
 
+def run_points(column, energy, T0, top, dt, start=None):
+    """The form 'points': the points hold the energy."""
+    c = column
+    Tp = np.full(len(c.points), float(T0))
+    t_start = 0.0
+    if start is not None:
+        t_start, T = start
+        Tp = c.at_points(T)
+    ep = energy(Tp)
+    V = c.scatter(c.weight * c.N0, c.weight * c.N1)
+    e_top = energy(np.array([float(top)]))[0]
+    t, k, result = t_start, 0, {}
+    for t_out in TIMES:
+        if t_out <= t_start:
+            continue
+        while t < t_out - 1e-12:
+            T = c.scatter(c.weight * c.N0 * Tp, c.weight * c.N1 * Tp) / V
+            T[0] = top
+            de = dt * c.heat_flow(T, Tp) / V
+            de[0] = e_top - c.scatter(c.weight * c.N0 * ep, c.weight * c.N1 * ep)[0] / V[0]
+            ep = ep + c.N0 * de[c.cell] + c.N1 * de[c.cell + 1]
+            Tp = energy.temperature(ep)
+            k += 1
+            t = t_start + k * dt
+        result[t_out] = Tp.copy()
+    return result
+
+
 def run(column, energy, form, T0, top, dt, start=None):
+    if form == "points":
+        return run_points(column, energy, T0, top, dt, start)
     # latent: the sensible part lumped, the latent part consistent.
-    latent_only = form == "latent"
-    theta = {"lumped": 0.0, "consistent": 1.0, "latent": 1.0}.get(form)
+    latent_only = form == "latent" or form.startswith("latent/")
+    theta = 1.0 if latent_only else {"lumped": 0.0, "consistent": 1.0}.get(form)
     if theta is None:
+        if not form.startswith("theta="):
+            raise SystemExit(f"heat_step_model.py: unknown form '{form}'")
         theta = float(form.split("=")[1])
     c = column
+    if form.startswith("latent/"):
+        c = column.with_quadrature(int(form.split("/")[1]))
 
     def consistent_part(T):
         return latent_energy(T) if latent_only else energy(T)
@@ -147,9 +215,9 @@ def run(column, energy, form, T0, top, dt, start=None):
         return energy(T) - latent_energy(T) if latent_only else energy(T)
 
     def nodal_energy(T):
-        ep = c.weight * consistent_part(c.at_points(T))
+        ep = c.q_weight * consistent_part(c.at_quadrature(T))
         lumped = (1.0 if latent_only else 1 - theta) * c.V * lumped_part(T)
-        return theta * c.scatter(c.N0 * ep, c.N1 * ep) + lumped
+        return theta * c.scatter_quadrature(c.q_N0 * ep, c.q_N1 * ep) + lumped
 
     T = np.full(c.n + 1, float(T0))
     t_start = 0.0
@@ -178,16 +246,16 @@ def run(column, energy, form, T0, top, dt, start=None):
                     if iteration == 200:
                         raise RuntimeError(f"form {form}: Newton's method did not converge at "
                                            f"t = {t:.6g} s (residual {np.max(np.abs(R)):.3g})")
-                    Tp = c.at_points(T)
+                    Tq = c.at_quadrature(T)
                     if latent_only:
-                        dq = c.weight * (apparent_capacity(Tp) - capacity(Tp))
+                        dq = c.q_weight * (apparent_capacity(Tq) - capacity(Tq))
                         lumped_slope = c.V * capacity(T)
                     else:
-                        dq = theta * c.weight * apparent_capacity(Tp)
+                        dq = theta * c.q_weight * apparent_capacity(Tq)
                         lumped_slope = (1 - theta) * c.V * apparent_capacity(T)
-                    diag = c.scatter(dq * c.N0**2, dq * c.N1**2) + lumped_slope
+                    diag = c.scatter_quadrature(dq * c.q_N0**2, dq * c.q_N1**2) + lumped_slope
                     off = np.zeros(c.n)
-                    np.add.at(off, c.cell, dq * c.N0 * c.N1)
+                    np.add.at(off, c.q_cell, dq * c.q_N0 * c.q_N1)
                     J = np.diag(diag[1:]) + np.diag(off[1:], 1) + np.diag(off[1:], -1)
                     step = np.linalg.solve(J, -R)
                     largest = np.max(np.abs(step))
