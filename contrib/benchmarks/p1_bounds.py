@@ -22,13 +22,21 @@ With --scheme, one COARSE.csv per PROFILE.csv (a profile of the reference's own 
 grid, e.g. cells=45 for h = 0.2 m), it also prints how far that profile, interpolated linearly to
 the points, is from PROFILE.csv there and at its own nodes.
 """
+import os
 import sys
 
 import numpy as np
 
 
 def read(path, H=None):
-    d = np.genfromtxt(path, delimiter=",", names=True)
+    try:
+        d = np.genfromtxt(path, delimiter=",", names=True)
+    except OSError as e:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: cannot read the profile {path} ({e.strerror or e}); make it with "
+                 "build/freezing_reference column ... profile=FILE")
+    if d.dtype.names is None or not {"depth", "T"} <= set(d.dtype.names):
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path} is not a profile of build/freezing_reference (it needs "
+                 "the columns depth and T)")
     order = np.argsort(d["depth"])
     z = d["depth"][order]
     if H is not None and (abs(z[0]) > 1e-9 or abs(z[-1] - H) > 1e-9 * H):
