@@ -30,7 +30,7 @@ holds:
                means of their points' temperatures, each node's change of energy density is
                handed to the points in proportion to N_I, and each point's temperature is that
                of its own energy (the fixed node hands the change that brings its points' mean
-               energy to that of the boundary temperature).
+               energy, after the step, to that of the boundary temperature).
 For each form it prints the largest |T - T_ref| over the points at t = 0.05, 0.1, 0.2 and 0.5 s,
 against the profiles PREFIX0.05.csv ... PREFIX0.5.csv of `build/freezing_reference column
 cells=N T0=.. top=.. times=T profile=PREFIXT.csv`. --show T:N also prints the first N points at
@@ -185,7 +185,13 @@ def run_points(column, energy, T0, top, dt, start=None):
             T = c.scatter(c.weight * c.N0 * Tp, c.weight * c.N1 * Tp) / V
             T[0] = top
             de = dt * c.heat_flow(T, Tp) / V
-            de[0] = e_top - c.scatter(c.weight * c.N0 * ep, c.weight * c.N1 * ep)[0] / V[0]
+            # The fixed node's change: the one that brings its points' mean energy to e(top),
+            # given its neighbour's change (the top cell's points take both).
+            top_cell = c.cell == 0
+            w0 = c.weight[top_cell] * c.N0[top_cell]
+            mean = np.sum(w0 * ep[top_cell]) / V[0]
+            de[0] = (e_top - mean - de[1] * np.sum(w0 * c.N1[top_cell]) / V[0]) / (
+                np.sum(w0 * c.N0[top_cell]) / V[0])
             ep = ep + c.N0 * de[c.cell] + c.N1 * de[c.cell + 1]
             Tp = energy.temperature(ep)
             k += 1
@@ -206,7 +212,11 @@ def run(column, energy, form, T0, top, dt, start=None):
         theta = float(form.split("=")[1])
     c = column
     if form.startswith("latent/"):
-        c = column.with_quadrature(int(form.split("/")[1]))
+        K = form.split("/")[1]
+        if not K.isdigit() or int(K) < 1:
+            raise SystemExit(f"heat_step_model.py: form '{form}': K must be a whole number of "
+                             "midpoints per cell, at least 1")
+        c = column.with_quadrature(int(K))
 
     def consistent_part(T):
         return latent_energy(T) if latent_only else energy(T)

@@ -24,23 +24,31 @@ the points, is from PROFILE.csv there and at its own nodes.
 """
 import os
 import sys
+import warnings
 
 import numpy as np
 
 
 def read(path, H=None):
+    """A profile's depths (sorted) and temperatures; one line and exit 1 if it cannot be read."""
+    me = os.path.basename(sys.argv[0])
+    how = "make it with build/freezing_reference column ... profile=FILE"
     try:
-        d = np.genfromtxt(path, delimiter=",", names=True)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # ragged or empty files: an error, not a warning
+            d = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
     except OSError as e:
-        sys.exit(f"{os.path.basename(sys.argv[0])}: cannot read the profile {path} ({e.strerror or e}); make it with "
-                 "build/freezing_reference column ... profile=FILE")
-    if d.dtype.names is None or not {"depth", "T"} <= set(d.dtype.names):
-        sys.exit(f"{os.path.basename(sys.argv[0])}: {path} is not a profile of build/freezing_reference (it needs "
-                 "the columns depth and T)")
+        sys.exit(f"{me}: cannot read the profile {path} ({e.strerror or e}); {how}")
+    except (ValueError, UserWarning) as e:
+        why = " ".join(str(e).split())
+        sys.exit(f"{me}: {path} is not a profile of build/freezing_reference ({why}); {how}")
+    if d.dtype.names is None or not {"depth", "T"} <= set(d.dtype.names) or len(d) < 2:
+        sys.exit(f"{me}: {path} is not a profile of build/freezing_reference (it needs the "
+                 f"columns depth and T and at least two rows); {how}")
     order = np.argsort(d["depth"])
     z = d["depth"][order]
     if H is not None and (abs(z[0]) > 1e-9 or abs(z[-1] - H) > 1e-9 * H):
-        sys.exit(f"p1_bounds.py: {path} spans depths {z[0]} to {z[-1]} m, not 0 to {H} m "
+        sys.exit(f"{me}: {path} spans depths {z[0]} to {z[-1]} m, not 0 to {H} m "
                  "(set --H to the column's height)")
     return z, d["T"][order]
 
