@@ -6,13 +6,13 @@ usage: ice_extent.py DIR [--thresholds 1e-3,1e-2]
 
 DIR holds the particle snapshots particles_t=T.csv of a run (Output/Snapshot times), with the
 columns x, y and Sl. For each snapshot time and threshold s it prints the fraction of the points
-with S_c = 1 - S_l above s now, and the fraction above s at this or any earlier snapshot (the
-zone a one-way promotion would have reached, without the neighbourhood; sampled at the
-snapshots only, so a lower bound on it). Last, for each
-threshold, the time average of the first fraction over the snapshots (trapezoids, from a zero
-fraction at t = 0): the DEM work, against the all-DEM run's, of a model that had an RVE exactly
-where S_c > s and nowhere else, with no cost for promotion. The points are matched between
-snapshots by their position in the file (the snapshots are sorted by point id).
+with S_c = 1 - S_l above s now, and the fraction above s at this or any earlier snapshot (the zone
+a one-way promotion would have reached, without the neighbourhood; sampled at the snapshots only,
+so a lower bound on it). Last, for each threshold, the time average of the first fraction over the
+snapshots (trapezoids, from a zero fraction at t = 0): the DEM work, against the all-DEM run's, of
+a model that had an RVE exactly where S_c > s and nowhere else, with no cost for promotion. The
+points are matched between snapshots by their position in the file (the snapshots are sorted by
+point id).
 """
 import argparse
 import glob
