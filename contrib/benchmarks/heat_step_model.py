@@ -111,40 +111,16 @@ class Energy:
         return np.interp(e, self.e, self.T)
 
 
-class Column:
-    def __init__(self, h, H=9.0):
-        self.n, _, self.points = p1_bounds.layout(h, H)
-        self.h = h
-        n = self.n
-        self.weight = np.full(len(self.points), h / 2)
-        self.cell = (self.points // h).astype(int)
-        s = (self.points - self.cell * h) / h
+class Sampling:
+    """Places x in cells of size h (cell[k] holds x[k]) with weights: nodal values interpolated
+    linearly to them, and their values summed back to the nodes with the same shape functions."""
+
+    def __init__(self, x, weight, cell, h, n):
+        self.weight, self.cell, self.n = weight, cell, n
+        s = (x - cell * h) / h
         self.N0, self.N1 = 1 - s, s
-        self.V = np.full(n + 1, h)
-        self.V[0] = self.V[-1] = h / 2
-        # Where the consistent (latent) part is integrated: the points, unless with_quadrature().
-        self.q_weight, self.q_cell, self.q_N0, self.q_N1 = self.weight, self.cell, self.N0, self.N1
 
-    def with_quadrature(self, K):
-        """A copy whose consistent part is integrated over K midpoints per cell."""
-        q = copy.copy(self)
-        x = np.concatenate([k * self.h + (np.arange(K) + 0.5) * self.h / K for k in range(self.n)])
-        q.q_weight = np.full(len(x), self.h / K)
-        q.q_cell = np.repeat(np.arange(self.n), K)
-        s = (x - q.q_cell * self.h) / self.h
-        q.q_N0, q.q_N1 = 1 - s, s
-        return q
-
-    def at_quadrature(self, T):
-        return self.q_N0 * T[self.q_cell] + self.q_N1 * T[self.q_cell + 1]
-
-    def scatter_quadrature(self, values_0, values_1):
-        out = np.zeros(self.n + 1)
-        np.add.at(out, self.q_cell, values_0)
-        np.add.at(out, self.q_cell + 1, values_1)
-        return out
-
-    def at_points(self, T):
+    def at(self, T):
         return self.N0 * T[self.cell] + self.N1 * T[self.cell + 1]
 
     def scatter(self, values_0, values_1):
@@ -152,6 +128,30 @@ class Column:
         np.add.at(out, self.cell, values_0)
         np.add.at(out, self.cell + 1, values_1)
         return out
+
+
+class Column:
+    def __init__(self, h, H=9.0):
+        self.n, _, self.points = p1_bounds.layout(h, H)
+        self.h = h
+        n = self.n
+        self.sampling = Sampling(self.points, np.full(len(self.points), h / 2),
+                                 (self.points // h).astype(int), h, n)
+        self.weight, self.cell = self.sampling.weight, self.sampling.cell
+        self.N0, self.N1 = self.sampling.N0, self.sampling.N1
+        self.at_points, self.scatter = self.sampling.at, self.sampling.scatter
+        self.V = np.full(n + 1, h)
+        self.V[0] = self.V[-1] = h / 2
+        # Where the consistent (latent) part is integrated: the points, unless with_quadrature().
+        self.quadrature = self.sampling
+
+    def with_quadrature(self, K):
+        """A copy whose consistent part is integrated over K midpoints per cell."""
+        q = copy.copy(self)
+        x = np.concatenate([k * self.h + (np.arange(K) + 0.5) * self.h / K for k in range(self.n)])
+        q.quadrature = Sampling(x, np.full(len(x), self.h / K), np.repeat(np.arange(self.n), K),
+                                self.h, self.n)
+        return q
 
     def heat_flow(self, T, Tp=None):
         """The nodal heat flow of Eq. 24, with kappa at the points' temperatures Tp (by default
@@ -225,9 +225,10 @@ def run(column, energy, form, T0, top, dt, start=None):
         return energy(T) - latent_energy(T) if latent_only else energy(T)
 
     def nodal_energy(T):
-        ep = c.q_weight * consistent_part(c.at_quadrature(T))
+        q = c.quadrature
+        ep = q.weight * consistent_part(q.at(T))
         lumped = (1.0 if latent_only else 1 - theta) * c.V * lumped_part(T)
-        return theta * c.scatter_quadrature(c.q_N0 * ep, c.q_N1 * ep) + lumped
+        return theta * q.scatter(q.N0 * ep, q.N1 * ep) + lumped
 
     T = np.full(c.n + 1, float(T0))
     t_start = 0.0
@@ -256,16 +257,17 @@ def run(column, energy, form, T0, top, dt, start=None):
                     if iteration == 200:
                         raise RuntimeError(f"form {form}: Newton's method did not converge at "
                                            f"t = {t:.6g} s (residual {np.max(np.abs(R)):.3g})")
-                    Tq = c.at_quadrature(T)
+                    q = c.quadrature
+                    Tq = q.at(T)
                     if latent_only:
-                        dq = c.q_weight * (apparent_capacity(Tq) - capacity(Tq))
+                        dq = q.weight * (apparent_capacity(Tq) - capacity(Tq))
                         lumped_slope = c.V * capacity(T)
                     else:
-                        dq = theta * c.q_weight * apparent_capacity(Tq)
+                        dq = theta * q.weight * apparent_capacity(Tq)
                         lumped_slope = (1 - theta) * c.V * apparent_capacity(T)
-                    diag = c.scatter_quadrature(dq * c.q_N0**2, dq * c.q_N1**2) + lumped_slope
+                    diag = q.scatter(dq * q.N0**2, dq * q.N1**2) + lumped_slope
                     off = np.zeros(c.n)
-                    np.add.at(off, c.q_cell, dq * c.q_N0 * c.q_N1)
+                    np.add.at(off, q.cell, dq * q.N0 * q.N1)
                     J = np.diag(diag[1:]) + np.diag(off[1:], 1) + np.diag(off[1:], -1)
                     step = np.linalg.solve(J, -R)
                     largest = np.max(np.abs(step))
