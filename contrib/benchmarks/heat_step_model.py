@@ -177,6 +177,11 @@ def run_points(column, energy, T0, top, dt, start=None):
     ep = energy(Tp)
     V = c.scatter(c.weight * c.N0, c.weight * c.N1)
     e_top = energy(np.array([float(top)]))[0]
+    # The fixed node's change is the one that brings its points' mean energy to e(top), given
+    # its neighbour's change (the top cell's points take both): the weights of that balance.
+    top_cell = c.cell == 0
+    w0 = c.weight[top_cell] * c.N0[top_cell] / V[0]
+    own, neighbour = np.sum(w0 * c.N0[top_cell]), np.sum(w0 * c.N1[top_cell])
     t, k, result = t_start, 0, {}
     for t_out in TIMES:
         if t_out <= t_start:
@@ -185,13 +190,7 @@ def run_points(column, energy, T0, top, dt, start=None):
             T = c.scatter(c.weight * c.N0 * Tp, c.weight * c.N1 * Tp) / V
             T[0] = top
             de = dt * c.heat_flow(T, Tp) / V
-            # The fixed node's change: the one that brings its points' mean energy to e(top),
-            # given its neighbour's change (the top cell's points take both).
-            top_cell = c.cell == 0
-            w0 = c.weight[top_cell] * c.N0[top_cell]
-            mean = np.sum(w0 * ep[top_cell]) / V[0]
-            de[0] = (e_top - mean - de[1] * np.sum(w0 * c.N1[top_cell]) / V[0]) / (
-                np.sum(w0 * c.N0[top_cell]) / V[0])
+            de[0] = (e_top - np.sum(w0 * ep[top_cell]) - de[1] * neighbour) / own
             ep = ep + c.N0 * de[c.cell] + c.N1 * de[c.cell + 1]
             Tp = energy.temperature(ep)
             k += 1
