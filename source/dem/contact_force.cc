@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#if defined(__SSE2__)
+#  include <emmintrin.h>
+#endif
 
 namespace frost
 {
@@ -18,6 +23,129 @@ namespace frost
     }
 
 
+    namespace
+    {
+      /**
+       * What the contact law needs of every pair before its branches: the branch vector d, |d|^2,
+       * r_i + r_j, |d|, 1 / |d|, the harmonic radius and the relative tangential velocity. One
+       * array per quantity, filled by a loop without branches or writes to the grains, which
+       * does two pairs at a time where SSE2 is there. Each lane does the operations of the
+       * scalar expression in its order and SSE2 rounds as scalar arithmetic does, so the
+       * values, and the forces made from them, are bitwise those of one loop over the pairs.
+       */
+      struct PairGeometry
+      {
+        std::vector<double> storage;
+        double             *dx, *dy, *dist2, *R, *dist, *inv, *r_harm, *vt;
+
+        void
+        reserve(const std::size_t n)
+        {
+          if (storage.size() < 8 * n)
+            storage.resize(8 * n);
+          dx     = storage.data();
+          dy     = dx + n;
+          dist2  = dy + n;
+          R      = dist2 + n;
+          dist   = R + n;
+          inv    = dist + n;
+          r_harm = inv + n;
+          vt     = r_harm + n;
+        }
+      };
+
+
+      /// One set per thread: an RVE's pass over its pairs overwrites it before reading it.
+      PairGeometry &
+      pair_geometry()
+      {
+        static thread_local PairGeometry g;
+        return g;
+      }
+
+
+      void
+      compute_pair_geometry(const RveState &state, const Mat2 &L, PairGeometry &w)
+      {
+        const Grains &g             = state.grains;
+        const double *__restrict sx = g.sx.data(), *__restrict sy = g.sy.data();
+        const double *__restrict vx = g.vx.data(), *__restrict vy = g.vy.data();
+        const double *__restrict om = g.omega.data(), *__restrict r = g.r.data();
+        const Pair *__restrict pairs = state.pairs.data();
+        const Mat2        H          = state.cell;
+        const std::size_t n          = state.pairs.size();
+        double *__restrict w_dx = w.dx, *__restrict w_dy = w.dy, *__restrict w_d2 = w.dist2;
+        double *__restrict w_R = w.R, *__restrict w_dist = w.dist, *__restrict w_inv = w.inv;
+        double *__restrict w_rh = w.r_harm, *__restrict w_vt = w.vt;
+        std::size_t k = 0;
+#if defined(__SSE2__)
+        const __m128d Hxx = _mm_set1_pd(H.xx), Hxy = _mm_set1_pd(H.xy);
+        const __m128d Hyx = _mm_set1_pd(H.yx), Hyy = _mm_set1_pd(H.yy);
+        const __m128d Lxx = _mm_set1_pd(L.xx), Lxy = _mm_set1_pd(L.xy);
+        const __m128d Lyx = _mm_set1_pd(L.yx), Lyy = _mm_set1_pd(L.yy);
+        const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0), sign = _mm_set1_pd(-0.0);
+        for (; k + 1 < n; k += 2)
+        {
+          const Pair &a = pairs[k], &b = pairs[k + 1];
+          // Lane 0 is pair k, lane 1 pair k + 1.
+          auto of_i = [&](const double *__restrict v) { return _mm_set_pd(v[b.i], v[a.i]); };
+          auto of_j = [&](const double *__restrict v) { return _mm_set_pd(v[b.j], v[a.j]); };
+          const __m128d dsx =
+              _mm_add_pd(_mm_sub_pd(of_j(sx), of_i(sx)), _mm_set_pd(b.image_x, a.image_x));
+          const __m128d dsy =
+              _mm_add_pd(_mm_sub_pd(of_j(sy), of_i(sy)), _mm_set_pd(b.image_y, a.image_y));
+          const __m128d dx = _mm_add_pd(_mm_mul_pd(Hxx, dsx), _mm_mul_pd(Hxy, dsy));
+          const __m128d dy = _mm_add_pd(_mm_mul_pd(Hyx, dsx), _mm_mul_pd(Hyy, dsy));
+          const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+          const __m128d ri = of_i(r), rj = of_j(r);
+          const __m128d R    = _mm_add_pd(ri, rj);
+          const __m128d dist = _mm_sqrt_pd(d2), inv = _mm_div_pd(one, dist);
+          const __m128d nx = _mm_mul_pd(dx, inv), ny = _mm_mul_pd(dy, inv);
+          const __m128d tx = _mm_xor_pd(ny, sign); // t = (-n_y, n_x), negated exactly
+          const __m128d rvx =
+              _mm_add_pd(_mm_add_pd(_mm_sub_pd(of_j(vx), of_i(vx)), _mm_mul_pd(Lxx, dx)),
+                         _mm_mul_pd(Lxy, dy));
+          const __m128d rvy =
+              _mm_add_pd(_mm_add_pd(_mm_sub_pd(of_j(vy), of_i(vy)), _mm_mul_pd(Lyx, dx)),
+                         _mm_mul_pd(Lyy, dy));
+          __m128d vt = _mm_add_pd(_mm_mul_pd(rvx, tx), _mm_mul_pd(rvy, nx));
+          vt         = _mm_sub_pd(vt, _mm_mul_pd(of_i(om), ri));
+          vt         = _mm_sub_pd(vt, _mm_mul_pd(of_j(om), rj));
+          _mm_storeu_pd(w_dx + k, dx);
+          _mm_storeu_pd(w_dy + k, dy);
+          _mm_storeu_pd(w_d2 + k, d2);
+          _mm_storeu_pd(w_R + k, R);
+          _mm_storeu_pd(w_dist + k, dist);
+          _mm_storeu_pd(w_inv + k, inv);
+          _mm_storeu_pd(w_rh + k, _mm_div_pd(_mm_mul_pd(_mm_mul_pd(two, ri), rj), R));
+          _mm_storeu_pd(w_vt + k, vt);
+        }
+#endif
+        for (; k < n; ++k)
+        {
+          const Pair        &p = pairs[k];
+          const unsigned int i = p.i, j = p.j;
+          const double       dsx = sx[j] - sx[i] + p.image_x, dsy = sy[j] - sy[i] + p.image_y;
+          const double       dx = H.xx * dsx + H.xy * dsy, dy = H.yx * dsx + H.yy * dsy;
+          const double       dist2 = dx * dx + dy * dy;
+          const double       ri = r[i], rj = r[j], R = ri + rj;
+          const double       dist = std::sqrt(dist2), inv = 1.0 / dist;
+          const double       nx = dx * inv, ny = dy * inv, tx = -ny, ty = nx;
+          const double       rvx = vx[j] - vx[i] + L.xx * dx + L.xy * dy;
+          const double       rvy = vy[j] - vy[i] + L.yx * dx + L.yy * dy;
+          w_dx[k]                = dx;
+          w_dy[k]                = dy;
+          w_d2[k]                = dist2;
+          w_R[k]                 = R;
+          w_dist[k]              = dist;
+          w_inv[k]               = inv;
+          w_rh[k]                = 2 * ri * rj / R;
+          w_vt[k]                = rvx * tx + rvy * ty - om[i] * ri - om[j] * rj;
+        }
+      }
+    } // namespace
+
+
     void
     compute_contact_forces(RveState         &state,
                            const ContactLaw &law,
@@ -28,43 +156,40 @@ namespace frost
       Grains &g = state.grains;
       // Raw pointers: the loop below is the hot spot of Frost and must not go through bounds or
       // aliasing checks of std::vector.
-      const double *__restrict sx = g.sx.data(), *__restrict sy = g.sy.data();
-      const double *__restrict vx = g.vx.data(), *__restrict vy = g.vy.data();
-      const double *__restrict om = g.omega.data(), *__restrict r = g.r.data();
+      const double *__restrict r = g.r.data();
       double *__restrict fx = g.fx.data(), *__restrict fy = g.fy.data();
       double *__restrict tq = g.torque.data();
 
-      const Mat2    H = state.cell;
+      PairGeometry &w = pair_geometry();
+      w.reserve(state.pairs.size());
+      compute_pair_geometry(state, L, w);
+
       const double  E = law.youngs_modulus, kt_ratio = law.stiffness_ratio, mu = law.friction;
       const double  Cn = law.normal_strength, Ct = law.shear_strength;
       double        s_xx = 0, s_xy = 0, s_yx = 0, s_yy = 0, sum_f = 0, max_overlap = 0;
       std::uint32_t n_contacts = 0, n_bonds = 0;
 
-      for (Pair &p : state.pairs)
+      const std::size_t n_pairs = state.pairs.size();
+      Pair *__restrict pairs    = state.pairs.data();
+      for (std::size_t k = 0; k < n_pairs; ++k)
       {
+        Pair              &p = pairs[k];
         const unsigned int i = p.i, j = p.j;
-        const double       dsx = sx[j] - sx[i] + p.image_x, dsy = sy[j] - sy[i] + p.image_y;
-        const double       dx = H.xx * dsx + H.xy * dsy, dy = H.yx * dsx + H.yy * dsy;
-        const double       dist2 = dx * dx + dy * dy;
-        const double       ri = r[i], rj = r[j], R = ri + rj;
+        const double       R      = w.R[k];
         const bool         bonded = p.flags & pair_bonded;
-        if (!bonded && dist2 >= R * R)
+        if (!bonded && w.dist2[k] >= R * R)
         {
           p.ft = 0; // out of contact: the tangential spring is released
           continue;
         }
-        const double dist = std::sqrt(dist2), inv = 1.0 / dist;
+        const double dx = w.dx[k], dy = w.dy[k], dist = w.dist[k], inv = w.inv[k];
+        const double ri = r[i], rj = r[j];
         const double nx = dx * inv, ny = dy * inv, tx = -ny, ty = nx;
         const double overlap = R - dist + (bonded ? p.gap0 : 0.0);
-        const double r_harm  = 2 * ri * rj / R;
+        const double r_harm  = w.r_harm[k];
         const double kn = E * r_harm, kt = kt_ratio * kn;
         double       fn = kn * overlap; // compression positive
-
-        // Relative velocity of j's contact point with respect to i's, homogeneous part L d.
-        const double rvx = vx[j] - vx[i] + L.xx * dx + L.xy * dy;
-        const double rvy = vy[j] - vy[i] + L.yx * dx + L.yy * dy;
-        const double vt  = rvx * tx + rvy * ty - om[i] * ri - om[j] * rj;
-        double       ft  = p.ft - kt * vt * dt;
+        double       ft = p.ft - kt * w.vt[k] * dt;
 
         if (bonded)
         {

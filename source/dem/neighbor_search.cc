@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#if defined(__SSE2__)
+#  include <emmintrin.h>
+#endif
 
 namespace frost
 {
@@ -109,8 +112,13 @@ namespace frost
                   const Vec2   d   = H * Vec2{g.sx[j] - sxi + ia, g.sy[j] - syi + ib};
                   const double cut = ri + g.r[j] + skin;
                   if (dot(d, d) < cut * cut)
-                    new_pairs.push_back(
-                        Pair{static_cast<std::uint32_t>(i), j, ia, ib, 0.0, 0.0, 0u, 0u});
+                    new_pairs.push_back(Pair{static_cast<std::uint32_t>(i),
+                                             j,
+                                             static_cast<std::int16_t>(ia),
+                                             static_cast<std::int16_t>(ib),
+                                             0u,
+                                             0.0,
+                                             0.0});
                 }
             }
           }
@@ -154,9 +162,14 @@ namespace frost
         }
         else if (old.flags != 0)
         {
-          Pair p = old;
-          p.image_x += wrap_x[p.j] - wrap_x[p.i];
-          p.image_y += wrap_y[p.j] - wrap_y[p.i];
+          Pair            p  = old;
+          const long long ix = p.image_x + static_cast<long long>(wrap_x[p.j]) - wrap_x[p.i];
+          const long long iy = p.image_y + static_cast<long long>(wrap_y[p.j]) - wrap_y[p.i];
+          if (!valid_pair_image(ix) || !valid_pair_image(iy))
+            throw std::runtime_error("a bonded pair's grains are more than 32767 cell periods "
+                                     "apart");
+          p.image_x = static_cast<std::int16_t>(ix);
+          p.image_y = static_cast<std::int16_t>(iy);
           kept.push_back(p);
         }
       }
@@ -198,8 +211,39 @@ namespace frost
       const Mat2   &H = state.cell;
       if (state.list_sx.size() != g.size())
         return true;
-      double max_d2 = 0, max_dr = 0, r_max = 0;
-      for (std::size_t k = 0; k < g.size(); ++k)
+      double      max_d2 = 0, max_dr = 0, r_max = 0;
+      std::size_t k = 0;
+#if defined(__SSE2__)
+      // Two grains at a time. _mm_max_pd(v, m) is std::max(m, v) lane by lane (NaN included), and
+      // a maximum does not depend on the order it is taken in: the same result as the scalar loop.
+      {
+        const double *__restrict sx = g.sx.data(), *__restrict sy = g.sy.data();
+        const double *__restrict lx = state.list_sx.data(), *__restrict ly = state.list_sy.data();
+        const double *__restrict r = g.r.data(), *__restrict lr = state.list_r.data();
+        const __m128d Hxx = _mm_set1_pd(H.xx), Hxy = _mm_set1_pd(H.xy);
+        const __m128d Hyx = _mm_set1_pd(H.yx), Hyy = _mm_set1_pd(H.yy);
+        __m128d       m_d2 = _mm_setzero_pd(), m_dr = _mm_setzero_pd(), m_r = _mm_setzero_pd();
+        for (; k + 1 < g.size(); k += 2)
+        {
+          const __m128d ux = _mm_sub_pd(_mm_loadu_pd(sx + k), _mm_loadu_pd(lx + k));
+          const __m128d uy = _mm_sub_pd(_mm_loadu_pd(sy + k), _mm_loadu_pd(ly + k));
+          const __m128d dx = _mm_add_pd(_mm_mul_pd(Hxx, ux), _mm_mul_pd(Hxy, uy));
+          const __m128d dy = _mm_add_pd(_mm_mul_pd(Hyx, ux), _mm_mul_pd(Hyy, uy));
+          const __m128d rk = _mm_loadu_pd(r + k);
+          m_d2             = _mm_max_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), m_d2);
+          m_dr             = _mm_max_pd(_mm_sub_pd(rk, _mm_loadu_pd(lr + k)), m_dr);
+          m_r              = _mm_max_pd(rk, m_r);
+        }
+        double lanes[2];
+        _mm_storeu_pd(lanes, m_d2);
+        max_d2 = std::max(lanes[0], lanes[1]);
+        _mm_storeu_pd(lanes, m_dr);
+        max_dr = std::max(lanes[0], lanes[1]);
+        _mm_storeu_pd(lanes, m_r);
+        r_max = std::max(lanes[0], lanes[1]);
+      }
+#endif
+      for (; k < g.size(); ++k)
       {
         const Vec2 d = H * Vec2{g.sx[k] - state.list_sx[k], g.sy[k] - state.list_sy[k]};
         max_d2       = std::max(max_d2, dot(d, d));

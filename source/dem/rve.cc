@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#if defined(__SSE2__)
+#  include <emmintrin.h>
+#endif
 
 namespace frost
 {
@@ -145,8 +148,43 @@ namespace frost
       const double *__restrict fx = g.fx.data(), *__restrict fy = g.fy.data();
       const double *__restrict tq = g.torque.data();
       const double *__restrict im = g.inv_mass.data(), *__restrict ii = g.inv_inertia.data();
-      double net = 0; // sum of |net force|, for the unbalanced-force ratio
-      for (std::size_t k = 0; k < n; ++k)
+      double      net = 0; // sum of |net force|, for the unbalanced-force ratio
+      std::size_t k   = 0;
+#if defined(__SSE2__)
+      // Two grains at a time, each lane with the scalar loop's operations in its order (SSE2
+      // rounds as scalar arithmetic does), and |F| summed in the grains' order: bitwise the same.
+      {
+        const __m128d a = _mm_set1_pd(alpha), step = _mm_set1_pd(dt), zero = _mm_setzero_pd();
+        const __m128d one = _mm_set1_pd(1.0), sign = _mm_set1_pd(-0.0);
+        for (; k + 1 < n; k += 2)
+        {
+          const __m128d v_x = _mm_loadu_pd(vx + k), v_y = _mm_loadu_pd(vy + k);
+          const __m128d f_x = _mm_loadu_pd(fx + k), f_y = _mm_loadu_pd(fy + k);
+          const __m128d t = _mm_loadu_pd(tq + k), w = _mm_loadu_pd(om + k);
+          const __m128d v2 = _mm_add_pd(_mm_mul_pd(v_x, v_x), _mm_mul_pd(v_y, v_y));
+          const __m128d f2 = _mm_add_pd(_mm_mul_pd(f_x, f_x), _mm_mul_pd(f_y, f_y));
+          // c = alpha sqrt(f2 / v2) where v2 > 0, else 0 (the masked lanes' NaN is dropped).
+          const __m128d c =
+              _mm_and_pd(_mm_cmpgt_pd(v2, zero), _mm_mul_pd(a, _mm_sqrt_pd(_mm_div_pd(f2, v2))));
+          const __m128d f = _mm_sqrt_pd(f2);
+          net += _mm_cvtsd_f64(f);
+          net += _mm_cvtsd_f64(_mm_unpackhi_pd(f, f));
+          const __m128d ax  = _mm_sub_pd(f_x, _mm_mul_pd(c, v_x));
+          const __m128d ay  = _mm_sub_pd(f_y, _mm_mul_pd(c, v_y));
+          const __m128d sgn = _mm_sub_pd(_mm_and_pd(_mm_cmpgt_pd(w, zero), one),
+                                         _mm_and_pd(_mm_cmplt_pd(w, zero), one));
+          const __m128d at  = _mm_sub_pd(t, _mm_mul_pd(_mm_mul_pd(a, _mm_andnot_pd(sign, t)), sgn));
+          const __m128d m   = _mm_mul_pd(step, _mm_loadu_pd(im + k));
+          _mm_storeu_pd(vx + k, _mm_add_pd(v_x, _mm_mul_pd(m, ax)));
+          _mm_storeu_pd(vy + k, _mm_add_pd(v_y, _mm_mul_pd(m, ay)));
+          const __m128d w_new =
+              _mm_add_pd(w, _mm_mul_pd(_mm_mul_pd(step, _mm_loadu_pd(ii + k)), at));
+          _mm_storeu_pd(om + k, w_new);
+          _mm_storeu_pd(rot + k, _mm_add_pd(_mm_loadu_pd(rot + k), _mm_mul_pd(step, w_new)));
+        }
+      }
+#endif
+      for (; k < n; ++k)
       {
         const double v2 = vx[k] * vx[k] + vy[k] * vy[k];
         const double f2 = fx[k] * fx[k] + fy[k] * fy[k];

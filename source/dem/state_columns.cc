@@ -292,7 +292,6 @@ namespace frost
               p.i     = values[3 * at];
               p.j     = values[3 * at + 1];
               p.flags = values[3 * at + 2];
-              p.pad   = 0;
             });
       }
       {
@@ -301,8 +300,10 @@ namespace frost
         each_pair(
             [&](Pair &p, const std::size_t at)
             {
-              p.image_x = values[2 * at];
-              p.image_y = values[2 * at + 1];
+              if (!valid_pair_image(values[2 * at]) || !valid_pair_image(values[2 * at + 1]))
+                fail("a contact's periodic image is outside [-32768, 32767]");
+              p.image_x = static_cast<std::int16_t>(values[2 * at]);
+              p.image_y = static_cast<std::int16_t>(values[2 * at + 1]);
             });
       }
       for (const auto &[name, member] : std::array<std::pair<const char *, double Pair::*>, 2>{

@@ -17,6 +17,20 @@ namespace frost
       constexpr std::uint32_t endian_tag = 0x01020304u;
 
 
+      /**
+       * A pair as a state file holds it (40 bytes, as before the in-memory Pair shrank to 32): the
+       * file format does not follow the layout of memory.
+       */
+      struct PairRecord
+      {
+        std::uint32_t i, j;
+        std::int32_t  image_x, image_y;
+        double        ft, gap0;
+        std::uint32_t flags, pad;
+      };
+      static_assert(sizeof(PairRecord) == 40);
+
+
       /// Appends values to a byte string.
       class Writer
       {
@@ -36,6 +50,17 @@ namespace frost
           (*this)(n);
           if (n > 0)
             bytes.append(reinterpret_cast<const char *>(v.data()), n * sizeof(T));
+        }
+        void
+        operator()(std::vector<Pair> &v)
+        {
+          std::uint64_t n = v.size();
+          (*this)(n);
+          for (const Pair &p : v)
+          {
+            PairRecord r{p.i, p.j, p.image_x, p.image_y, p.ft, p.gap0, p.flags, 0u};
+            (*this)(r);
+          }
         }
         std::string bytes;
       };
@@ -71,6 +96,29 @@ namespace frost
           if (n > 0)
             std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
           pos += n * sizeof(T);
+        }
+        void
+        operator()(std::vector<Pair> &v)
+        {
+          std::uint64_t n;
+          (*this)(n);
+          if (n > (end - pos) / sizeof(PairRecord))
+            fail("truncated");
+          v.resize(n);
+          for (Pair &p : v)
+          {
+            PairRecord r;
+            (*this)(r);
+            if (!valid_pair_image(r.image_x) || !valid_pair_image(r.image_y))
+              fail("a contact's periodic image is outside [-32768, 32767]");
+            p = Pair{r.i,
+                     r.j,
+                     static_cast<std::int16_t>(r.image_x),
+                     static_cast<std::int16_t>(r.image_y),
+                     r.flags,
+                     r.ft,
+                     r.gap0};
+          }
         }
         void
         need(std::size_t n)

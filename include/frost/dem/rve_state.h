@@ -4,6 +4,7 @@
 #include <frost/dem/tensor2.h>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace frost
@@ -45,16 +46,28 @@ namespace frost
     /**
      * A candidate pair of the Verlet list with its persistent contact state. Grain j is seen from
      * grain i at the periodic image (image_x, image_y): d = H (s_j - s_i + image).
+     *
+     * 32 bytes: the pairs are most of what a coupled run streams through memory for each RVE and
+     * step, and the images (whole numbers of cell periods, a few at most) need 16 bits. State
+     * files keep their 40-byte record (doc/dem.md).
      */
     struct Pair
     {
       std::uint32_t i, j;
-      std::int32_t  image_x, image_y;
+      std::int16_t  image_x, image_y;
+      std::uint32_t flags; ///< PairFlags
       double        ft;    ///< tangential force along t = (-n_y, n_x), on grain j (N)
       double        gap0;  ///< gap at bond formation (m): bonded overlap = r_i + r_j - |d| + gap0
-      std::uint32_t flags; ///< PairFlags
-      std::uint32_t pad = 0;
     };
+    static_assert(sizeof(Pair) == 32);
+
+    /// Whether @p image fits a Pair's image.
+    inline bool
+    valid_pair_image(const long long image)
+    {
+      return image >= std::numeric_limits<std::int16_t>::min() &&
+             image <= std::numeric_limits<std::int16_t>::max();
+    }
 
     /// Cumulative bond events.
     struct BondCounters
