@@ -439,7 +439,8 @@ namespace frost
                             catch (const std::exception &)
                             {
                               // The neighbour search refuses a cell narrower than the contact
-                              // range.
+                              // range (and a bonded pair whose grains drifted more than 32767
+                              // cell periods apart, which no 16-bit image can hold).
                               health = dem::Health::cell_collapses;
                             }
                             if (health != dem::Health::ok)

@@ -1,4 +1,5 @@
 #include <frost/dem/contact_force.h>
+#include <frost/dem/vectorisation.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +32,9 @@ namespace frost
        * array per quantity, filled by a loop without branches or writes to the grains, which
        * does two pairs at a time where SSE2 is there. Each lane does the operations of the
        * scalar expression in its order and SSE2 rounds as scalar arithmetic does, so the
-       * values, and the forces made from them, are bitwise those of one loop over the pairs.
+       * values, and the forces made from them, are bitwise those of one loop over the pairs:
+       * every finite one (a NaN, of coincident grains, may carry the other sign, which IEEE
+       * leaves open; such an RVE fails its health check either way).
        */
       struct PairGeometry
       {
@@ -84,7 +87,7 @@ namespace frost
         const __m128d Lxx = _mm_set1_pd(L.xx), Lxy = _mm_set1_pd(L.xy);
         const __m128d Lyx = _mm_set1_pd(L.yx), Lyy = _mm_set1_pd(L.yy);
         const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0), sign = _mm_set1_pd(-0.0);
-        for (; k + 1 < n; k += 2)
+        for (const std::size_t n_vector = vectorised_loops() ? n : 0; k + 1 < n_vector; k += 2)
         {
           const Pair &a = pairs[k], &b = pairs[k + 1];
           // Lane 0 is pair k, lane 1 pair k + 1.

@@ -1,4 +1,5 @@
 #include <frost/dem/neighbor_search.h>
+#include <frost/dem/vectorisation.h>
 
 #include <algorithm>
 #include <cmath>
@@ -223,7 +224,8 @@ namespace frost
         const __m128d Hxx = _mm_set1_pd(H.xx), Hxy = _mm_set1_pd(H.xy);
         const __m128d Hyx = _mm_set1_pd(H.yx), Hyy = _mm_set1_pd(H.yy);
         __m128d       m_d2 = _mm_setzero_pd(), m_dr = _mm_setzero_pd(), m_r = _mm_setzero_pd();
-        for (; k + 1 < g.size(); k += 2)
+        for (const std::size_t n_vector = vectorised_loops() ? g.size() : 0; k + 1 < n_vector;
+             k += 2)
         {
           const __m128d ux = _mm_sub_pd(_mm_loadu_pd(sx + k), _mm_loadu_pd(lx + k));
           const __m128d uy = _mm_sub_pd(_mm_loadu_pd(sy + k), _mm_loadu_pd(ly + k));

@@ -1,4 +1,5 @@
 #include <frost/dem/rve.h>
+#include <frost/dem/vectorisation.h>
 
 #include <algorithm>
 #include <cmath>
@@ -153,10 +154,12 @@ namespace frost
 #if defined(__SSE2__)
       // Two grains at a time, each lane with the scalar loop's operations in its order (SSE2
       // rounds as scalar arithmetic does), and |F| summed in the grains' order: bitwise the same.
+      // Unlike the scalar branch, a grain at rest divides f2 by v2 = 0; the lane is masked out,
+      // but the division raises the floating-point flags (nothing in Frost traps them).
       {
         const __m128d a = _mm_set1_pd(alpha), step = _mm_set1_pd(dt), zero = _mm_setzero_pd();
         const __m128d one = _mm_set1_pd(1.0), sign = _mm_set1_pd(-0.0);
-        for (; k + 1 < n; k += 2)
+        for (const std::size_t n_vector = vectorised_loops() ? n : 0; k + 1 < n_vector; k += 2)
         {
           const __m128d v_x = _mm_loadu_pd(vx + k), v_y = _mm_loadu_pd(vy + k);
           const __m128d f_x = _mm_loadu_pd(fx + k), f_y = _mm_loadu_pd(fy + k);
