@@ -138,10 +138,14 @@ namespace frost
                     prefix + "grains/" + field.name);
         out.unit(prefix + "grains/" + field.name, field.unit);
       }
+      // The member is copied out of the structured binding: C++17 lambdas cannot capture one.
       for (const auto &[name, member] : list_fields)
-        concatenate([&](const RveState &s) -> const std::vector<double> & { return s.*member; },
+      {
+        const auto list = member;
+        concatenate([&](const RveState &s) -> const std::vector<double> & { return s.*list; },
                     n_listed,
                     prefix + "grains/" + name);
+      }
 
       // The contact pairs, field by field.
       {
@@ -269,10 +273,13 @@ namespace frost
               0,
               [&](RveState &s) -> std::vector<double> & { return s.grains.*field.member; });
       for (const auto &[name, member] : list_fields)
+      {
+        const auto list = member; // a structured binding cannot be captured in C++17
         split(prefix + "grains/" + name,
               n_listed,
               2,
-              [&](RveState &s) -> std::vector<double> & { return s.*member; });
+              [&](RveState &s) -> std::vector<double> & { return s.*list; });
+      }
 
       for (std::size_t k = 0; k < n; ++k)
         states[k].pairs.resize(sizes[3 * k + 1]);
@@ -311,7 +318,8 @@ namespace frost
       {
         check_rows(prefix + "pairs/" + name, n_pairs);
         const auto values = in.read<double>(prefix + "pairs/" + name);
-        each_pair([&](Pair &p, const std::size_t at) { p.*member = values[at]; });
+        const auto field  = member; // a structured binding cannot be captured in C++17
+        each_pair([&](Pair &p, const std::size_t at) { p.*field = values[at]; });
       }
       for (const auto &s : states)
       {

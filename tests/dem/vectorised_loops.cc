@@ -2,7 +2,8 @@
 // loops one at a time, through freezing, bond formation and breakage, shear and thawing, with an
 // odd number of grains so that both the paired body and the single tail of every loop run. And
 // the pairs keep their 40-byte record in a state file, 32-bit images included, although a Pair
-// holds its image in 16 bits: an image outside that range is refused.
+// holds its image in 16 bits: an image outside that range is refused. (Without SSE2 both runs are
+// the scalar loops, and the first check holds trivially.)
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
 #include <frost/dem/state_file.h>

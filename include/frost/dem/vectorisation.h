@@ -7,10 +7,11 @@ namespace frost
     /**
      * Whether the hot loops of frost-dem (the pairs' geometry, the damped leapfrog, the skin
      * check) take two pairs or grains at a time with SSE2, where the build targets it (every
-     * x86-64 build), or one at a time. Both give bitwise the same results for every finite
-     * value (doc/dem.md, "The pair loop in two passes"); the switch is there so that a test can
-     * show it on any machine. On by default; process-wide, and not to be changed while RVEs are
-     * stepped on other threads.
+     * x86-64 build), or one at a time. In a default x86-64 build both give bitwise the same
+     * results for every finite value (doc/dem.md, "The pair loop in two passes"), and the switch
+     * is there so that a test can show it. Without SSE2 both are the scalar loops; with
+     * FROST_NATIVE=ON the compiler may fuse multiply-adds differently in the two. On by
+     * default; process-wide, and not to be changed while RVEs are stepped on other threads.
      */
     bool
     vectorised_loops();
