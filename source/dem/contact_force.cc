@@ -28,7 +28,7 @@ namespace frost
     {
       /**
        * What the contact law needs of every pair before its branches: the branch vector d, |d|^2,
-       * r_i + r_j, |d|, 1 / |d|, the harmonic radius and the relative tangential velocity. One
+       * |d|, 1 / |d|, the harmonic radius and the relative tangential velocity. One
        * array per quantity, filled by a loop without branches or writes to the grains, which
        * does two pairs at a time where SSE2 is there. Each lane does the operations of the
        * scalar expression in its order and SSE2 rounds as scalar arithmetic does, so the
@@ -39,18 +39,17 @@ namespace frost
       struct PairGeometry
       {
         std::vector<double> storage;
-        double             *dx, *dy, *dist2, *R, *dist, *inv, *r_harm, *vt;
+        double             *dx, *dy, *dist2, *dist, *inv, *r_harm, *vt;
 
         void
         reserve(const std::size_t n)
         {
-          if (storage.size() < 8 * n)
-            storage.resize(8 * n);
+          if (storage.size() < 7 * n)
+            storage.resize(7 * n);
           dx     = storage.data();
           dy     = dx + n;
           dist2  = dy + n;
-          R      = dist2 + n;
-          dist   = R + n;
+          dist   = dist2 + n;
           inv    = dist + n;
           r_harm = inv + n;
           vt     = r_harm + n;
@@ -78,7 +77,7 @@ namespace frost
         const Mat2        H          = state.cell;
         const std::size_t n          = state.pairs.size();
         double *__restrict w_dx = w.dx, *__restrict w_dy = w.dy, *__restrict w_d2 = w.dist2;
-        double *__restrict w_R = w.R, *__restrict w_dist = w.dist, *__restrict w_inv = w.inv;
+        double *__restrict w_dist = w.dist, *__restrict w_inv = w.inv;
         double *__restrict w_rh = w.r_harm, *__restrict w_vt = w.vt;
         std::size_t k = 0;
 #if defined(__SSE2__)
@@ -117,7 +116,6 @@ namespace frost
           _mm_storeu_pd(w_dx + k, dx);
           _mm_storeu_pd(w_dy + k, dy);
           _mm_storeu_pd(w_d2 + k, d2);
-          _mm_storeu_pd(w_R + k, R);
           _mm_storeu_pd(w_dist + k, dist);
           _mm_storeu_pd(w_inv + k, inv);
           _mm_storeu_pd(w_rh + k, _mm_div_pd(_mm_mul_pd(_mm_mul_pd(two, ri), rj), R));
@@ -139,7 +137,6 @@ namespace frost
           w_dx[k]                = dx;
           w_dy[k]                = dy;
           w_d2[k]                = dist2;
-          w_R[k]                 = R;
           w_dist[k]              = dist;
           w_inv[k]               = inv;
           w_rh[k]                = 2 * ri * rj / R;
@@ -178,7 +175,7 @@ namespace frost
       {
         Pair              &p = pairs[k];
         const unsigned int i = p.i, j = p.j;
-        const double       R      = w.R[k];
+        const double       ri = r[i], rj = r[j], R = ri + rj;
         const bool         bonded = p.flags & pair_bonded;
         if (!bonded && w.dist2[k] >= R * R)
         {
@@ -186,7 +183,6 @@ namespace frost
           continue;
         }
         const double dx = w.dx[k], dy = w.dy[k], dist = w.dist[k], inv = w.inv[k];
-        const double ri = r[i], rj = r[j];
         const double nx = dx * inv, ny = dy * inv, tx = -ny, ty = nx;
         const double overlap = R - dist + (bonded ? p.gap0 : 0.0);
         const double r_harm  = w.r_harm[k];
