@@ -13,8 +13,10 @@
 //    them once per MPM step, on 1 and on all hardware threads, against one RVE of the same
 //    packing kept in the caches with 10 steps per call. Thousands of copies do not fit in the
 //    caches: the difference is the cost of the coupling's pattern (memory traffic, one call per
-//    step).
+//    step). Each is run without and with the next copy's state prefetched during the current
+//    copy's pair loop (dem/prefetch.h), as the RVE pool does.
 #include <frost/dem/packing.h>
+#include <frost/dem/prefetch.h>
 #include <frost/dem/rve.h>
 
 #include <algorithm>
@@ -173,38 +175,45 @@ main(int argc, char **argv)
         const RveState &start = is_frozen ? frozen_state : unfrozen_state;
         const double    S_c   = is_frozen ? 0.5 : 0.0;
         double          first = 0;
-        for (const unsigned int n_threads : {1u, hw})
-        {
-          std::vector<Rve> rves(n, Rve(start));
-          // As many grain steps per configuration: n RVEs x rounds of one step each.
-          const unsigned long rounds = std::max(20ul, steps * 8 / (4 * n));
-          t0                         = Clock::now();
-          for (unsigned long round = 0; round < rounds; ++round)
+        for (const bool prefetch : {false, true})
+          for (const unsigned int n_threads : {1u, hw})
           {
-            std::vector<std::thread> pool;
-            for (unsigned int t = 0; t < n_threads; ++t)
-              pool.emplace_back(
-                  [&, t]()
-                  {
-                    for (unsigned int k = t * n / n_threads; k < (t + 1) * n / n_threads; ++k)
-                      rves[k].apply(Mat2{0, 0, 0, -1e-8}, S_c, {1, 0});
-                  });
-            for (auto &th : pool)
-              th.join();
+            std::vector<Rve> rves(n, Rve(start));
+            // As many grain steps per configuration: n RVEs x rounds of one step each.
+            const unsigned long rounds = std::max(20ul, steps * 8 / (4 * n));
+            t0                         = Clock::now();
+            for (unsigned long round = 0; round < rounds; ++round)
+            {
+              std::vector<std::thread> pool;
+              for (unsigned int t = 0; t < n_threads; ++t)
+                pool.emplace_back(
+                    [&, t]()
+                    {
+                      const unsigned int end = (t + 1) * n / n_threads;
+                      for (unsigned int k = t * n / n_threads; k < end; ++k)
+                      {
+                        if (prefetch && k + 1 < end)
+                          prefetch_during_next_step(rves[k + 1].state());
+                        rves[k].apply(Mat2{0, 0, 0, -1e-8}, S_c, {1, 0});
+                      }
+                    });
+              for (auto &th : pool)
+                th.join();
+            }
+            const double s    = seconds_since(t0);
+            const double rate = n * n_grains * double(rounds) / s;
+            if (n_threads == 1)
+              first = rate;
+            std::printf("coupling pattern: %u %s RVEs, one DEM step each per round, %s, %u "
+                        "thread(s): %.3e grain-steps/s, %.3e per thread (%.2fx one thread)\n",
+                        n,
+                        is_frozen ? "frozen" : "unfrozen",
+                        prefetch ? "next RVE prefetched" : "no prefetch",
+                        n_threads,
+                        rate,
+                        rate / n_threads,
+                        rate / first);
           }
-          const double s    = seconds_since(t0);
-          const double rate = n * n_grains * double(rounds) / s;
-          if (n_threads == 1)
-            first = rate;
-          std::printf("coupling pattern: %u %s RVEs, one DEM step each per round, %u thread(s): "
-                      "%.3e grain-steps/s, %.3e per thread (%.2fx one thread)\n",
-                      n,
-                      is_frozen ? "frozen" : "unfrozen",
-                      n_threads,
-                      rate,
-                      rate / n_threads,
-                      rate / first);
-        }
       }
     }
   }

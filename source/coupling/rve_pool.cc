@@ -1,6 +1,7 @@
 #include <frost/coupling/mpi_exchange.h>
 #include <frost/coupling/rve_pool.h>
 #include <frost/dem/fabric.h>
+#include <frost/dem/prefetch.h>
 #include <frost/dem/state_columns.h>
 #include <frost/dem/state_file.h>
 
@@ -431,6 +432,10 @@ namespace frost
                               std::copy(job.q.stress, job.q.stress + 3, out.stress);
                               continue;
                             }
+                            // The next RVE of this range is fetched into the caches while
+                            // this one steps (dem/prefetch.h); no value changes.
+                            if (k + 1 < range.end() && !jobs[k + 1].e->failed)
+                              dem::prefetch_during_next_step(jobs[k + 1].e->rve->state());
                             dem::Health health = dem::Health::ok;
                             try
                             {
@@ -456,6 +461,8 @@ namespace frost
                             }
                             out.health = static_cast<std::uint32_t>(health);
                           }
+                          // Nothing queued may outlive this range (a step that threw left it).
+                          dem::thread_prefetch_queue().clear();
                         });
       dem_seconds += seconds_since(start);
       section.reset();

@@ -1,4 +1,5 @@
 #include <frost/dem/contact_force.h>
+#include <frost/dem/prefetch.h>
 #include <frost/dem/vectorisation.h>
 
 #include <algorithm>
@@ -169,10 +170,16 @@ namespace frost
       double        s_xx = 0, s_xy = 0, s_yx = 0, s_yy = 0, sum_f = 0, max_overlap = 0;
       std::uint32_t n_contacts = 0, n_bonds = 0;
 
+      // The next RVE's state, two cache lines per pair (prefetch.h): a state has about 1.3 lines
+      // per pair.
+      PrefetchQueue &next = thread_prefetch_queue();
+
       const std::size_t n_pairs = state.pairs.size();
       Pair *__restrict pairs    = state.pairs.data();
       for (std::size_t k = 0; k < n_pairs; ++k)
       {
+        next.issue();
+        next.issue();
         Pair              &p = pairs[k];
         const unsigned int i = p.i, j = p.j;
         const double       ri = r[i], rj = r[j], R = ri + rj;
@@ -240,6 +247,7 @@ namespace frost
         s_yy -= dy * Fy;
         sum_f += std::sqrt(Fx * Fx + Fy * Fy);
       }
+      next.clear();
       state.stress            = {s_xx, s_xy, s_yx, s_yy};
       state.sum_contact_force = sum_f;
       state.max_overlap       = max_overlap;

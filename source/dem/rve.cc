@@ -231,15 +231,17 @@ namespace frost
     {
       const double eps_v = std::abs(s.cell.determinant() / s.reference_cell.determinant()) - 1.0;
       Grains      &g     = s.grains;
-      double       r_new = 0;
+      // Eq. 45's factor is the grains' common one (equivalent_radius_factor): one square root
+      // per update, not one per grain, with bitwise the radii of equivalent_radius().
+      const double factor =
+          equivalent_radius_factor(s.initial_porosity, eps_v, S_c, s.parameters.ice_volume_factor);
+      const double *__restrict r0 = g.r0.data();
+      double *__restrict r        = g.r.data();
+      double r_new                = 0;
       for (std::size_t k = 0; k < g.size(); ++k)
       {
-        g.r[k] = equivalent_radius(g.r0[k],
-                                   s.initial_porosity,
-                                   eps_v,
-                                   S_c,
-                                   s.parameters.ice_volume_factor);
-        r_new  = std::max(r_new, g.r[k]);
+        r[k]  = r0[k] * factor;
+        r_new = std::max(r_new, r[k]);
       }
       r_max = r_new;
     }

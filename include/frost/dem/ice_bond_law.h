@@ -53,5 +53,12 @@ namespace frost
      */
     double
     equivalent_radius(double r_0, double porosity_0, double eps_v, double S_c, double f = 1.0);
+
+    /**
+     * The factor r_eq / r_0 of Eq. 45, the same for every grain of an RVE: equivalent_radius() is
+     * r_0 times it, bitwise, so an RVE computes it once per update of its radii.
+     */
+    double
+    equivalent_radius_factor(double porosity_0, double eps_v, double S_c, double f = 1.0);
   } // namespace dem
 } // namespace frost

@@ -1,0 +1,72 @@
+#include <frost/dem/prefetch.h>
+#include <frost/dem/rve_state.h>
+
+#include <cstdint>
+
+namespace frost
+{
+  namespace dem
+  {
+    void
+    PrefetchQueue::set(const RveState &next)
+    {
+      clear();
+      const auto add = [this](const void *data, const std::size_t bytes)
+      {
+        if (bytes == 0 || n_ranges == max_ranges)
+          return;
+        // Whole lines: from the line holding the first byte to the one holding the last.
+        const auto first = reinterpret_cast<std::uintptr_t>(data) & ~(line_bytes - 1);
+        const auto last  = (reinterpret_cast<std::uintptr_t>(data) + bytes - 1) & ~(line_bytes - 1);
+        begins[n_ranges] = reinterpret_cast<const char *>(first);
+        ends[n_ranges]   = reinterpret_cast<const char *>(last + line_bytes);
+        ++n_ranges;
+      };
+      const Grains &g = next.grains;
+      // The damped leapfrog, the radii, the skin check, then the pairs.
+      for (const std::vector<double> *v : {&g.vx,
+                                           &g.vy,
+                                           &g.omega,
+                                           &g.rotation,
+                                           &g.fx,
+                                           &g.fy,
+                                           &g.torque,
+                                           &g.inv_mass,
+                                           &g.inv_inertia,
+                                           &g.sx,
+                                           &g.sy,
+                                           &g.r0,
+                                           &g.r,
+                                           &next.list_sx,
+                                           &next.list_sy,
+                                           &next.list_r})
+        add(v->data(), v->size() * sizeof(double));
+      add(next.pairs.data(), next.pairs.size() * sizeof(Pair));
+      if (n_ranges > 0)
+      {
+        line = begins[0];
+        end  = ends[0];
+      }
+    }
+
+
+    std::size_t
+    PrefetchQueue::lines_left() const
+    {
+      if (n_ranges == 0)
+        return 0;
+      std::size_t n = (end - line) / line_bytes;
+      for (unsigned int k = current + 1; k < n_ranges; ++k)
+        n += (ends[k] - begins[k]) / line_bytes;
+      return n;
+    }
+
+
+    PrefetchQueue &
+    thread_prefetch_queue()
+    {
+      static thread_local PrefetchQueue queue;
+      return queue;
+    }
+  } // namespace dem
+} // namespace frost
