@@ -420,6 +420,12 @@ namespace frost
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs.size()),
                         [&](const tbb::blocked_range<std::size_t> &range)
                         {
+                          // Nothing queued for prefetching outlives this range, whatever the
+                          // steps threw.
+                          struct ClearQueue
+                          {
+                            ~ClearQueue() { dem::thread_prefetch_queue().clear(); }
+                          } clear_queue;
                           for (std::size_t k = range.begin(); k < range.end(); ++k)
                           {
                             Job   &job = jobs[k];
@@ -461,8 +467,6 @@ namespace frost
                             }
                             out.health = static_cast<std::uint32_t>(health);
                           }
-                          // Nothing queued may outlive this range (a step that threw left it).
-                          dem::thread_prefetch_queue().clear();
                         });
       dem_seconds += seconds_since(start);
       section.reset();

@@ -170,8 +170,8 @@ namespace frost
       double        s_xx = 0, s_xy = 0, s_yx = 0, s_yy = 0, sum_f = 0, max_overlap = 0;
       std::uint32_t n_contacts = 0, n_bonds = 0;
 
-      // The next RVE's state, two cache lines per pair (prefetch.h): a state has about 1.3 lines
-      // per pair.
+      // The next RVE's state, two cache lines per pair (prefetch.h). A state has about 1.3 lines
+      // per pair at 2.5 pairs per grain; with fewer pairs the rest comes when it is read.
       PrefetchQueue &next = thread_prefetch_queue();
 
       const std::size_t n_pairs = state.pairs.size();

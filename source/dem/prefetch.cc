@@ -1,25 +1,27 @@
 #include <frost/dem/prefetch.h>
 #include <frost/dem/rve_state.h>
 
-#include <cstdint>
-
 namespace frost
 {
   namespace dem
   {
+    // A new array of Grains must be queued below (and counted in max_ranges).
+    static_assert(sizeof(Grains) == 13 * sizeof(std::vector<double>),
+                  "PrefetchQueue::set() lists the arrays of Grains");
+
     void
     PrefetchQueue::set(const RveState &next)
     {
       clear();
+      issued         = 0;
       const auto add = [this](const void *data, const std::size_t bytes)
       {
-        if (bytes == 0 || n_ranges == max_ranges)
+        if (bytes == 0)
           return;
         // Whole lines: from the line holding the first byte to the one holding the last.
-        const auto first = reinterpret_cast<std::uintptr_t>(data) & ~(line_bytes - 1);
-        const auto last  = (reinterpret_cast<std::uintptr_t>(data) + bytes - 1) & ~(line_bytes - 1);
-        begins[n_ranges] = reinterpret_cast<const char *>(first);
-        ends[n_ranges]   = reinterpret_cast<const char *>(last + line_bytes);
+        const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(data);
+        begins[n_ranges]       = a & ~(line_bytes - 1);
+        ends[n_ranges]         = ((a + bytes - 1) & ~(line_bytes - 1)) + line_bytes;
         ++n_ranges;
       };
       const Grains &g = next.grains;

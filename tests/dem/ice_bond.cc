@@ -44,6 +44,28 @@ main()
                            0.083 * 0.3 * 0.5 / 0.8,
                            1e-12);
 
+  // An RVE's radii after deforming, freezing steps are bitwise Eq. 45 of each grain (the RVE
+  // computes the grains' common factor once per update).
+  {
+    Rve rve(dem_test::compacted_packing(30,
+                                        2,
+                                        [](ContactParameters &cp)
+                                        { cp.ice_volume_factor = 0.083; }));
+    rve.apply(Mat2{-3e-3, 1e-3, 0, 2e-3}, 0.4, {20, 0});
+    const RveState &st    = rve.state();
+    const double    eps_v = std::abs(st.cell.determinant() / st.reference_cell.determinant()) - 1;
+    bool            exact = eps_v != 0 && st.ice_saturation == 0.4;
+    for (std::size_t k = 0; k < st.grains.size(); ++k)
+      exact = exact && st.grains.r[k] == equivalent_radius(st.grains.r0[k],
+                                                           st.initial_porosity,
+                                                           eps_v,
+                                                           st.ice_saturation,
+                                                           0.083);
+    frost_tests::check(exact,
+                       "an RVE's radii after 20 deforming steps to S_c = 0.4 are bitwise "
+                       "Eq. 45 of each grain");
+  }
+
   // Two bonded discs in tension.
   ContactParameters p = dem_test::plain_parameters();
   p.bond_law          = law;

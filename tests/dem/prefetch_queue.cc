@@ -1,10 +1,11 @@
 // The prefetch of the next RVE (dem/prefetch.h) changes no value: RVEs stepped in turn, each call
 // preceded by the prefetch of the next one's state (the RVE pool's pattern), end bitwise where
 // the same RVEs stepped without it end, through freezing, bonds forming and breaking, shear and
-// thawing. The queue covers every cache line of the state's arrays and pairs, and the pair loop
-// that consumes it leaves it empty, also when the state has more lines than the loop issues.
-// Queuing a state that is destroyed before the step (its memory freed) is harmless: a prefetch
-// reads nothing into the program.
+// thawing. The queue covers every cache line of the state's arrays and pairs, each issued once;
+// the pair loop that consumes it issues two lines per pair and leaves it empty, also when the
+// state has more lines than the loop issues. Queuing a state that is destroyed before the step
+// (its memory freed, unmapped for large arrays) is harmless: a prefetch reads nothing into the
+// program.
 #include <frost/dem/prefetch.h>
 #include <frost/dem/rve.h>
 #include <frost/dem/state_file.h>
@@ -28,6 +29,9 @@ namespace
     const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(data);
     return (a + bytes - 1) / 64 - a / 64 + 1;
   }
+
+  // A new array of Grains must be counted here too.
+  static_assert(sizeof(Grains) == 13 * sizeof(std::vector<double>));
 
   std::size_t
   lines_of(const RveState &s)
@@ -86,15 +90,31 @@ main()
       prefetched[k].apply(grad_u, S_c, {20, 5});
     }
   }
-  // One DEM step with a state of 2000 grains queued: more lines than its pair loop issues.
+  // One DEM step with a state of 2000 grains queued, more lines than its pair loop issues: it
+  // issues two per pair and leaves the queue empty.
   {
     RveState large;
     large.grains.resize(2000);
-    prefetch_during_next_step(large);
     plain[0].apply(Mat2{}, 0.0, {1, 0});
+    prefetch_during_next_step(large);
     prefetched[0].apply(Mat2{}, 0.0, {1, 0});
-    frost_tests::check(thread_prefetch_queue().lines_left() == 0,
-                       "a DEM step's pair loop leaves the queue empty, whatever it held");
+    const std::size_t n_pairs = prefetched[0].state().pairs.size();
+    frost_tests::check(thread_prefetch_queue().lines_issued() == 2 * n_pairs &&
+                           thread_prefetch_queue().lines_left() == 0,
+                       "a DEM step's pair loop issues two lines per pair and leaves the queue "
+                       "empty, whatever it held");
+  }
+  // And a state whose arrays were large enough to be unmapped when freed (20,000 grains, 160 kB
+  // per array), queued and gone before the step.
+  {
+    plain[1].apply(Mat2{}, 0.0, {1, 0});
+    auto gone = std::make_unique<RveState>();
+    gone->grains.resize(20000);
+    prefetch_during_next_step(*gone);
+    gone.reset();
+    prefetched[1].apply(Mat2{}, 0.0, {1, 0});
+    frost_tests::check(thread_prefetch_queue().lines_issued() > 0,
+                       "a queued state freed before the step is prefetched without harm");
   }
   bool same = true;
   for (unsigned int k = 0; k < 3; ++k)
@@ -109,8 +129,7 @@ main()
   const RveState &s     = prefetched[1].state();
   PrefetchQueue   queue = {};
   queue.set(s);
-  std::cout << "state of 41 grains and " << s.pairs.size() << " pairs" << std::endl;
-  frost_tests::check(queue.lines_left() == lines_of(s) && lines_of(s) > 16,
+  frost_tests::check(queue.lines_left() == lines_of(s) && lines_of(s) > 16 && s.pairs.size() > 41,
                      "the queue holds every cache line of the grains' arrays and the pairs");
   std::size_t issued = 0;
   while (queue.lines_left() > 0 && issued <= lines_of(s))

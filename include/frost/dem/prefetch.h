@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace frost
 {
@@ -10,16 +11,14 @@ namespace frost
 
     /**
      * The memory of the RVE a thread steps next, fetched into the caches while it steps the
-     * current one. A coupled run steps thousands of RVE states one DEM step each in turn; none is
-     * in the caches when its turn comes, and without this each step waited for its state's
-     * cache lines (about a quarter of the DEM time, doc/dem.md, "Prefetching the next RVE").
-     * Prefetching the whole state in one burst before the call does not help: the burst stalls
-     * on the outstanding misses as the loads would. The contact loop therefore issues two lines
-     * of the queued state per pair, so that the fetches overlap with its arithmetic.
+     * current one. A coupled run steps thousands of RVE states once each in turn, none of them in
+     * the caches when its turn comes; the contact loop issues two lines of the queued state per
+     * pair, so that the fetches overlap with its arithmetic (doc/dem.md, "Prefetching the next
+     * RVE during the pair loop").
      *
-     * A prefetch changes no value: results are bitwise those without it. The queue belongs to
-     * one thread, holds addresses only, and is emptied at the end of the pair loop that consumes
-     * it, so that it never outlives the step it was queued for.
+     * The queue holds addresses as integers and never reads through them: a prefetch changes no
+     * value, and one of memory freed since does no harm. It belongs to one thread and is emptied
+     * at the end of the pair loop that consumes it.
      */
     class PrefetchQueue
     {
@@ -33,7 +32,7 @@ namespace frost
       clear()
       {
         n_ranges = current = 0;
-        line = end = nullptr;
+        line = end = 0;
       }
 
       /// Prefetches the next queued cache line, if any.
@@ -48,21 +47,34 @@ namespace frost
           line = begins[current];
           end  = ends[current];
         }
-        __builtin_prefetch(line, 1, 2);
+        // A read prefetch into all levels but the first: the line is written by the next step,
+        // not this one, and a write prefetch would take it from a core that may still use it.
+        __builtin_prefetch(reinterpret_cast<const void *>(line), 0, 2);
         line += line_bytes;
+        ++issued;
       }
 
       /// Cache lines still queued (for the tests).
       std::size_t
       lines_left() const;
 
-      static constexpr std::size_t line_bytes = 64;
+      /// Cache lines prefetched since the last set() (for the tests).
+      std::size_t
+      lines_issued() const
+      {
+        return issued;
+      }
+
+      static constexpr std::uintptr_t line_bytes = 64;
+
+      /// The grains' 13 arrays, the Verlet list's 3 and the pairs.
+      static constexpr unsigned int max_ranges = 17;
 
     private:
-      static constexpr unsigned int max_ranges         = 20;
-      const char                   *begins[max_ranges] = {}, *ends[max_ranges] = {};
-      unsigned int                  n_ranges = 0, current = 0;
-      const char                   *line = nullptr, *end = nullptr;
+      std::uintptr_t begins[max_ranges] = {}, ends[max_ranges] = {};
+      unsigned int   n_ranges = 0, current = 0;
+      std::uintptr_t line = 0, end = 0;
+      std::size_t    issued = 0;
     };
 
     /// This thread's queue: the contact loop consumes it.
