@@ -2,6 +2,7 @@
 #include <frost/coupling/rve_pool.h>
 #include <frost/dem/fabric.h>
 #include <frost/dem/prefetch.h>
+#include <frost/dem/state_arrays.h>
 #include <frost/dem/state_columns.h>
 #include <frost/dem/state_file.h>
 
@@ -732,24 +733,8 @@ namespace frost
         for (const dem::Pair &q : st.pairs)
           s.broken_pairs += (q.flags & dem::pair_broken) ? 1 : 0;
         const std::uint64_t pair_bytes  = st.pairs.capacity() * sizeof(dem::Pair);
-        const auto         &g           = st.grains;
         std::uint64_t       grain_bytes = 0;
-        for (const std::vector<double> *v : {&g.sx,
-                                             &g.sy,
-                                             &g.vx,
-                                             &g.vy,
-                                             &g.rotation,
-                                             &g.omega,
-                                             &g.r0,
-                                             &g.r,
-                                             &g.inv_mass,
-                                             &g.inv_inertia,
-                                             &g.fx,
-                                             &g.fy,
-                                             &g.torque,
-                                             &st.list_sx,
-                                             &st.list_sy,
-                                             &st.list_r})
+        for (const std::vector<double> *v : dem::state_arrays(st))
           grain_bytes += v->capacity() * sizeof(double);
         s.pair_bytes += pair_bytes;
         s.state_bytes += pair_bytes + grain_bytes + sizeof(dem::RveState);

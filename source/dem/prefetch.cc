@@ -1,14 +1,10 @@
 #include <frost/dem/prefetch.h>
-#include <frost/dem/rve_state.h>
+#include <frost/dem/state_arrays.h>
 
 namespace frost
 {
   namespace dem
   {
-    // A new array of Grains must be queued below (and counted in max_ranges).
-    static_assert(sizeof(Grains) == 13 * sizeof(std::vector<double>),
-                  "PrefetchQueue::set() lists the arrays of Grains");
-
     void
     PrefetchQueue::set(const RveState &next)
     {
@@ -24,24 +20,8 @@ namespace frost
         ends[n_ranges]         = ((a + bytes - 1) & ~(line_bytes - 1)) + line_bytes;
         ++n_ranges;
       };
-      const Grains &g = next.grains;
       // The damped leapfrog, the radii, the skin check, then the pairs.
-      for (const std::vector<double> *v : {&g.vx,
-                                           &g.vy,
-                                           &g.omega,
-                                           &g.rotation,
-                                           &g.fx,
-                                           &g.fy,
-                                           &g.torque,
-                                           &g.inv_mass,
-                                           &g.inv_inertia,
-                                           &g.sx,
-                                           &g.sy,
-                                           &g.r0,
-                                           &g.r,
-                                           &next.list_sx,
-                                           &next.list_sy,
-                                           &next.list_r})
+      for (const std::vector<double> *v : state_arrays(next))
         add(v->data(), v->size() * sizeof(double));
       add(next.pairs.data(), next.pairs.size() * sizeof(Pair));
       if (n_ranges > 0)

@@ -75,4 +75,19 @@ namespace dem_test
   {
     return compacted_packing(n, seed, [](ContactParameters &) {});
   }
+
+  /// compacted_packing() with ice bonds that break within a test's few calls: bond strengths
+  /// that grow by @p dC_max with S_c, and a frozen modulus 1 GPa above the unfrozen one.
+  inline RveState
+  bonded_packing(const unsigned int n, const std::uint64_t seed, const double dC_max)
+  {
+    return compacted_packing(n,
+                             seed,
+                             [dC_max](ContactParameters &cp)
+                             {
+                               cp.bond_law.dC_n_max = dC_max;
+                               cp.bond_law.dC_t_max = dC_max;
+                               cp.bond_law.dE_c_max = 1e9;
+                             });
+  }
 } // namespace dem_test

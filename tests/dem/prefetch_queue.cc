@@ -8,6 +8,7 @@
 // program.
 #include <frost/dem/prefetch.h>
 #include <frost/dem/rve.h>
+#include <frost/dem/state_arrays.h>
 #include <frost/dem/state_file.h>
 
 #include <cstdint>
@@ -30,30 +31,11 @@ namespace
     return (a + bytes - 1) / 64 - a / 64 + 1;
   }
 
-  // A new array of Grains must be counted here too.
-  static_assert(sizeof(Grains) == 13 * sizeof(std::vector<double>));
-
   std::size_t
   lines_of(const RveState &s)
   {
-    const Grains &g = s.grains;
-    std::size_t   n = lines_of(s.pairs.data(), s.pairs.size() * sizeof(Pair));
-    for (const std::vector<double> *v : {&g.sx,
-                                         &g.sy,
-                                         &g.vx,
-                                         &g.vy,
-                                         &g.rotation,
-                                         &g.omega,
-                                         &g.r0,
-                                         &g.r,
-                                         &g.inv_mass,
-                                         &g.inv_inertia,
-                                         &g.fx,
-                                         &g.fy,
-                                         &g.torque,
-                                         &s.list_sx,
-                                         &s.list_sy,
-                                         &s.list_r})
+    std::size_t n = lines_of(s.pairs.data(), s.pairs.size() * sizeof(Pair));
+    for (const std::vector<double> *v : state_arrays(s))
       n += lines_of(v->data(), v->size() * sizeof(double));
     return n;
   }
@@ -62,14 +44,7 @@ namespace
 int
 main()
 {
-  const RveState prepared = dem_test::compacted_packing(41,
-                                                        5,
-                                                        [](ContactParameters &cp)
-                                                        {
-                                                          cp.bond_law.dC_n_max = 5e5;
-                                                          cp.bond_law.dC_t_max = 5e5;
-                                                          cp.bond_law.dE_c_max = 1e9;
-                                                        });
+  const RveState prepared = dem_test::bonded_packing(41, 5, 5e5);
   // Three RVEs driven apart (different strains), stepped in turn one call each.
   std::vector<Rve> plain(3, Rve(prepared)), prefetched(3, Rve(prepared));
   for (int call = 0; call < 30; ++call)

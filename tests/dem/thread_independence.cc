@@ -24,14 +24,7 @@ namespace
 int
 main()
 {
-  const RveState prepared = dem_test::compacted_packing(40,
-                                                        1,
-                                                        [](ContactParameters &cp)
-                                                        {
-                                                          cp.bond_law.dC_n_max = 5e6;
-                                                          cp.bond_law.dC_t_max = 5e6;
-                                                          cp.bond_law.dE_c_max = 1e9;
-                                                        });
+  const RveState prepared = dem_test::bonded_packing(40, 1, 5e6);
 
   const unsigned int n = 8;
   std::vector<Rve>   serial(n, Rve(prepared)), threaded(n, Rve(prepared));

@@ -37,14 +37,7 @@ namespace
 int
 main()
 {
-  const RveState prepared = dem_test::compacted_packing(41,
-                                                        3,
-                                                        [](ContactParameters &cp)
-                                                        {
-                                                          cp.bond_law.dC_n_max = 5e5;
-                                                          cp.bond_law.dC_t_max = 5e5;
-                                                          cp.bond_law.dE_c_max = 1e9;
-                                                        });
+  const RveState prepared = dem_test::bonded_packing(41, 3, 5e5);
   Rve            paired(prepared), single(prepared);
   set_vectorised_loops(true);
   const unsigned int odd_paired = drive(paired);

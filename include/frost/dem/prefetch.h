@@ -67,7 +67,7 @@ namespace frost
 
       static constexpr std::uintptr_t line_bytes = 64;
 
-      /// The grains' 13 arrays, the Verlet list's 3 and the pairs.
+      /// The state's per-grain arrays (state_arrays()) and the pairs.
       static constexpr unsigned int max_ranges = 17;
 
     private:
