@@ -17,11 +17,16 @@ namespace frost
     ContactLaw
     ContactLaw::at_saturation(const ContactParameters &p, const double S_c)
     {
-      return {p.bond_law.youngs_modulus(S_c),
+      // One Phi(S_c) for the three (Eqs. 48-50): an RVE with ice takes its law anew at every DEM
+      // step, and Phi's two powers were 2% of a coupled step three times over. The same values as
+      // youngs_modulus(S_c), normal_strength(S_c) and tangential_strength(S_c).
+      const IceBondLaw &b   = p.bond_law;
+      const double      phi = b.phi(S_c);
+      return {b.E_c0 + b.dE_c_max * phi,
               p.stiffness_ratio,
               p.friction,
-              p.bond_law.normal_strength(S_c),
-              p.bond_law.tangential_strength(S_c)};
+              b.C_n0 + b.dC_n_max * phi,
+              b.C_t0 + b.dC_t_max * phi};
     }
 
 

@@ -32,12 +32,37 @@ namespace frost
     }
 
 
+    namespace
+    {
+      double
+      largest_inverse_mass(const Grains &g)
+      {
+        double max_inv_m = 0;
+        for (std::size_t k = 0; k < g.size(); ++k)
+          max_inv_m = std::max(max_inv_m, g.inv_mass[k]);
+        return max_inv_m;
+      }
+
+
+      /// The stiffest contact: the frozen modulus at the largest current radius. apply()
+      /// recomputes the step when ice has grown the grains beyond that radius.
+      double
+      time_step_of(const ContactParameters &p, const double max_inv_m, const double r_max)
+      {
+        const auto  &b     = p.bond_law;
+        const double E_max = b.E_c0 + std::max(b.dE_c_max, 0.0);
+        return p.time_step_safety * std::sqrt(1.0 / (max_inv_m * E_max * r_max));
+      }
+    } // namespace
+
+
     Rve::Rve(RveState state)
         : s(std::move(state))
     {
       if (s.grains.size() < 2)
         throw std::runtime_error("an RVE needs at least two grains");
-      r_max = *std::max_element(s.grains.r.begin(), s.grains.r.end());
+      r_max        = *std::max_element(s.grains.r.begin(), s.grains.r.end());
+      max_inv_mass = largest_inverse_mass(s.grains);
       if (s.time_step <= 0)
         update_time_step();
       law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
@@ -56,18 +81,11 @@ namespace frost
     double
     Rve::stable_time_step(const RveState &state)
     {
-      const Grains &g         = state.grains;
-      double        max_inv_m = 0, r_max = 0;
+      const Grains &g     = state.grains;
+      double        r_max = 0;
       for (std::size_t k = 0; k < g.size(); ++k)
-      {
-        max_inv_m = std::max(max_inv_m, g.inv_mass[k]);
-        r_max     = std::max(r_max, g.r[k]);
-      }
-      // The stiffest contact: the frozen modulus at the largest current radius. apply()
-      // recomputes the step when ice has grown the grains beyond that radius.
-      const auto  &b     = state.parameters.bond_law;
-      const double E_max = b.E_c0 + std::max(b.dE_c_max, 0.0);
-      return state.parameters.time_step_safety * std::sqrt(1.0 / (max_inv_m * E_max * r_max));
+        r_max = std::max(r_max, g.r[k]);
+      return time_step_of(state.parameters, largest_inverse_mass(g), r_max);
     }
 
 
@@ -81,7 +99,10 @@ namespace frost
     void
     Rve::update_time_step()
     {
-      s.time_step        = stable_time_step(s);
+      // stable_time_step(s) without its scan of the grains: the masses change only with the
+      // parameters and r_max is kept with the radii. A freezing RVE takes a new step at every
+      // call, and the scan was 1% of a coupled step.
+      s.time_step        = time_step_of(s.parameters, max_inv_mass, r_max);
       s.time_step_radius = largest_radius();
     }
 
@@ -99,6 +120,7 @@ namespace frost
         g.inv_mass[k]  = 1.0 / m;
         g.inv_inertia[k] = 1.0 / (0.5 * m * g.r0[k] * g.r0[k]);
       }
+      max_inv_mass = largest_inverse_mass(g);
       update_time_step();
       law = ContactLaw::at_saturation(s.parameters, s.ice_saturation);
       refresh_forces();

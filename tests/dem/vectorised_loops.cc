@@ -1,14 +1,18 @@
 // The loops that take two pairs or grains at a time (SSE2) give bitwise the results of the same
 // loops one at a time, through freezing, bond formation and breakage, shear and thawing, with an
-// odd number of grains so that both the paired body and the single tail of every loop run. And
+// odd number of grains so that both the paired body and the single tail of every loop run. The
+// health check gives the same verdict both ways, at limits on either side of the fastest grain's
+// step in 40 velocity fields and for a non-finite value in the paired body or the tail. And
 // the pairs keep their 40-byte record in a state file, 32-bit images included, although a Pair
 // holds its image in 16 bits: an image outside that range is refused. (Without SSE2 both runs are
 // the scalar loops, and the first check holds trivially.)
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
+#include <frost/dem/rve_health.h>
 #include <frost/dem/state_file.h>
 #include <frost/dem/vectorisation.h>
 
+#include <cmath>
 #include <cstring>
 #include <frost_tests.h>
 
@@ -54,6 +58,84 @@ main()
   const BondCounters &b = paired.result().bonds;
   frost_tests::check(b.formed > 0 && b.broken_tension + b.broken_shear > 0 && b.melted > 0,
                      "bonds formed, broke and melted on the way");
+
+  // The health check: the largest (|v| dt / r)^2, computed here as the scalar loop does, and
+  // limits a few roundings on either side of it; then a NaN velocity or an infinite position in
+  // the first grain (the paired body) or the last (the tail).
+  {
+    const RveState &st       = paired.state();
+    const Grains   &g        = st.grains;
+    auto            verdicts = [](const Rve &rve, const HealthLimits &limits)
+    {
+      std::uint32_t unsettled_paired = 0, unsettled_single = 0;
+      set_vectorised_loops(true);
+      const Health a = check_health(rve, rve.result(), limits, unsettled_paired);
+      set_vectorised_loops(false);
+      const Health b = check_health(rve, rve.result(), limits, unsettled_single);
+      set_vectorised_loops(true);
+      return std::make_pair(a, b);
+    };
+    // 40 velocity fields (the state's, each grain's scaled by a factor of its own), each
+    // checked at 33 limits whose squares step across the fastest grain's value one rounding at a
+    // time: an expression rounded otherwise than the scalar loop's moves the verdict's flip.
+    unsigned int  agree = 0, escapes = 0, oks = 0;
+    std::uint64_t lcg  = 12345;
+    auto          draw = [&lcg]()
+    {
+      lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+      return 0.5 + double(lcg >> 11) * 0x1p-53;
+    };
+    for (int trial = 0; trial < 40; ++trial)
+    {
+      RveState field = st;
+      for (std::size_t k = 0; k < g.size(); ++k)
+      {
+        const double f = draw();
+        field.grains.vx[k] *= f;
+        field.grains.vy[k] *= f;
+      }
+      const Rve    rve(field);
+      const auto  &h     = rve.state().grains;
+      const double dt    = rve.state().time_step;
+      double       worst = 0;
+      for (std::size_t k = 0; k < h.size(); ++k)
+        worst =
+            std::max(worst, (h.vx[k] * h.vx[k] + h.vy[k] * h.vy[k]) * dt * dt / (h.r[k] * h.r[k]));
+      double limit = std::sqrt(worst);
+      for (int k = 0; k < 16; ++k)
+        limit = std::nextafter(limit, 0.0);
+      for (int k = 0; k <= 32; ++k, limit = std::nextafter(limit, 1.0))
+      {
+        HealthLimits limits;
+        limits.max_unbalanced_force  = 1e300;
+        limits.max_step_displacement = limit;
+        const auto v                 = verdicts(rve, limits);
+        agree += v.first == v.second;
+        escapes += v.first == Health::grains_escape;
+        oks += v.first == Health::ok;
+      }
+    }
+    frost_tests::check(agree == 40 * 33 && escapes > 0 && oks > 0,
+                       "the health check's verdict is the same two at a time and one at a time "
+                       "for 40 velocity fields at 33 limits about each one's fastest grain, some "
+                       "passed, some not");
+    unsigned int not_finite = 0;
+    for (const std::size_t k : {std::size_t(0), g.size() - 1})
+      for (const int field : {0, 1})
+      {
+        RveState bad = st;
+        if (field == 0)
+          bad.grains.vx[k] = std::nan("");
+        else
+          bad.grains.sy[k] = HUGE_VAL;
+        const Rve  broken(bad);
+        const auto v = verdicts(broken, HealthLimits{});
+        not_finite += v.first == Health::not_finite && v.second == Health::not_finite;
+      }
+    frost_tests::check(not_finite == 4,
+                       "a NaN velocity or an infinite position in the first or the last grain "
+                       "is not finite both ways");
+  }
 
   // A state file holds a pair as 40 bytes: grains, two 32-bit images, ft, gap0, flags, padding.
   RveState state          = paired.state();

@@ -134,6 +134,8 @@ namespace frost
       /// The largest current radius, kept with the radii (they change only in update_radii):
       /// apply() asks for it at every call, and a scan of the grains cost 3% of a coupled step.
       double r_max = 0;
+      /// The largest 1 / m of the grains, for the time step (it changes only in set_parameters).
+      double max_inv_mass = 0;
     };
 
     /**
