@@ -56,8 +56,10 @@ namespace frost
       std::size_t     k      = 0;
 #if defined(__SSE2__)
       // Two grains at a time, each lane with the scalar loop's operations in its order, and
-      // _mm_max_pd(x, m) is std::max(m, x) lane by lane: the same worst value and verdict. A check
-      // after every coupled DEM step, it was 3% of the step one grain at a time.
+      // _mm_max_pd(x, m) is std::max(m, x) lane by lane: the same worst value and verdict in a
+      // default build (with FROST_NATIVE the compiler may fuse the two loops' multiply-adds
+      // differently, as in Rve::advance). A check after every coupled DEM step, it was 3% of the
+      // step one grain at a time.
       {
         const double *__restrict vx = g.vx.data(), *__restrict vy = g.vy.data();
         const double *__restrict sx = g.sx.data(), *__restrict sy = g.sy.data();

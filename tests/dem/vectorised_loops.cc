@@ -2,9 +2,10 @@
 // loops one at a time, through freezing, bond formation and breakage, shear and thawing, with an
 // odd number of grains so that both the paired body and the single tail of every loop run. The
 // health check gives the same verdict both ways, at limits on either side of the fastest grain's
-// step in 40 velocity fields and for a non-finite value in the paired body or the tail. And
-// the pairs keep their 40-byte record in a state file, 32-bit images included, although a Pair
-// holds its image in 16 bits: an image outside that range is refused. (Without SSE2 both runs are
+// step in 40 velocity fields, and for a non-finite value or a NaN radius in either lane of the
+// paired body or in the tail. And the pairs keep their 40-byte record in a state file, 32-bit
+// images included, although a Pair holds its image in 16 bits: an image outside that range is
+// refused. (Without SSE2 both runs are
 // the scalar loops, and the first check holds trivially.)
 #include <frost/dem/packing.h>
 #include <frost/dem/rve.h>
@@ -22,6 +23,20 @@ using namespace frost::dem;
 
 namespace
 {
+  /// The largest (|v| dt / r)^2 of @p st, as the health check's scalar loop computes it.
+  double
+  worst_of(const RveState &st)
+  {
+    const Grains &g     = st.grains;
+    double        worst = 0;
+    for (std::size_t k = 0; k < g.size(); ++k)
+      worst = std::max(worst,
+                       (g.vx[k] * g.vx[k] + g.vy[k] * g.vy[k]) * st.time_step * st.time_step /
+                           (g.r[k] * g.r[k]));
+    return worst;
+  }
+
+
   /// Freezing (bonds form), shear and compression (bonds break), thawing (bonds melt). Counts the
   /// calls after which the Verlet list had an odd number of pairs.
   unsigned int
@@ -94,14 +109,8 @@ main()
         field.grains.vx[k] *= f;
         field.grains.vy[k] *= f;
       }
-      const Rve    rve(field);
-      const auto  &h     = rve.state().grains;
-      const double dt    = rve.state().time_step;
-      double       worst = 0;
-      for (std::size_t k = 0; k < h.size(); ++k)
-        worst =
-            std::max(worst, (h.vx[k] * h.vx[k] + h.vy[k] * h.vy[k]) * dt * dt / (h.r[k] * h.r[k]));
-      double limit = std::sqrt(worst);
+      const Rve rve(field);
+      double    limit = std::sqrt(worst_of(rve.state()));
       for (int k = 0; k < 16; ++k)
         limit = std::nextafter(limit, 0.0);
       for (int k = 0; k <= 32; ++k, limit = std::nextafter(limit, 1.0))
@@ -119,22 +128,47 @@ main()
                        "the health check's verdict is the same two at a time and one at a time "
                        "for 40 velocity fields at 33 limits about each one's fastest grain, some "
                        "passed, some not");
-    unsigned int not_finite = 0;
-    for (const std::size_t k : {std::size_t(0), g.size() - 1})
-      for (const int field : {0, 1})
+    // Grains 0 and 1 (the two lanes of the first pair), n - 3 and n - 2 (the last pair) and
+    // n - 1 (the tail).
+    const std::size_t n          = g.size();
+    const auto        picks      = {std::size_t(0), std::size_t(1), n - 3, n - 2, n - 1};
+    unsigned int      not_finite = 0, same = 0, escapes_nan = 0;
+    for (const std::size_t k : picks)
+    {
+      for (const int field : {0, 1, 2, 3})
       {
         RveState bad = st;
         if (field == 0)
           bad.grains.vx[k] = std::nan("");
+        else if (field == 1)
+          bad.grains.sx[k] = HUGE_VAL;
+        else if (field == 2)
+          bad.grains.sy[k] = -HUGE_VAL;
         else
-          bad.grains.sy[k] = HUGE_VAL;
+          bad.grains.vx[k] = 1e200; // finite, but its square is not
         const Rve  broken(bad);
         const auto v = verdicts(broken, HealthLimits{});
         not_finite += v.first == Health::not_finite && v.second == Health::not_finite;
       }
-    frost_tests::check(not_finite == 4,
-                       "a NaN velocity or an infinite position in the first or the last grain "
-                       "is not finite both ways");
+      // A NaN radius drops its grain from the largest step both ways (std::max keeps what it
+      // has), at a limit the other grains exceed.
+      RveState bad    = st;
+      bad.grains.r[k] = std::nan("");
+      const Rve    odd(bad);
+      HealthLimits low;
+      low.max_unbalanced_force  = 1e300;
+      low.max_step_displacement = 0.25 * std::sqrt(worst_of(st));
+      const auto v              = verdicts(odd, low);
+      same += v.first == v.second;
+      escapes_nan += v.first == Health::grains_escape;
+    }
+    frost_tests::check(not_finite == 20,
+                       "a NaN velocity, an infinite position along x or y, or a velocity whose "
+                       "square overflows, in either lane of the first or the last pair or in the "
+                       "tail, is not finite both ways");
+    frost_tests::check(same == 5 && escapes_nan == 5,
+                       "a NaN radius there gives the same verdict both ways: the other grains "
+                       "escape");
   }
 
   // A state file holds a pair as 40 bytes: grains, two 32-bit images, ft, gap0, flags, padding.
