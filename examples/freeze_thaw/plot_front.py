@@ -22,6 +22,7 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "cyclic_thermal"))
 import vtu  # noqa: E402
+from front import row_fronts  # noqa: E402
 
 case = sys.argv[1] if len(sys.argv) > 1 else "medium"
 figures = sys.argv[2] if len(sys.argv) > 2 else "."
@@ -32,23 +33,6 @@ runs += [(os.path.basename(d), d) for d in sorted(glob.glob(f"output-study-{case
          if os.path.isfile(os.path.join(d, "particles.pvd"))]
 if not os.path.isfile(os.path.join(runs[0][1], "particles.pvd")):
     sys.exit(f"plot_front.py: no {runs[0][1]}/particles.pvd (run {case}.prm first)")
-
-
-def front_distance(x, s_c, row):
-    """Distance from the source (x = 0) of the freezing front along the points of @p row (a
-    boolean mask): where S_c falls through 1/2 beyond the outermost frozen point, interpolated
-    between it and the next point; 0 if no point of the row is frozen. Once the thaw starts at the
-    source the frozen zone detaches from it, so the front is the outer edge, not the first crossing.
-    """
-    order = np.argsort(x[row, 0])
-    xs, ss = x[row, 0][order], s_c[row][order]
-    frozen = np.nonzero(ss >= 0.5)[0]
-    if frozen.size == 0:
-        return 0.0
-    i = frozen[-1]
-    if i + 1 == xs.size:
-        return xs[-1]
-    return xs[i] + (ss[i] - 0.5) * (xs[i + 1] - xs[i]) / (ss[i] - ss[i + 1])
 
 
 fig, ax = plt.subplots(1, len(times), figsize=(6 * len(times), 5))
@@ -62,12 +46,8 @@ for k, (name, directory) in enumerate(runs):
         if abs(t_out - t) > 1e-9:  # a run that stopped or ended earlier
             cells += [np.nan, np.nan]
             continue
-        s_c = 1.0 - f["Sl"]
-        # Rows by the points' initial positions, x - u: the soil moves as it heaves.
-        y0 = np.round(x[:, 1] - f["u"][:, 1], 3)  # float32 positions
-        rows = np.unique(y0)
         # The front row by row: x of the front against the row's initial height.
-        front = [front_distance(x, s_c, y0 == r) for r in rows]
+        rows, front = row_fronts(x, f)
         cells += [front[np.argmin(np.abs(rows - 6.0))], front[-1]]  # y = 6 m, and the top row
         style = dict(color="k", lw=2.5) if k == 0 else dict(color=plt.cm.tab10(k - 1), lw=1.2)
         a.plot(front, rows, label=name if name != "reference" else f"reference ({case})",

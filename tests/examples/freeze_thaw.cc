@@ -7,7 +7,8 @@
 //   in 2D"); M1 is frozen (S_l < 1/2);
 // - the ground heaves, most next to the source (S0 above S1, both up);
 // - ice bonds form in the RVEs;
-// - the grain mass is conserved exactly.
+// - the grain mass is conserved exactly;
+// - where_needed_five_cycles.py compares the run with itself without a deviation.
 // Then adaptive_medium.prm, reduced likewise, for its first 0.02 s (see below).
 #include <algorithm>
 #include <cmath>
@@ -81,6 +82,23 @@ main()
 
   const auto [m_start, m_now] = consolidation::grain_masses(r.output);
   frost_tests::check(m_start > 0 && m_start == m_now, "the grain mass is conserved exactly");
+
+  // The side-by-side script of the five cycles (where_needed_five_cycles.py) on this run against
+  // itself: no deviation; and a directory without probes refused with a message naming it.
+  const std::string script = "/usr/bin/python3 '" + folder + "/where_needed_five_cycles.py' ";
+  const auto        same = frost_tests::run_command(script + "'" + results + "' '" + results + "'");
+  frost_tests::check(same.status == 0 &&
+                         same.output.find("largest deviation 0.00 mm, 0.00% of the reference's") !=
+                             std::string::npos &&
+                         same.output.find("M0:p: mean deviation 0.0 kPa, largest 0.0 kPa") !=
+                             std::string::npos,
+                     "where_needed_five_cycles.py finds no deviation between a run and itself");
+  const auto missing =
+      frost_tests::run_command(script + "'" + results + "' '" + results + "-none'");
+  frost_tests::check(missing.status != 0 &&
+                         missing.output.find("no " + results + "-none/probes.csv") !=
+                             std::string::npos,
+                     "and refuses a directory without probes.csv, naming it");
 
   // adaptive_medium.prm, its RVEs reduced to 100 grains, through its preparation stage and the
   // first 0.02 s: the grid starts refined along the surface and the source, adapts during the run
