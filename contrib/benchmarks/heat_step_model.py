@@ -4,7 +4,7 @@ the verification columns of doc/mpm.md before building one into Frost.
 
 usage: heat_step_model.py --profiles PREFIX [--h 0.2] [--dt 1e-4] [--T0 -5] [--top 5]
                           [--forms lumped,consistent,theta=0.5,latent,latent/8,points]
-                          [--show T:N] [--start T]
+                          [--flux points|harmonic|kirchhoff] [--show T:N] [--start T]
 
 The column 0 <= depth <= 9 m starts at T0 and its top is held at `top` from t = 0; the bottom is
 insulated. Material: porosity 0.3, Table 2's densities, heat capacities 800 / 4200 / 2060 J/kg/C,
@@ -153,13 +153,47 @@ class Column:
                                 self.h, self.n)
         return q
 
+    flux = "points"
+
     def heat_flow(self, T, Tp=None):
         """The nodal heat flow of Eq. 24, with kappa at the points' temperatures Tp (by default
-        interpolated from T)."""
+        interpolated from T). With flux = "harmonic" a cell conducts with the harmonic mean of
+        its points' kappa, in series; with flux = "kirchhoff" the flow between two nodes is the
+        difference of the Kirchhoff potential int_0^T kappa over h, the exact flow of a steady
+        profile through a kappa that depends on T alone."""
         if Tp is None:
             Tp = self.at_points(T)
-        q = self.weight * conductivity(Tp) * (T[self.cell + 1] - T[self.cell]) / self.h**2
-        return self.scatter(q, -q)
+        if self.flux == "points":
+            q = self.weight * conductivity(Tp) * (T[self.cell + 1] - T[self.cell]) / self.h**2
+            return self.scatter(q, -q)
+        if self.flux == "harmonic":
+            inverse = np.zeros(self.n)
+            np.add.at(inverse, self.cell, self.weight / conductivity(Tp))
+            q = (self.h / inverse) * (T[1:] - T[:-1]) / self.h
+        else:
+            P = kirchhoff_potential(T)
+            q = (P[1:] - P[:-1]) / self.h
+        out = np.zeros(self.n + 1)
+        out[:-1] += q
+        out[1:] -= q
+        return out
+
+
+class KirchhoffPotential:
+    """int_0^T kappa, tabulated as Energy tabulates e(T), and interpolated."""
+
+    def __init__(self):
+        cold = -200 * np.linspace(1, 0, 40001)**4
+        self.T = np.concatenate([cold, np.linspace(0, 100, 2001)[1:]])
+        k = conductivity(self.T)
+        P = np.concatenate([[0], np.cumsum(0.5 * (k[1:] + k[:-1]) * np.diff(self.T))])
+        self.P = P - P[np.searchsorted(self.T, 0.0)]
+
+    def __call__(self, T):
+        return np.interp(T, self.T, self.P)
+
+
+kirchhoff_potential = KirchhoffPotential()
 
 
 def latent_energy(T):
@@ -301,12 +335,16 @@ def main():
     p.add_argument("--T0", type=float, default=-5.0)
     p.add_argument("--top", type=float, default=5.0)
     p.add_argument("--forms", default="lumped,consistent")
+    p.add_argument("--flux", default="points", choices=("points", "harmonic", "kirchhoff"),
+                   help="the conduction: kappa at the points (Frost's), the harmonic mean of a "
+                   "cell's points, or the Kirchhoff potential's difference")
     p.add_argument("--show", default="")
     p.add_argument("--start", type=float, default=0.0,
                    help="start at this time from the reference's values at the nodes "
                    "(PREFIX<start>.csv) instead of from T0 at t = 0")
     a = p.parse_args()
     column, energy = Column(a.h), Energy()
+    column.flux = a.flux
     start = None
     if a.start > 0:
         nodes = np.arange(column.n + 1) * column.h
