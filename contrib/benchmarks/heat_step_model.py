@@ -160,7 +160,8 @@ class Column:
         interpolated from T). With flux = "harmonic" a cell conducts with the harmonic mean of
         its points' kappa, in series; with flux = "kirchhoff" the flow between two nodes is the
         difference of the Kirchhoff potential int_0^T kappa over h, the exact flow of a steady
-        profile through a kappa that depends on T alone."""
+        profile through a kappa that depends on T alone (from the nodal temperatures: Tp is not
+        used, also with --forms points)."""
         if Tp is None:
             Tp = self.at_points(T)
         if self.flux == "points":

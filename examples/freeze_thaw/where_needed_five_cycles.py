@@ -7,10 +7,12 @@ usage: where_needed_five_cycles.py REF_DIR RUN_DIR [REF_LOG RUN_LOG]
 Each directory holds a run's probes.csv, rves.csv and particle outputs (particles.pvd); each log,
 if given, is the run's output under /usr/bin/time -v. Over every probe record the runs share:
 the heave of S0 (largest deviation over the reference's largest heave), the pore pressure at M0
-and M1 and eps_v at M0 (mean and largest deviation). Per cycle k: the heave left at t = k, the
-peak over k - 1 < t <= k, the front at y = 6 m (the outer edge of S_c >= 1/2, front.py) at
+and M1 and eps_v at M0 (mean and largest deviation; for M0 also where the largest is, and the
+share of records more than 20 kPa off). Per cycle k: the heave left at t = k, the peak over
+k - 1 < t <= k, the largest heave deviation and M0's mean deviation over the cycle, M0's p at
+t = k + 0.4 s ("nan" past the end), the front at y = 6 m (the outer edge of S_c >= 1/2, front.py) at
 t = k - 0.5 (the end of each freezing half; "-" without that particle output) and the fraction of
-the points with an RVE at t = k.
+the points with an RVE at t = k (their number for a run whose rves.csv does not count the points).
 From the logs: RVE steps, grain steps, wall time and the largest resident memory.
 """
 import os
@@ -25,15 +27,23 @@ import vtu  # noqa: E402
 from front import row_fronts  # noqa: E402
 
 
-def load(d, name):
+def load(d, name, columns):
     path = os.path.join(d, name)
     if not os.path.isfile(path):
         sys.exit(f"where_needed_five_cycles.py: no {path}")
-    return np.genfromtxt(path, delimiter=",", names=True, deletechars="")
+    data = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True, deletechars=""))
+    missing = [c for c in columns if data.dtype.names is None or c not in data.dtype.names]
+    if missing or data.size < 2:
+        sys.exit(f"where_needed_five_cycles.py: {path} needs at least two records with the "
+                 f"columns {', '.join(columns)}" + (f" (missing: {', '.join(missing)})"
+                                                   if missing else ""))
+    return data
 
 
 def at(data, field, t):
-    return data[field][np.argmin(np.abs(data["time"] - t))]
+    """The value of @p field at time @p t; NaN where no record lies within 1e-6 s of it."""
+    i = np.argmin(np.abs(data["time"] - t))
+    return data[field][i] if abs(data["time"][i] - t) < 1e-6 else np.nan
 
 
 def front_at(d, t):
@@ -50,13 +60,20 @@ def metres(v):
     return "-" if np.isnan(v) else f"{v:.2f}"
 
 
+def last(pattern, text):
+    found = list(re.finditer(pattern, text))
+    return found[-1] if found else None
+
+
 def costs(log):
-    text = open(log).read()
-    steps = re.search(r"RVEs: \d+ \(\d+ failed\), (\d+) DEM steps", text)
-    cost = re.search(r"DEM ([\d.]+), exchange [\d.]+; ([\d.e+]+) RVE steps per second, "
-                     r"([\d.e+]+) grain steps per second", text)
-    memory = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
-    wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): ([\d:.]+)", text)
+    if not os.path.isfile(log):
+        sys.exit(f"where_needed_five_cycles.py: no log {log}")
+    text = open(log, errors="replace").read()
+    steps = last(r"RVEs: \d+ \(\d+ failed\), (\d+) DEM steps", text)
+    cost = last(r"DEM ([\d.]+), exchange [\d.]+; ([\d.e+]+) RVE steps per second, "
+                r"([\d.e+]+) grain steps per second", text)
+    memory = last(r"Maximum resident set size \(kbytes\): (\d+)", text)
+    wall = last(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): ([\d:.]+)", text)
     if not (steps and cost and memory and wall):
         sys.exit(f"where_needed_five_cycles.py: {log} is not the log of a finished run under "
                  "/usr/bin/time -v")
@@ -71,8 +88,16 @@ def main():
     if len(sys.argv) not in (3, 5):
         sys.exit(__doc__)
     ref_dir, run_dir = sys.argv[1], sys.argv[2]
-    ref, run = load(ref_dir, "probes.csv"), load(run_dir, "probes.csv")
-    rves = load(run_dir, "rves.csv")
+    probes = ["time", "S0:uy", "M0:p", "M1:p", "M0:eps_v"]
+    ref, run = load(ref_dir, "probes.csv", probes), load(run_dir, "probes.csv", probes)
+    rves = load(run_dir, "rves.csv", ["time", "rves"])
+
+    def promoted(t):
+        # An all-DEM run's rves.csv has no 'points' column: its count, then.
+        if "points" in rves.dtype.names:
+            return f"{at(rves, 'rves', t) / at(rves, 'points', t):.3f}"
+        return f"{at(rves, 'rves', t):.0f} RVEs"
+
     n = min(len(ref), len(run))
     if not np.allclose(ref["time"][:n], run["time"][:n]):
         sys.exit("where_needed_five_cycles.py: the runs' probe times differ")
@@ -88,17 +113,27 @@ def main():
         def show(v):
             return f"{v:.1f} {unit}" if unit else f"{v:.2e}"
         print(f"- {field}: mean deviation {show(dev.mean())}, largest {show(dev.max())}")
+    dp = np.abs(run["M0:p"] - ref["M0:p"])
+    worst = np.argmax(dp)
+    print(f"- M0:p: the largest deviation at t = {ref['time'][worst]:g} s (all-DEM "
+          f"{ref['M0:p'][worst] / 1e3:.1f} kPa, where needed {run['M0:p'][worst] / 1e3:.1f} kPa); "
+          f"{100 * np.mean(dp > 2e4):.1f}% of the records more than 20 kPa off")
     cycles = [k for k in range(1, 6) if k <= ref["time"][-1] + 1e-9]
     print()
-    print("| cycle k | S0 at t = k: all-DEM / where needed (mm) | peak S0 | front at y = 6 m, "
+    print("| cycle k | S0 at t = k: all-DEM / where needed (mm) | peak S0 | largest S0 deviation "
+          "(mm, at t) | M0 p: mean deviation (kPa) / at t = k + 0.4 s | front at y = 6 m, "
           "t = k - 0.5 (m) | points with an RVE at t = k |")
-    print("|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|")
     for k in cycles:
         window = (ref["time"] > k - 1 + 1e-9) & (ref["time"] <= k + 1e-9)
+        du = np.abs(run["S0:uy"] - ref["S0:uy"])[window]
         print(f"| {k} | {1e3 * at(ref, 'S0:uy', k):.2f} / {1e3 * at(run, 'S0:uy', k):.2f} | "
               f"{1e3 * ref['S0:uy'][window].max():.2f} / {1e3 * run['S0:uy'][window].max():.2f} | "
+              f"{1e3 * du.max():.2f} ({ref['time'][window][np.argmax(du)]:g} s) | "
+              f"{dp[window].mean() / 1e3:.1f} / {at(ref, 'M0:p', k + 0.4) / 1e3:.0f} and "
+              f"{at(run, 'M0:p', k + 0.4) / 1e3:.0f} | "
               f"{metres(front_at(ref_dir, k - 0.5))} / {metres(front_at(run_dir, k - 0.5))} | "
-              f"{at(rves, 'rves', k) / at(rves, 'points', k):.3f} |")
+              f"{promoted(k)} |")
     if len(sys.argv) == 5:
         a, b = costs(sys.argv[3]), costs(sys.argv[4])
         print()

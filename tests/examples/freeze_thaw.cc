@@ -8,7 +8,7 @@
 // - the ground heaves, most next to the source (S0 above S1, both up);
 // - ice bonds form in the RVEs;
 // - the grain mass is conserved exactly;
-// - where_needed_five_cycles.py compares the run with itself without a deviation.
+// - where_needed_five_cycles.py finds the deviations of a shifted copy of the run.
 // Then adaptive_medium.prm, reduced likewise, for its first 0.02 s (see below).
 #include <algorithm>
 #include <cmath>
@@ -83,22 +83,70 @@ main()
   const auto [m_start, m_now] = consolidation::grain_masses(r.output);
   frost_tests::check(m_start > 0 && m_start == m_now, "the grain mass is conserved exactly");
 
-  // The side-by-side script of the five cycles (where_needed_five_cycles.py) on this run against
-  // itself: no deviation; and a directory without probes refused with a message naming it.
-  const std::string script = "/usr/bin/python3 '" + folder + "/where_needed_five_cycles.py' ";
-  const auto        same = frost_tests::run_command(script + "'" + results + "' '" + results + "'");
-  frost_tests::check(same.status == 0 &&
-                         same.output.find("largest deviation 0.00 mm, 0.00% of the reference's") !=
-                             std::string::npos &&
-                         same.output.find("M0:p: mean deviation 0.0 kPa, largest 0.0 kPa") !=
-                             std::string::npos,
-                     "where_needed_five_cycles.py finds no deviation between a run and itself");
-  const auto missing =
-      frost_tests::run_command(script + "'" + results + "' '" + results + "-none'");
-  frost_tests::check(missing.status != 0 &&
-                         missing.output.find("no " + results + "-none/probes.csv") !=
-                             std::string::npos,
-                     "and refuses a directory without probes.csv, naming it");
+  // The side-by-side script of the five cycles (where_needed_five_cycles.py): this run against a
+  // copy of it with S0 raised by 1 mm and M0's pore pressure by 30 kPa at every record, with
+  // logs made of the run's own report; and a directory without probes refused, naming it.
+  {
+    const std::string shifted = results + "-shifted";
+    fs::create_directories(shifted);
+    fs::copy_file(results + "/rves.csv",
+                  shifted + "/rves.csv",
+                  fs::copy_options::overwrite_existing);
+    std::ifstream in(results + "/probes.csv");
+    std::ofstream out(shifted + "/probes.csv");
+    std::string   line;
+    std::getline(in, line);
+    out << line << '\n';
+    std::vector<std::string> names;
+    for (std::size_t start = 0, end; start <= line.size(); start = end + 1)
+    {
+      end = std::min(line.find(',', start), line.size());
+      names.push_back(line.substr(start, end - start));
+    }
+    const auto column = [&](const std::string &name)
+    { return std::size_t(std::find(names.begin(), names.end(), name) - names.begin()); };
+    const std::size_t heave = column("S0:uy"), pressure = column("M0:p");
+    while (std::getline(in, line))
+    {
+      std::size_t k = 0, start = 0;
+      for (std::size_t end; start <= line.size(); start = end + 1, ++k)
+      {
+        end                     = std::min(line.find(',', start), line.size());
+        const std::string field = line.substr(start, end - start);
+        char              value[40];
+        std::snprintf(value,
+                      sizeof(value),
+                      "%.12g",
+                      std::stod(field) + (k == heave      ? 1e-3
+                                          : k == pressure ? 3e4
+                                                          : 0.0));
+        out << (k > 0 ? "," : "") << (k == heave || k == pressure ? std::string(value) : field);
+      }
+      out << '\n';
+    }
+    out.close();
+    const std::string log = results + "-report.log";
+    std::ofstream(log) << r.output << "\tElapsed (wall clock) time (h:mm:ss or m:ss): 0:10.00\n"
+                       << "\tMaximum resident set size (kbytes): 100000\n";
+    const std::string script = "/usr/bin/python3 '" + folder + "/where_needed_five_cycles.py' ";
+    const auto c = frost_tests::run_command(script + "'" + results + "' '" + shifted + "' '" + log +
+                                            "' '" + log + "'");
+    frost_tests::check(
+        c.status == 0 && c.output.find("largest deviation 1.00 mm") != std::string::npos &&
+            c.output.find("M0:p: mean deviation 30.0 kPa, largest 30.0 kPa") != std::string::npos &&
+            c.output.find("100.0% of the records more than 20 kPa off") != std::string::npos &&
+            c.output.find("M1:p: mean deviation 0.0 kPa, largest 0.0 kPa") != std::string::npos &&
+            c.output.find("| where needed | ") != std::string::npos &&
+            c.output.find("| 10 s (1.00) | 0.10 GB (1.00) |") != std::string::npos,
+        "where_needed_five_cycles.py finds S0 1 mm and M0 30 kPa off at every "
+        "record of a shifted copy, M1 not, and reads the costs of the logs");
+    const auto missing =
+        frost_tests::run_command(script + "'" + results + "' '" + results + "-none'");
+    frost_tests::check(missing.status != 0 &&
+                           missing.output.find("no " + results + "-none/probes.csv") !=
+                               std::string::npos,
+                       "and refuses a directory without probes.csv, naming it");
+  }
 
   // adaptive_medium.prm, its RVEs reduced to 100 grains, through its preparation stage and the
   // first 0.02 s: the grid starts refined along the surface and the source, adapts during the run
