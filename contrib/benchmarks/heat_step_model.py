@@ -92,17 +92,27 @@ def apparent_capacity(T):
     return capacity(T) + RHO_C * LATENT * POROSITY * saturation_derivative(T)
 
 
+def graded_temperatures():
+    """-200 ... 100 C, graded towards 0 C (quartic) below it: the tables' grid."""
+    cold = -200 * np.linspace(1, 0, 40001)**4
+    return np.concatenate([cold, np.linspace(0, 100, 2001)[1:]])
+
+
+def integral_from_zero(f, T):
+    """int_0^T f by trapezoids on the grid T (which holds 0)."""
+    v = f(T)
+    F = np.concatenate([[0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(T))])
+    return F - F[np.searchsorted(T, 0.0)]
+
+
 class Energy:
     """e(T) = int_0^T C - rho_c L phi (1 - S_l(T)), tabulated (trapezoids on a grid graded towards
     0 C) and interpolated, with its inverse."""
 
     def __init__(self):
-        cold = -200 * np.linspace(1, 0, 40001)**4
-        self.T = np.concatenate([cold, np.linspace(0, 100, 2001)[1:]])
-        C = capacity(self.T)
-        e = np.concatenate([[0], np.cumsum(0.5 * (C[1:] + C[:-1]) * np.diff(self.T))])
-        e -= e[np.searchsorted(self.T, 0.0)]
-        self.e = e - RHO_C * LATENT * POROSITY * (1 - saturation(self.T))
+        self.T = graded_temperatures()
+        self.e = integral_from_zero(capacity, self.T) - RHO_C * LATENT * POROSITY * (
+            1 - saturation(self.T))
 
     def __call__(self, T):
         return np.interp(T, self.T, self.e)
@@ -181,14 +191,11 @@ class Column:
 
 
 class KirchhoffPotential:
-    """int_0^T kappa, tabulated as Energy tabulates e(T), and interpolated."""
+    """int_0^T kappa, tabulated on the grid of Energy, and interpolated."""
 
     def __init__(self):
-        cold = -200 * np.linspace(1, 0, 40001)**4
-        self.T = np.concatenate([cold, np.linspace(0, 100, 2001)[1:]])
-        k = conductivity(self.T)
-        P = np.concatenate([[0], np.cumsum(0.5 * (k[1:] + k[:-1]) * np.diff(self.T))])
-        self.P = P - P[np.searchsorted(self.T, 0.0)]
+        self.T = graded_temperatures()
+        self.P = integral_from_zero(conductivity, self.T)
 
     def __call__(self, T):
         return np.interp(T, self.T, self.P)

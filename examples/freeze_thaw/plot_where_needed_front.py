@@ -12,9 +12,10 @@ reference's largest heave; M0's pore pressure, mean and largest (kPa). The front
 that no other run beats in both work and heave deviation.
 """
 import argparse
-import re
 
 import numpy as np
+
+from run_log import read_cost
 
 
 def load(d):
@@ -22,14 +23,8 @@ def load(d):
 
 
 def costs(d):
-    text = open(d + ".log").read()
-    steps = re.search(r"RVEs: (\d+) \(\d+ failed\), (\d+) DEM steps", text)
-    memory = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
-    wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): ([\d:.]+)", text)
-    seconds = 0.0
-    for part in wall.group(1).split(":"):
-        seconds = 60 * seconds + float(part)
-    return int(steps.group(1)), int(steps.group(2)), int(memory.group(1)) / 1e6, seconds
+    c = read_cost(d + ".log", "plot_where_needed_front.py")
+    return c.rves, c.steps, c.memory, c.seconds
 
 
 def main():

@@ -16,7 +16,6 @@ the points with an RVE at t = k (their number for a run whose rves.csv does not 
 From the logs: RVE steps, grain steps, wall time and the largest resident memory.
 """
 import os
-import re
 import sys
 
 import numpy as np
@@ -25,6 +24,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "cyclic_thermal"))
 import vtu  # noqa: E402
 from front import row_fronts  # noqa: E402
+from run_log import read_cost  # noqa: E402
 
 
 def load(d, name, columns):
@@ -58,30 +58,6 @@ def front_at(d, t):
 
 def metres(v):
     return "-" if np.isnan(v) else f"{v:.2f}"
-
-
-def last(pattern, text):
-    found = list(re.finditer(pattern, text))
-    return found[-1] if found else None
-
-
-def costs(log):
-    if not os.path.isfile(log):
-        sys.exit(f"where_needed_five_cycles.py: no log {log}")
-    text = open(log, errors="replace").read()
-    steps = last(r"RVEs: \d+ \(\d+ failed\), (\d+) DEM steps", text)
-    cost = last(r"DEM ([\d.]+), exchange [\d.]+; ([\d.e+]+) RVE steps per second, "
-                r"([\d.e+]+) grain steps per second", text)
-    memory = last(r"Maximum resident set size \(kbytes\): (\d+)", text)
-    wall = last(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): ([\d:.]+)", text)
-    if not (steps and cost and memory and wall):
-        sys.exit(f"where_needed_five_cycles.py: {log} is not the log of a finished run under "
-                 "/usr/bin/time -v")
-    seconds = 0.0
-    for part in wall.group(1).split(":"):
-        seconds = 60 * seconds + float(part)
-    grain_steps = float(cost.group(1)) * float(cost.group(3))
-    return int(steps.group(1)), grain_steps, seconds, int(memory.group(1)) / 1e6
 
 
 def main():
@@ -135,13 +111,16 @@ def main():
               f"{metres(front_at(ref_dir, k - 0.5))} / {metres(front_at(run_dir, k - 0.5))} | "
               f"{promoted(k)} |")
     if len(sys.argv) == 5:
-        a, b = costs(sys.argv[3]), costs(sys.argv[4])
+        a = read_cost(sys.argv[3], "where_needed_five_cycles.py")
+        b = read_cost(sys.argv[4], "where_needed_five_cycles.py")
         print()
         print("| | RVE steps | grain steps | wall time | largest resident memory |")
         print("|---|---|---|---|---|")
         for name, c in (("all-DEM", a), ("where needed", b)):
-            print(f"| {name} | {c[0]:.4g} ({c[0] / a[0]:.2f}) | {c[1]:.4g} | {c[2]:.0f} s "
-                  f"({c[2] / a[2]:.2f}) | {c[3]:.2f} GB ({c[3] / a[3]:.2f}) |")
+            grains = "-" if c.grain_steps is None else f"{c.grain_steps:.4g}"
+            print(f"| {name} | {c.steps:.4g} ({c.steps / a.steps:.2f}) | {grains} | "
+                  f"{c.seconds:.0f} s ({c.seconds / a.seconds:.2f}) | {c.memory:.2f} GB "
+                  f"({c.memory / a.memory:.2f}) |")
 
 
 if __name__ == "__main__":

@@ -18,15 +18,14 @@ namespace frost
     ContactLaw::at_saturation(const ContactParameters &p, const double S_c)
     {
       // One Phi(S_c) for the three (Eqs. 48-50): an RVE with ice takes its law anew at every DEM
-      // step, and Phi's two powers were 2% of a coupled step three times over. The same values as
-      // youngs_modulus(S_c), normal_strength(S_c) and tangential_strength(S_c).
+      // step, and Phi's two powers were 2% of a coupled step three times over.
       const IceBondLaw &b   = p.bond_law;
       const double      phi = b.phi(S_c);
-      return {b.E_c0 + b.dE_c_max * phi,
+      return {b.youngs_modulus_at_phi(phi),
               p.stiffness_ratio,
               p.friction,
-              b.C_n0 + b.dC_n_max * phi,
-              b.C_t0 + b.dC_t_max * phi};
+              b.normal_strength_at_phi(phi),
+              b.tangential_strength_at_phi(phi)};
     }
 
 

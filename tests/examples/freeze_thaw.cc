@@ -92,35 +92,22 @@ main()
     fs::copy_file(results + "/rves.csv",
                   shifted + "/rves.csv",
                   fs::copy_options::overwrite_existing);
-    std::ifstream in(results + "/probes.csv");
+    // Every column as it is printed, S0's heave and M0's pressure shifted (the script reads the
+    // columns by name, so their order may change).
+    auto          probes_table = consolidation::read_table(results + "/probes.csv");
     std::ofstream out(shifted + "/probes.csv");
-    std::string   line;
-    std::getline(in, line);
-    out << line << '\n';
-    std::vector<std::string> names;
-    for (std::size_t start = 0, end; start <= line.size(); start = end + 1)
+    const auto   &columns = probes_table.text;
+    for (auto c = columns.begin(); c != columns.end(); ++c)
+      out << (c == columns.begin() ? "" : ",") << c->first;
+    out << '\n';
+    for (std::size_t k = 0; k < columns.begin()->second.size(); ++k)
     {
-      end = std::min(line.find(',', start), line.size());
-      names.push_back(line.substr(start, end - start));
-    }
-    const auto column = [&](const std::string &name)
-    { return std::size_t(std::find(names.begin(), names.end(), name) - names.begin()); };
-    const std::size_t heave = column("S0:uy"), pressure = column("M0:p");
-    while (std::getline(in, line))
-    {
-      std::size_t k = 0, start = 0;
-      for (std::size_t end; start <= line.size(); start = end + 1, ++k)
+      for (auto c = columns.begin(); c != columns.end(); ++c)
       {
-        end                     = std::min(line.find(',', start), line.size());
-        const std::string field = line.substr(start, end - start);
-        char              value[40];
-        std::snprintf(value,
-                      sizeof(value),
-                      "%.12g",
-                      std::stod(field) + (k == heave      ? 1e-3
-                                          : k == pressure ? 3e4
-                                                          : 0.0));
-        out << (k > 0 ? "," : "") << (k == heave || k == pressure ? std::string(value) : field);
+        const double shift = c->first == "S0:uy" ? 1e-3 : c->first == "M0:p" ? 3e4 : 0.0;
+        char         value[40];
+        std::snprintf(value, sizeof(value), "%.12g", probes_table.number[c->first][k] + shift);
+        out << (c == columns.begin() ? "" : ",") << (shift != 0 ? value : c->second[k]);
       }
       out << '\n';
     }

@@ -26,22 +26,44 @@ namespace frost
       double
       youngs_modulus(double S_c) const
       {
-        return E_c0 + dE_c_max * phi(S_c);
+        return youngs_modulus_at_phi(phi(S_c));
       }
 
       /// C_n = C_n0 + dC_n_max Phi(S_c) (Eq. 48).
       double
       normal_strength(double S_c) const
       {
-        return C_n0 + dC_n_max * phi(S_c);
+        return normal_strength_at_phi(phi(S_c));
       }
 
       /// C_t = C_t0 + dC_t_max Phi(S_c) (Eq. 48).
       double
       tangential_strength(double S_c) const
       {
-        return C_t0 + dC_t_max * phi(S_c);
+        return tangential_strength_at_phi(phi(S_c));
       }
+
+      /// @{
+      /// The same at a given Phi, for a caller that needs all three at one S_c (one Phi, whose
+      /// two powers an RVE with ice pays at every DEM step).
+      double
+      youngs_modulus_at_phi(double Phi) const
+      {
+        return E_c0 + dE_c_max * Phi;
+      }
+
+      double
+      normal_strength_at_phi(double Phi) const
+      {
+        return C_n0 + dC_n_max * Phi;
+      }
+
+      double
+      tangential_strength_at_phi(double Phi) const
+      {
+        return C_t0 + dC_t_max * Phi;
+      }
+      /// @}
     };
 
     /**
