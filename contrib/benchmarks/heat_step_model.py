@@ -3,7 +3,7 @@
 the verification columns of doc/mpm.md before building one into Frost.
 
 usage: heat_step_model.py --profiles PREFIX [--h 0.2] [--dt 1e-4] [--T0 -5] [--top 5]
-                          [--forms lumped,consistent,theta=0.5,latent,latent/8,points]
+                          [--forms lumped,consistent,theta=0.5,latent,latent/8,points,clip:latent/8]
                           [--flux points|harmonic|kirchhoff] [--show T:N] [--start T]
 
 The column 0 <= depth <= 9 m starts at T0 and its top is held at `top` from t = 0; the bottom is
@@ -31,6 +31,10 @@ holds:
                handed to the points in proportion to N_I, and each point's temperature is that
                of its own energy (the fixed node hands the change that brings its points' mean
                energy, after the step, to that of the boundary temperature).
+  clip:FORM    FORM, with each free node's new temperature clipped to the range of the lumped
+               temperatures e^-1(E_J / V_J) of the node and its neighbours: a limiter that keeps
+               a consistent form from warming soil no heat reaches (the nodal energies E stay
+               the conserved unknowns; only the temperatures they are read as change).
 For each form it prints the largest |T - T_ref| over the points at t = 0.05, 0.1, 0.2 and 0.5 s,
 against the profiles PREFIX0.05.csv ... PREFIX0.5.csv of `build/freezing_reference column
 cells=N T0=.. top=.. times=T profile=PREFIXT.csv`. --show T:N also prints the first N points at
@@ -242,6 +246,12 @@ def run_points(column, energy, T0, top, dt, start=None):
 
 
 def run(column, energy, form, T0, top, dt, start=None):
+    clip = form.startswith("clip:")
+    if clip:
+        form = form[len("clip:"):]
+        if form in ("lumped", "points"):
+            raise SystemExit(f"heat_step_model.py: form 'clip:{form}': the limiter acts on the "
+                             "consistent forms (consistent, theta=X, latent, latent/K)")
     if form == "points":
         return run_points(column, energy, T0, top, dt, start)
     # latent: the sensible part lumped, the latent part consistent.
@@ -322,6 +332,13 @@ def run(column, energy, form, T0, top, dt, start=None):
                             break
                         step /= 2
                     T, R = trial, R_trial
+            if clip:
+                B = energy.temperature(E / c.V)
+                B[0] = top
+                lo = np.minimum(np.minimum(B[:-2], B[1:-1]), B[2:])
+                hi = np.maximum(np.maximum(B[:-2], B[1:-1]), B[2:])
+                T[1:-1] = np.clip(T[1:-1], lo, hi)
+                T[-1] = np.clip(T[-1], min(B[-2], B[-1]), max(B[-2], B[-1]))
             T[0] = top
             E[0] = nodal_energy(T)[0]
             k += 1
