@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Draws the convergence of the heat step with phase change (doc/mpm.md) from the CSV that
-freezing_convergence.sh writes, and prints the observed orders.
+freezing_convergence.sh writes (the cooled column in space and time, the Stefan problem, the thaw),
+and prints the observed orders.
 
     /usr/bin/python3 contrib/benchmarks/plot_freezing_convergence.py convergence.csv doc/figures
 """
@@ -24,7 +25,7 @@ def main():
     def pick(study, t):
         return [r for r in rows if r["study"] == study and abs(float(r["t"]) - t) < 1e-9]
 
-    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    fig, ax = plt.subplots(1, 4, figsize=(17, 4))
     for t, marker in ((0.1, "o"), (0.2, "s"), (0.5, "^")):
         space = pick("space", t)
         h = [float(r["h"]) for r in space]
@@ -62,6 +63,23 @@ def main():
     ax[2].set_ylabel("|front - X(t)| (m)")
     ax[2].set_title("Stefan problem: front against Neumann")
     ax[2].legend()
+    thaw_times = sorted({float(r["t"]) for r in rows if r["study"] == "thaw"})
+    if not thaw_times:
+        sys.exit("plot_freezing_convergence.py: no thaw rows in " + sys.argv[1] +
+                 " (freezing_convergence.sh writes them)")
+    for t, marker in zip(thaw_times, "osv^"):
+        thaw = pick("thaw", t)
+        h = [float(r["h"]) for r in thaw]
+        e = [float(r["max_error"]) for r in thaw]
+        ax[3].loglog(h, e, marker + "-", label="t = %g s" % t)
+        orders = [math.log(e[k] / e[k + 1]) / math.log(h[k] / h[k + 1]) for k in range(len(h) - 1)]
+        print("thaw, t = %g s: errors %s C, orders %s" % (
+            t, ", ".join("%.4f" % x for x in e), ", ".join("%.2f" % x for x in orders)))
+    ax[3].axhline(0.15, color="k", ls=":", label="0.15 C")
+    ax[3].set_xlabel("cell size h (m)")
+    ax[3].set_ylabel("largest |T - T_ref| over the points (C)")
+    ax[3].set_title("column thawed from -5 C (top +5 C): cell size\n(dt = 6.25e-6 s)")
+    ax[3].legend()
     fig.tight_layout()
     out = sys.argv[2] + "/freezing_convergence.png"
     fig.savefig(out, dpi=110)
