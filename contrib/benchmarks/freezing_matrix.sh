@@ -7,7 +7,9 @@
 # cooling, doc/mpm.md), and for the thaw at 0.01 m (900 cells: 225 cells are 0.083 C off a run at
 # 1800 cells at t = 0.05 s there, 900 cells 0.0028 C). One line per run: the largest temperature
 # error over the points from t = 0.05 s on, and the largest distance between the fronts
-# (S_l = 1/2). CASES=name,name... runs only those cases.
+# (S_l = 1/2). CASES=name,name... runs only those cases, VARIANTS=name,name... only those variants.
+# The variant APIC_GIMP_front2 refines the 0.2 m cells two levels along the front (the S_c band
+# 0.05-0.9 and |grad T| > 2 C/m, 'Merge points'), at dt = 2.5e-5 s (0.05 m cells need it).
 #
 #   contrib/benchmarks/freezing_matrix.sh [BUILD_DIR] [extra key=value for every run]
 set -euo pipefail
@@ -31,11 +33,13 @@ variants=(
   "PIC_GIMP_1col|transfer=PIC shape=GIMP columns=1"
   "APIC_std_1col|transfer=APIC shape=standard columns=1"
   "FLIP_std_1col|transfer=FLIP shape=standard columns=1"
+  "APIC_GIMP_front2|transfer=APIC shape=GIMP columns=1 dt=2.5e-5 levels=2 band=0.05,0.9 gradient=2 merge=1"
 )
 printf '%-16s %-16s %12s %14s\n' case variant "max|dT| (C)" "max|dfront| (m)"
 for c in "${cases[@]}"; do
   if [ -n "${CASES:-}" ] && [[ ",$CASES," != *",${c%%|*},"* ]]; then continue; fi
   for v in "${variants[@]}"; do
+    if [ -n "${VARIANTS:-}" ] && [[ ",$VARIANTS," != *",${v%%|*},"* ]]; then continue; fi
     # shellcheck disable=SC2086
     out=$("$bin" ${c#*|} ${v#*|} "$@")
     echo "$out" | awk -v c="${c%%|*}" -v v="${v%%|*}" '
