@@ -15,11 +15,11 @@ set -euo pipefail
 bin="${1:-build}/freezing_verification"
 [ -x "$bin" ] || { echo "freezing_convergence: $bin not found (build first)" >&2; exit 1; }
 echo "study,h,dt,t,max_error,front,front_reference,front_neumann"
-run() { # study h dt extra... (REFERENCE_CELLS and TIMES may be set for one call)
+run() { # study h dt extra... (key=value pairs after the defaults: the binary takes the last)
   local study=$1 h=$2 dt=$3
   shift 3
-  "$bin" reference_cells="${REFERENCE_CELLS:-450}" h="$h" dt="$dt" times="${TIMES:-0.1,0.2,0.5}" "$@" |
-    awk -v s="$study" -v h="$h" -v dt="$dt" '!/^#/ { printf "%s,%s,%s,%s,%s,%s,%s,%s\n", s, h, dt, $1, $2, $3, $4, (NF >= 5 ? $5 : "") }'
+  "$bin" reference_cells=450 h="$h" dt="$dt" times=0.1,0.2,0.5 "$@" |
+    awk -v s="$study" -v h="$h" -v dt="$dt" '!/^#/ { printf "%s,%s,%s,%s,%s,%s,%s,%s\n", s, h, dt, $1, $2, $3, $4, (NF >= 9 ? $9 : "") }'
 }
 for h in 0.4 0.2 0.1 0.05; do run space "$h" 6.25e-6; done
 for dt in 2.5e-4 1e-4 5e-5 2.5e-5 1.25e-5; do run time 0.2 "$dt"; done
@@ -27,5 +27,5 @@ for h in 0.4 0.2 0.1 0.05; do
   run stefan "$h" 6.25e-6 P0=1e3 lambda=0.9 T0=2 top=-5 neumann=1
 done
 for h in 0.4 0.2 0.1 0.05; do
-  REFERENCE_CELLS=900 TIMES=0.05,0.1,0.2,0.5 run thaw "$h" 6.25e-6 T0=-5 top=5
+  run thaw "$h" 6.25e-6 T0=-5 top=5 reference_cells=900 times=0.05,0.1,0.2,0.5
 done

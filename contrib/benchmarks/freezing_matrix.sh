@@ -35,6 +35,23 @@ variants=(
   "FLIP_std_1col|transfer=FLIP shape=standard columns=1"
   "APIC_GIMP_front2|transfer=APIC shape=GIMP columns=1 dt=2.5e-5 levels=2 band=0.05,0.9 gradient=2 merge=1"
 )
+# Refuse a name in CASES or VARIANTS that names no case or variant.
+check_names() { # kind selection entries...
+  local kind=$1 selection=$2 name entry known
+  local -a names
+  shift 2
+  [ -n "$selection" ] || return 0
+  known=$(for entry in "$@"; do printf '%s ' "${entry%%|*}"; done)
+  IFS=, read -r -a names <<< "$selection"
+  for name in "${names[@]}"; do
+    if [[ " $known" != *" $name "* ]]; then
+      echo "freezing_matrix: unknown $kind '$name'; known: $known" >&2
+      exit 1
+    fi
+  done
+}
+check_names case "${CASES:-}" "${cases[@]}"
+check_names variant "${VARIANTS:-}" "${variants[@]}"
 printf '%-16s %-16s %12s %14s\n' case variant "max|dT| (C)" "max|dfront| (m)"
 for c in "${cases[@]}"; do
   if [ -n "${CASES:-}" ] && [[ ",$CASES," != *",${c%%|*},"* ]]; then continue; fi

@@ -32,9 +32,11 @@ holds:
                of its own energy (the fixed node hands the change that brings its points' mean
                energy, after the step, to that of the boundary temperature).
   clip:FORM    FORM, with each free node's new temperature clipped to the range of the lumped
-               temperatures e^-1(E_J / V_J) of the node and its neighbours: a limiter that keeps
-               a consistent form from warming soil no heat reaches (the nodal energies E stay
-               the conserved unknowns; only the temperatures they are read as change).
+               temperatures e^-1(E_J / V_J) of the node and its neighbours (the fixed top node
+               counting with its boundary temperature, the insulated bottom node with itself
+               and the node above): a limiter that keeps a consistent form from warming soil no
+               heat reaches (the nodal energies E stay the conserved unknowns; only the
+               temperatures they are read as change).
 For each form it prints the largest |T - T_ref| over the points at t = 0.05, 0.1, 0.2 and 0.5 s,
 against the profiles PREFIX0.05.csv ... PREFIX0.5.csv of `build/freezing_reference column
 cells=N T0=.. top=.. times=T profile=PREFIXT.csv`. --show T:N also prints the first N points at
@@ -261,6 +263,9 @@ def run(column, energy, form, T0, top, dt, start=None):
         if not form.startswith("theta="):
             raise SystemExit(f"heat_step_model.py: unknown form '{form}'")
         theta = float(form.split("=")[1])
+    if clip and theta == 0:
+        raise SystemExit(f"heat_step_model.py: form 'clip:{form}': theta = 0 is the lumped form, "
+                         "which the limiter does not act on")
     c = column
     if form.startswith("latent/"):
         K = form.split("/")[1]

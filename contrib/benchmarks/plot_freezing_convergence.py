@@ -6,6 +6,7 @@ and prints the observed orders.
     /usr/bin/python3 contrib/benchmarks/plot_freezing_convergence.py convergence.csv doc/figures
 """
 import csv
+import itertools
 import math
 import sys
 
@@ -67,10 +68,13 @@ def main():
     if not thaw_times:
         sys.exit("plot_freezing_convergence.py: no thaw rows in " + sys.argv[1] +
                  " (freezing_convergence.sh writes them)")
-    for t, marker in zip(thaw_times, "osv^"):
+    for t, marker in zip(thaw_times, itertools.cycle("osv^")):
         thaw = pick("thaw", t)
         h = [float(r["h"]) for r in thaw]
         e = [float(r["max_error"]) for r in thaw]
+        if min(e) <= 0:
+            sys.exit("plot_freezing_convergence.py: a thaw error at t = %g s is not positive; "
+                     "the orders need positive errors" % t)
         ax[3].loglog(h, e, marker + "-", label="t = %g s" % t)
         orders = [math.log(e[k] / e[k + 1]) / math.log(h[k] / h[k + 1]) for k in range(len(h) - 1)]
         print("thaw, t = %g s: errors %s C, orders %s" % (
