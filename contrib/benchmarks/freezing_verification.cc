@@ -9,7 +9,8 @@
 //     dt=1e-4 times=0.05,0.1,0.2,0.5 P0=1e5 lambda=0.4 latent=334e3 reference_cells=450 H=9
 //     neumann=0|1 (the Neumann solution next to both)
 //     phase_change=1 flip=F (FLIP fraction, for transfer=FLIP)
-//     scene=line_source h_reference=0.1 (the thermal part of Sec. 7 in 2D; h, dt, times)
+//     scene=line_source h_reference=0.1 (the thermal part of Sec. 7 in 2D; h, dt, times, and the
+//       adaptive keys below)
 //     profile=FILE (the points of the first column against the reference, at every time)
 //     energy=1: columns 9-11, the energy gained since t = 0 (J/m^2) by the points and by the
 //       reference, and the part of the points' that came with adaptations (not with scene=)
@@ -159,14 +160,22 @@ main(int argc, char **argv)
                 c.h,
                 dt,
                 h_ref);
-    std::printf("# t (s)   max |T - T_ref| (C)   front at y = 6 m (m)   reference front (m)\n");
+    std::printf("# t (s)   max |T - T_ref| (C)   front at y = 6 m (m)   reference front (m)   "
+                "cells   points   point-steps\n");
     std::vector<double> line_times;
     std::stringstream   in(get("times", "0.1,0.25,0.4,0.5,0.75,1"));
     std::string         item;
     while (std::getline(in, item, ','))
       line_times.push_back(std::stod(item));
-    for (const auto &s : freezing_column::run_line_source(c.h, dt, h_ref, line_times))
-      std::printf("%8.4f %10.4f %10.4f %10.4f\n", s.time, s.max_error, s.front, s.front_ref);
+    for (const auto &s : freezing_column::run_line_source(c.h, dt, h_ref, line_times, c.adaptive))
+      std::printf("%8.4f %10.4f %10.4f %10.4f %8llu %8llu %12.0f\n",
+                  s.time,
+                  s.max_error,
+                  s.front,
+                  s.front_ref,
+                  s.cells,
+                  s.points,
+                  s.point_steps);
     return 0;
   }
   std::printf(

@@ -255,13 +255,16 @@ namespace freezing_column
    * J/kg/C) and conductivities times 365 x 86400, the line source x = 0, 3 <= y <= 9 m at
    * -5 sin(2 pi t); heat alone, the other boundaries insulated. Frost at @p h (2 x 2 points,
    * GIMP, APIC, dt) against the 2D reference at @p h_reference. A sample's front is the
-   * distance from the source where S_l = 1/2 on the row of points nearest y = 6 m.
+   * distance from the source where S_l = 1/2 on the row of points nearest y = 6 m (on an
+   * adaptive grid, @p adaptive: along the points of 5.9 m <= y < 6 m, wherever their cells put
+   * them; with 'Refine at fixed temperatures' the cells along the source are pinned).
    */
   inline std::vector<Sample>
-  run_line_source(const double               h,
-                  const double               dt,
-                  const double               h_reference,
-                  const std::vector<double> &times)
+  run_line_source(const double                             h,
+                  const double                             dt,
+                  const double                             h_reference,
+                  const std::vector<double>               &times,
+                  const mpm::AdaptiveRefinementParameters &adaptive_parameters = {})
   {
     mpm::BackgroundGrid<2> grid(MPI_COMM_WORLD);
     mpm::GridParameters<2> g;
@@ -283,8 +286,26 @@ namespace freezing_column
     mpm::ThermalParameters thermal;
     thermal.enabled           = true;
     thermal.fixed_temperature = "segment(0, 3, 0, 9): -5 * sin(2 * pi * t)";
-    mpm::HeatTransfer<2>        heat(grid, material, thermal);
-    mpm::ParticleGridWeights<2> weights(grid);
+    mpm::HeatTransfer<2>                        heat(grid, material, thermal);
+    mpm::ParticleGridWeights<2>                 weights(grid);
+    std::unique_ptr<mpm::AdaptiveRefinement<2>> adaptive;
+    if (adaptive_parameters.enabled())
+    {
+      adaptive = std::make_unique<mpm::AdaptiveRefinement<2>>(grid,
+                                                              points,
+                                                              adaptive_parameters,
+                                                              pp.points_per_direction);
+      adaptive->set_material(material);
+      // The cells with a face on the source (x = 0, 3 <= y <= 9), as the scene pins them.
+      if (adaptive_parameters.refine_at_fixed_temperatures)
+        adaptive->pin(
+            [](const auto &cell)
+            {
+              const auto lower = cell->vertex(0), upper = cell->vertex(cell->n_vertices() - 1);
+              return lower[0] < 1e-9 && upper[1] > 3 + 1e-9 && lower[1] < 9 - 1e-9;
+            });
+      adaptive->adapt_initial_grid(0, [&]() { points.generate(pp, material); });
+    }
     weights.compute(points, mpm::ShapeFunctionType::gimp);
 
     auto rm = reference_material(c);
@@ -302,7 +323,8 @@ namespace freezing_column
     using Layout              = mpm::PropertyLayout<2>;
     const double        row_y = std::floor(6 / (h / 2)) * (h / 2) - h / 4; // the row just below 6 m
     std::vector<Sample> samples;
-    double              t = 0;
+    double              t = 0, point_steps = 0;
+    unsigned int        n_steps = 0;
     for (const double t_sample : times)
     {
       while (t < t_sample * (1 - 1e-12))
@@ -310,9 +332,15 @@ namespace freezing_column
         const double step = std::min(dt, t_sample - t);
         heat.step(points, weights, t, step);
         t += step;
+        point_steps += points.n_global_points();
+        if (adaptive && adaptive->due(++n_steps) && adaptive->adapt(t))
+          weights.compute(points, mpm::ShapeFunctionType::gimp);
       }
       reference.advance_to(t_sample);
-      Sample                                 s{t_sample, 0, std::nan(""), std::nan("")};
+      Sample s{t_sample, 0, std::nan(""), std::nan("")};
+      s.cells       = grid.triangulation.n_global_active_cells();
+      s.points      = points.n_global_points();
+      s.point_steps = point_steps;
       std::vector<std::pair<double, double>> row; // (x, S_l)
       for (const auto &p : points.particle_handler)
       {
@@ -320,7 +348,7 @@ namespace freezing_column
         s.max_error  = worst(s.max_error,
                             std::abs(p.get_properties()[Layout::temperature] -
                                      reference.temperature_at(x[0], x[1])));
-        if (std::abs(x[1] - row_y) < 1e-9)
+        if (adaptive ? x[1] >= 5.9 && x[1] < 6 : std::abs(x[1] - row_y) < 1e-9)
           row.emplace_back(x[0], p.get_properties()[Layout::liquid_saturation]);
       }
       std::sort(row.begin(), row.end());
