@@ -296,13 +296,14 @@ namespace freezing_column
                                                               adaptive_parameters,
                                                               pp.points_per_direction);
       adaptive->set_material(material);
-      // The cells with a face on the source (x = 0, 3 <= y <= 9), as the scene pins them.
+      // The cells with a node on the source (x = 0, 3 <= y <= 9), the one below its lower end
+      // included, as the scene pins them (every cell of the column x < h reaches y <= 9).
       if (adaptive_parameters.refine_at_fixed_temperatures)
         adaptive->pin(
             [](const auto &cell)
             {
               const auto lower = cell->vertex(0), upper = cell->vertex(cell->n_vertices() - 1);
-              return lower[0] < 1e-9 && upper[1] > 3 + 1e-9 && lower[1] < 9 - 1e-9;
+              return lower[0] < 1e-9 && upper[1] > 3 - 1e-9;
             });
       adaptive->adapt_initial_grid(0, [&]() { points.generate(pp, material); });
     }
