@@ -1,5 +1,6 @@
 #include <frost/base/input_error.h>
 #include <frost/mpm/adaptive_refinement.h>
+#include <frost/mpm/boundary_conditions.h>
 #include <frost/mpm/point_order.h>
 
 #include <deal.II/base/mpi.h>
@@ -232,6 +233,35 @@ namespace frost
             pinned_cells)
     {
       pinned = std::move(pinned_cells);
+    }
+
+
+    template <int dim>
+    void
+    AdaptiveRefinement<dim>::pin_fixed_temperatures(const std::string &fixed_temperature)
+    {
+      auto fixed = std::make_shared<std::vector<ScalarCondition<dim>>>(
+          parse_scalar_conditions<dim>(fixed_temperature, "Heat transfer/Fixed temperature", true));
+      pin(
+          [fixed, &grid = grid, maximum = parameters.maximum_level](const auto &cell)
+          {
+            const unsigned int below =
+                maximum > static_cast<unsigned int>(cell->level()) ? maximum - cell->level() : 0;
+            const unsigned int n     = 1u << below;
+            const double       h     = cell->minimum_vertex_distance() / n;
+            const auto         lower = cell->vertex(0);
+            const auto         upper = cell->vertex(cell->n_vertices() - 1);
+            for (const auto &condition : *fixed)
+              for (unsigned int k = 0; k < dealii::Utilities::pow(n + 1, dim); ++k)
+              {
+                dealii::Point<dim> x;
+                for (unsigned int d = 0, rest = k; d < dim; ++d, rest /= n + 1)
+                  x[d] = lower[d] + (upper[d] - lower[d]) * (rest % (n + 1)) / n;
+                if (condition.region.contains(x, grid, h))
+                  return true;
+              }
+            return false;
+          });
     }
 
 

@@ -181,39 +181,7 @@ namespace frost
     s.adaptive = std::make_unique<mpm::AdaptiveRefinement<dim>>(s.grid, s.points, P, k);
     s.adaptive->set_material(material);
     if (thermal.enabled && P.refine_at_fixed_temperatures && !thermal.fixed_temperature.empty())
-    {
-      // The cells that will hold a node HeatTransfer fixes once they are at the maximum level
-      // (the same regions, a segment's tolerance from the maximum level's cell size, as
-      // HeatTransfer's from the finest cell): the nodes of the cell's descendants at that level
-      // are tested. Testing the cell's own vertices with its own size pinned a coarse cell that a
-      // segment's end passes within half a cell of, whose children were then not pinned and
-      // coarsened again: the grid oscillated every other adaptation (adaptive_medium.prm, the
-      // cells below the source's lower end and in the air above its upper end).
-      auto fixed = std::make_shared<std::vector<mpm::ScalarCondition<dim>>>(
-          mpm::parse_scalar_conditions<dim>(thermal.fixed_temperature,
-                                            "Heat transfer/Fixed temperature",
-                                            true));
-      s.adaptive->pin(
-          [fixed, &grid = s.grid, maximum = P.maximum_level](const auto &cell)
-          {
-            const unsigned int below =
-                maximum > static_cast<unsigned int>(cell->level()) ? maximum - cell->level() : 0;
-            const unsigned int n     = 1u << below;
-            const double       h     = cell->minimum_vertex_distance() / n;
-            const auto         lower = cell->vertex(0);
-            const auto         upper = cell->vertex(cell->n_vertices() - 1);
-            for (const auto &condition : *fixed)
-              for (unsigned int k = 0; k < dealii::Utilities::pow(n + 1, dim); ++k)
-              {
-                dealii::Point<dim> x;
-                for (unsigned int d = 0, rest = k; d < dim; ++d, rest /= n + 1)
-                  x[d] = lower[d] + (upper[d] - lower[d]) * (rest % (n + 1)) / n;
-                if (condition.region.contains(x, grid, h))
-                  return true;
-              }
-            return false;
-          });
-    }
+      s.adaptive->pin_fixed_temperatures(thermal.fixed_temperature);
     // The initial grid: adapted to the generated points, which are then generated anew on it.
     // A restart's grid is the checkpoint's (its points come with it in restore()).
     if (!s.restart)

@@ -148,6 +148,35 @@ namespace freezing_column
   using Observer =
       std::function<void(double, const mpm::MaterialPoints<2> &, const frost_reference::Solver &)>;
 
+  /**
+   * The adaptive refinement of @p grid as the scene sets it up (none, a null pointer, unless
+   * @p parameters has an indicator): the merged points' energies from @p material, with 'Refine
+   * at fixed temperatures' the cells at @p fixed_temperature pinned, and the initial grid
+   * adapted, @p generate making the points anew after each adaptation.
+   */
+  inline std::unique_ptr<mpm::AdaptiveRefinement<2>>
+  adaptive_grid(mpm::BackgroundGrid<2>                  &grid,
+                mpm::MaterialPoints<2>                  &points,
+                const mpm::AdaptiveRefinementParameters &parameters,
+                const unsigned int                       points_per_direction,
+                const physics::MaterialParameters       &material,
+                const std::string                       &fixed_temperature,
+                const std::function<void()>             &generate)
+  {
+    if (!parameters.enabled())
+      return nullptr;
+    auto adaptive = std::make_unique<mpm::AdaptiveRefinement<2>>(grid,
+                                                                 points,
+                                                                 parameters,
+                                                                 points_per_direction);
+    adaptive->set_material(material);
+    if (parameters.refine_at_fixed_temperatures)
+      adaptive->pin_fixed_temperatures(fixed_temperature);
+    adaptive->adapt_initial_grid(0, generate);
+    return adaptive;
+  }
+
+
   inline std::vector<Sample>
   run(const Case &c, const std::vector<double> &times, const Observer &observe = nullptr)
   {
@@ -170,23 +199,15 @@ namespace freezing_column
     thermal.flip_fraction     = c.flip_fraction;
     thermal.latent_heat_form  = c.form;
     thermal.fixed_temperature = "top: " + c.top;
-    mpm::HeatTransfer<2>                        heat(grid, material, thermal);
-    mpm::ParticleGridWeights<2>                 weights(grid);
-    std::unique_ptr<mpm::AdaptiveRefinement<2>> adaptive;
-    if (c.adaptive.enabled())
-      adaptive = std::make_unique<mpm::AdaptiveRefinement<2>>(grid,
-                                                              points,
-                                                              c.adaptive,
-                                                              c.points_per_direction);
-    // As the scene does it: with 'Refine at fixed temperatures' the cells at the top pinned, and
-    // the grid adapted before the first step.
-    if (adaptive)
-      adaptive->set_material(material);
-    if (adaptive && c.adaptive.refine_at_fixed_temperatures)
-      adaptive->pin([H = c.H](const auto &cell)
-                    { return std::abs(cell->vertex(cell->n_vertices() - 1)[1] - H) < 1e-9 * H; });
-    if (adaptive)
-      adaptive->adapt_initial_grid(0, [&]() { points.generate(pp, material); });
+    mpm::HeatTransfer<2>        heat(grid, material, thermal);
+    mpm::ParticleGridWeights<2> weights(grid);
+    const auto                  adaptive = adaptive_grid(grid,
+                                        points,
+                                        c.adaptive,
+                                        c.points_per_direction,
+                                        material,
+                                        thermal.fixed_temperature,
+                                        [&]() { points.generate(pp, material); });
     weights.compute(points, c.shape);
 
     frost_reference::Solver reference(reference_material(c),
@@ -256,8 +277,8 @@ namespace freezing_column
    * -5 sin(2 pi t); heat alone, the other boundaries insulated. Frost at @p h (2 x 2 points,
    * GIMP, APIC, dt) against the 2D reference at @p h_reference. A sample's front is the
    * distance from the source where S_l = 1/2 on the row of points nearest y = 6 m (on an
-   * adaptive grid, @p adaptive: along the points of 5.9 m <= y < 6 m, wherever their cells put
-   * them; with 'Refine at fixed temperatures' the cells along the source are pinned).
+   * adaptive grid, @p adaptive_parameters: along the points of 5.9 m <= y < 6 m, wherever their
+   * cells put them).
    */
   inline std::vector<Sample>
   run_line_source(const double                             h,
@@ -286,27 +307,15 @@ namespace freezing_column
     mpm::ThermalParameters thermal;
     thermal.enabled           = true;
     thermal.fixed_temperature = "segment(0, 3, 0, 9): -5 * sin(2 * pi * t)";
-    mpm::HeatTransfer<2>                        heat(grid, material, thermal);
-    mpm::ParticleGridWeights<2>                 weights(grid);
-    std::unique_ptr<mpm::AdaptiveRefinement<2>> adaptive;
-    if (adaptive_parameters.enabled())
-    {
-      adaptive = std::make_unique<mpm::AdaptiveRefinement<2>>(grid,
-                                                              points,
-                                                              adaptive_parameters,
-                                                              pp.points_per_direction);
-      adaptive->set_material(material);
-      // The cells with a node on the source (x = 0, 3 <= y <= 9), the one below its lower end
-      // included, as the scene pins them (every cell of the column x < h reaches y <= 9).
-      if (adaptive_parameters.refine_at_fixed_temperatures)
-        adaptive->pin(
-            [](const auto &cell)
-            {
-              const auto lower = cell->vertex(0), upper = cell->vertex(cell->n_vertices() - 1);
-              return lower[0] < 1e-9 && upper[1] > 3 - 1e-9;
-            });
-      adaptive->adapt_initial_grid(0, [&]() { points.generate(pp, material); });
-    }
+    mpm::HeatTransfer<2>        heat(grid, material, thermal);
+    mpm::ParticleGridWeights<2> weights(grid);
+    const auto                  adaptive = adaptive_grid(grid,
+                                        points,
+                                        adaptive_parameters,
+                                        pp.points_per_direction,
+                                        material,
+                                        thermal.fixed_temperature,
+                                        [&]() { points.generate(pp, material); });
     weights.compute(points, mpm::ShapeFunctionType::gimp);
 
     auto rm = reference_material(c);

@@ -74,6 +74,17 @@ namespace frost
               pinned);
 
       /**
+       * pin() the cells that will hold a node at a fixed temperature once they are at the
+       * maximum level: @p fixed_temperature is 'Heat transfer/Fixed temperature'. The nodes of a
+       * cell's descendants at that level are tested, with the tolerance HeatTransfer gives the
+       * finest cells. Testing the cell's own vertices with its own size would pin a coarse cell
+       * that a segment's end passes within half a cell of, whose children would then not be
+       * pinned and coarsen again: the grid would oscillate every other adaptation.
+       */
+      void
+      pin_fixed_temperatures(const std::string &fixed_temperature);
+
+      /**
        * The material whose energy e(T, phi) a merged point keeps (Eq. 7 with Eq. 3, latent heat
        * included): its temperature is the one whose energy is the sum of the merged points'.
        * Without it a merged point takes the volume-weighted mean temperature.
